@@ -1,0 +1,120 @@
+#pragma once
+// One step of the walk (paper §4.3–4.4): three keyframes and three interpolation phases.
+//
+// A step goes from keyframe 1 to the next keyframe 1. Two feet take part: the trailing foot stands at `from`
+// when the step begins; the leading foot swings and lands at `to`. (In the next step their roles swap.)
+//
+//   KF1  trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading foot
+//        flat, beside it (same x) and raised by lift_height above the trailing foot's surface.
+//   KF2  the leading foot has just landed flat at `to`; both feet flat. Pelvis x halfway between the ankles, its
+//        height by Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading).
+//   KF3  the trailing toe is about to leave the ground.
+//        flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
+//          x = from + (0.5 + d / (1 + d)) * (to − from) where d is the double-support share of the step (so the
+//          pelvis covers the second half of the step at an even mean speed); the trailing heel rises about its
+//          toe just as far as the leg needs to reach the pelvis with its knee bent 10 degrees (the knee starts to
+//          fold before toe-off; not at all if it reaches so flat-footed).
+//        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the same
+//          x with the trailing knee bent 10 degrees (IK), or as high as the leading leg allows if that is lower.
+//   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or on
+//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp).
+//   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3 (the
+//        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take the
+//        arc of infinite radius); the trailing heel rises about the toe as the pelvis needs, while the trailing
+//        knee's least flexion grows from 0 to the 10 degrees of toe-off.
+//   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from KF3
+//        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics; the
+//        trailing ankle swings along a second swing curve to its place beside the leading foot, raised; its ankle
+//        joint angle goes linearly from its KF3 value to its value at the next KF1 (foot flat), and the foot's
+//        pitch follows from it, so the foot trails the shank after toe-off as a real one does and the ankle never
+//        leaves the range spanned by the two keyframes. Along both swing curves the foot eases out of take-off and
+//        into landing and is fastest at keyframe 1 (ease_in / ease_out in swing_curve.hpp).
+//
+// Cases: up when the leading sole is more than 1 cm above the trailing one, down when more than 1 cm below,
+// flat otherwise.
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+#include <optional>
+
+#include "stride/body.hpp"
+#include "stride/leg_ik.hpp"
+#include "stride/result.hpp"
+#include "stride/swing_curve.hpp"
+#include "stride/terrain.hpp"
+
+namespace stride {
+
+enum class StepCase { flat, up, down };
+enum class Phase { start, land, double_support, pass, stop };  // start/stop: standing; land/pass: paper's 1 and 3
+enum class Contact { none, flat, toe };  // how a foot touches the ground: not, with the whole sole, on its toe
+
+const char* to_string(StepCase c);
+const char* to_string(Phase p);
+
+// Where a foot stands: ankle x and the height of the surface under the sole, engine frame, m.
+struct Foothold {
+  double x = 0;
+  double height = 0;
+};
+
+// The height difference that makes a step up or down, m.
+inline constexpr double level_tolerance = 0.01;
+StepCase classify_step(Foothold from, Foothold to);
+
+// Seconds each phase of a step lasts. Rules (the paper leaves timing open; DESIGN.md's reference numbers):
+//   step time = max(|to.x − from.x| / speed, 0.5 s) × (1 + 1.5 /m × |height change|): at most 120 steps/min, and
+//   slower on stairs; double support = 20% of the step on flat ground (20% of a gait cycle in all, stance:swing
+//   60:40), 25% up, 30% down (stance:swing 65:35 going down stairs); land (phase 1) and pass (phase 3) share the
+//   rest equally, so keyframe 1 is at mid-swing.
+struct StepTiming {
+  double land = 0, double_support = 0, pass = 0;  // s
+  double total() const { return land + double_support + pass; }
+};
+StepTiming step_timing(const Body& body, Foothold from, Foothold to);
+
+// Everything needed to evaluate the step at any moment: plain data, computed once per step.
+struct StepGeometry {
+  Foothold from, to;
+  StepCase kind = StepCase::flat;
+  double double_support_share = 0.2;  // d above
+  glm::dvec2 pelvis_kf1, pelvis_kf2, pelvis_kf3, pelvis_next_kf1;  // hip joint centre, engine frame, m
+  glm::dvec2 trailing_ankle, leading_ankle;  // flat-footed ankle positions at `from` and `to`
+  glm::dvec2 raised_beside_trailing;         // leading ankle at KF1
+  glm::dvec2 raised_beside_leading;          // trailing ankle at the next KF1
+  double trailing_pitch_kf3 = 0;             // trailing foot pitch at KF3 (<= 0: heel up), rad
+  double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
+  double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised, flat), rad
+  LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
+  CubicBezier land_curve;                    // phase 1: leading ankle from KF1 to `to`
+  CubicBezier pass_curve;                    // phase 3: trailing ankle from its KF3 place to beside `to`
+};
+
+// The state of one foot at a moment of a step.
+struct FootState {
+  glm::dvec2 ankle;  // engine frame, m
+  double pitch = 0;  // rad, positive toe up
+  Contact contact = Contact::none;
+};
+
+struct StepPose {
+  glm::dvec2 pelvis;
+  FootState trailing, leading;
+  LegAngles trailing_leg, leading_leg;
+};
+
+// Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a foot
+// is not fully supported on a level surface, a keyframe is out of reach or breaks a joint limit, or no swing curve
+// clears the terrain within the leg's reach. Checks every phase at 24 points (and the keyframes), so a feasible step
+// stays within the joint limits between them to within the sampling.
+Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
+
+// The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
+// Pure: the same geometry, phase and s give the same pose.
+Result<StepPose> step_pose(const Body& body, const StepGeometry& step, Phase phase, double s);
+
+// The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the body's edge
+// margin), or nothing.
+std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x);
+
+}  // namespace stride

@@ -1,0 +1,9 @@
+#pragma once
+// Everything of the motion engine in one include.
+#include "stride/body.hpp"
+#include "stride/leg_ik.hpp"
+#include "stride/motion.hpp"
+#include "stride/result.hpp"
+#include "stride/step.hpp"
+#include "stride/swing_curve.hpp"
+#include "stride/terrain.hpp"

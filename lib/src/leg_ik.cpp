@@ -1,0 +1,82 @@
+#include "stride/leg_ik.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace stride {
+
+namespace {
+glm::dvec2 rotate(glm::dvec2 v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+// Unit vector pointing down the limb at `angle` from the downward vertical, positive forward.
+glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}; }
+bool finite(glm::dvec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+}  // namespace
+
+glm::dvec2 heel_point(const Body& body, glm::dvec2 ankle, double pitch) {
+  return ankle + rotate({-body.heel_length, -body.ankle_height}, pitch);
+}
+glm::dvec2 toe_point(const Body& body, glm::dvec2 ankle, double pitch) {
+  return ankle + rotate({body.toe_length, -body.ankle_height}, pitch);
+}
+glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double pitch) {
+  return toe - rotate({body.toe_length, -body.ankle_height}, pitch);
+}
+
+Result<LegAngles> solve_leg(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, double pitch) {
+  if (!finite(hip) || !finite(ankle) || !std::isfinite(pitch)) {
+    return Error{ErrorKind::unreachable, "leg target is not finite", "", std::nan(""), -1};
+  }
+  const double l1 = body.thigh, l2 = body.shank;
+  const glm::dvec2 d = ankle - hip;
+  const double r = std::hypot(d.x, d.y);
+  if (r > l1 + l2 + reach_tolerance) {
+    char text[96];
+    std::snprintf(text, sizeof text, "ankle %.3f m from the hip, beyond the leg's %.3f m", r, l1 + l2);
+    return Error{ErrorKind::unreachable, text, "", ankle.x, -1};
+  }
+  if (r < std::abs(l1 - l2) - reach_tolerance || r == 0) {
+    return Error{ErrorKind::unreachable, "ankle too close to the hip", "", ankle.x, -1};
+  }
+  const double cos_knee = std::clamp((r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
+  const double knee = std::acos(cos_knee);
+  const double gamma = std::atan2(d.x, -d.y);  // hip→ankle line from the downward vertical, positive forward
+  const double beta = std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+  LegAngles a;
+  a.knee = knee;
+  a.hip = gamma + beta;  // the thigh turns forward of the hip→ankle line so the knee bends forward
+  a.ankle = pitch - (a.hip - a.knee);
+  return a;
+}
+
+LegPoints leg_points(const Body& body, glm::dvec2 hip, const LegAngles& a) {
+  LegPoints p;
+  p.hip = hip;
+  p.knee = hip + body.thigh * down_along(a.hip);
+  p.ankle = p.knee + body.shank * down_along(a.hip - a.knee);
+  const double pitch = foot_pitch(a);
+  p.heel = heel_point(body, p.ankle, pitch);
+  p.toe = toe_point(body, p.ankle, pitch);
+  return p;
+}
+
+bool within_limits(const Body& body, const LegAngles& a) { return limit_violation(body, a).empty(); }
+
+std::string limit_violation(const Body& body, const LegAngles& a) {
+  auto check = [](const char* name, double angle, const JointRange& range) -> std::string {
+    if (range.contains(angle)) return {};
+    char text[96];
+    const bool low = angle < range.min;
+    std::snprintf(text, sizeof text, "%s %.1f deg %s %.1f deg", name, angle / degrees, low ? "<" : ">",
+                  (low ? range.min : range.max) / degrees);
+    return text;
+  };
+  if (auto v = check("hip", a.hip, body.hip); !v.empty()) return v;
+  if (auto v = check("knee", a.knee, body.knee); !v.empty()) return v;
+  return check("ankle", a.ankle, body.ankle);
+}
+
+}  // namespace stride

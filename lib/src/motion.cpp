@@ -1,0 +1,147 @@
+#include "stride/motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace stride {
+
+const char* to_string(Foot f) { return f == Foot::left ? "left" : "right"; }
+
+LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot) {
+  return leg_points(body, frame.pelvis, frame.leg(foot));
+}
+
+namespace {
+constexpr double start_time = 0.4;  // s to lift the first swing foot from standing to keyframe 1
+constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
+
+// One leg standing flat at `ankle`, the other raised `lift` (0..1 of the way to keyframe 1) above its own place
+// beside it: the start and stop phases.
+Frame standing_frame(const Body& body, glm::dvec2 ankle, Foot raised_foot, double lift, Phase phase) {
+  Frame f;
+  f.phase = phase;
+  f.pelvis = ankle + glm::dvec2{0, body.leg_length()};
+  const glm::dvec2 raised = ankle + glm::dvec2{0, lift * body.lift_height};
+  // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
+  const LegAngles raised_leg = solve_leg(body, f.pelvis, raised, 0.0).value();
+  (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
+  (raised_foot == Foot::left ? f.left_contact : f.right_contact) = lift > 0 ? Contact::none : Contact::flat;
+  return f;
+}
+}  // namespace
+
+MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : last_(start) {
+  motion_.body = body;
+  motion_.fps = fps;
+  motion_.footsteps.push_back({Foot::left, start, 0.0, 0.0, StepCase::flat});
+  motion_.footsteps.push_back({Foot::right, start, 0.0, 0.0, StepCase::flat});
+  const glm::dvec2 ankle{start.x, start.height + body.ankle_height};
+  emit(0.0, start_time, [&](double s) { return standing_frame(body, ankle, leading_, s, Phase::start); }, false);
+}
+
+void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double s)>& pose_at, bool include_end) {
+  // Frame k is at k / fps and belongs to the piece with t0 <= k / fps < t1 (<= t1 for the last piece).
+  const double fps = motion_.fps;
+  for (std::size_t k = motion_.frames.size();; ++k) {
+    const double t = static_cast<double>(k) / fps;
+    if (t > t1 + 1e-12 || (!include_end && t >= t1 - 1e-12)) break;
+    Frame f = pose_at(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+    f.time = t;
+    f.step = steps_ + (finished_ ? 1 : 0);
+    motion_.frames.push_back(f);
+  }
+  time_ = t1;
+  motion_.duration = t1;
+}
+
+std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) {
+  const std::size_t first = motion_.frames.size();
+  if (finished_) return first;
+  ++steps_;
+  const StepTiming timing = step_timing(body, step.from, step.to);
+  const Foot leading = leading_, trailing = other(leading_);
+  auto frame_of = [&](Phase phase, double s) {
+    // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks keeps
+    // the previous frame rather than inventing one.
+    const Result<StepPose> pose = step_pose(body, step, phase, s);
+    if (!pose) return motion_.frames.empty() ? Frame{} : motion_.frames.back();
+    Frame f;
+    f.phase = phase;
+    f.pelvis = pose->pelvis;
+    (leading == Foot::left ? f.left : f.right) = pose->leading_leg;
+    (trailing == Foot::left ? f.left : f.right) = pose->trailing_leg;
+    (leading == Foot::left ? f.left_contact : f.right_contact) = pose->leading.contact;
+    (trailing == Foot::left ? f.left_contact : f.right_contact) = pose->trailing.contact;
+    return f;
+  };
+  double t = time_;
+  emit(t, t + timing.land, [&](double s) { return frame_of(Phase::land, s); }, false);
+  t += timing.land;
+  const double length = step.to.x - step.from.x;
+  motion_.footsteps.push_back({leading, step.to, t, length, step.kind});
+  emit(t, t + timing.double_support, [&](double s) { return frame_of(Phase::double_support, s); }, false);
+  t += timing.double_support;
+  emit(t, t + timing.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
+  motion_.body = body;
+  last_ = step.to;
+  leading_ = trailing;
+  return first;
+}
+
+std::size_t MotionBuilder::finish() {
+  const std::size_t first = motion_.frames.size();
+  if (finished_) return first;
+  finished_ = true;
+  const Body& body = motion_.body;
+  const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
+  const Foot lowering = leading_;
+  emit(time_, time_ + stop_time,
+       [&](double s) { return standing_frame(body, ankle, lowering, 1 - s, Phase::stop); }, true);
+  motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
+  return first;
+}
+
+Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const double> footholds,
+                    const WalkOptions& options) {
+  if (!std::isfinite(options.fps) || options.fps < 1 || options.fps > 1000) {
+    return Error{ErrorKind::invalid_argument, "fps must be in [1, 1000]", "fps", std::nan(""), -1};
+  }
+  if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
+  if (footholds.size() < 2) {
+    return Error{ErrorKind::invalid_argument, "a walk needs at least two footholds", "footholds", std::nan(""), -1};
+  }
+  std::vector<Foothold> holds;
+  holds.reserve(footholds.size());
+  for (std::size_t i = 0; i < footholds.size(); ++i) {
+    const double x = footholds[i];
+    char text[160];
+    if (!std::isfinite(x) || (i > 0 && x <= footholds[i - 1])) {
+      std::snprintf(text, sizeof text, "foothold %zu (x = %g) must be finite and ahead of the one before", i, x);
+      return Error{ErrorKind::invalid_argument, text, "footholds", x, static_cast<int>(i)};
+    }
+    const std::optional<Foothold> hold = foothold_at(terrain, body, x);
+    if (!hold) {
+      std::snprintf(text, sizeof text, "foothold %zu at x = %.3f m is not on a level surface wide enough for the foot",
+                    i, x);
+      return Error{ErrorKind::infeasible, text, "footholds", x, static_cast<int>(i)};
+    }
+    holds.push_back(*hold);
+  }
+  MotionBuilder builder(body, holds.front(), options.fps);
+  for (std::size_t i = 1; i < holds.size(); ++i) {
+    Result<StepGeometry> step = synthesise_step(terrain, body, holds[i - 1], holds[i]);
+    if (!step) {
+      Error e = step.error();
+      e.step = static_cast<int>(i);
+      e.message = "step " + std::to_string(i) + " (x " + std::to_string(holds[i - 1].x) + " to " +
+                  std::to_string(holds[i].x) + "): " + e.message;
+      return e;
+    }
+    builder.add_step(body, *step);
+  }
+  builder.finish();
+  return builder.motion();
+}
+
+}  // namespace stride

@@ -1,0 +1,307 @@
+#include "stride/step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace stride {
+
+const char* to_string(StepCase c) {
+  switch (c) {
+    case StepCase::flat: return "flat";
+    case StepCase::up: return "up";
+    case StepCase::down: return "down";
+  }
+  return "?";
+}
+
+const char* to_string(Phase p) {
+  switch (p) {
+    case Phase::start: return "start";
+    case Phase::land: return "land";
+    case Phase::double_support: return "double_support";
+    case Phase::pass: return "pass";
+    case Phase::stop: return "stop";
+  }
+  return "?";
+}
+
+StepCase classify_step(Foothold from, Foothold to) {
+  const double rise = to.height - from.height;
+  if (rise > level_tolerance) return StepCase::up;
+  if (rise < -level_tolerance) return StepCase::down;
+  return StepCase::flat;
+}
+
+namespace {
+
+double double_support_share(StepCase c) {
+  switch (c) {
+    case StepCase::flat: return 0.20;
+    case StepCase::up: return 0.25;
+    case StepCase::down: return 0.30;
+  }
+  return 0.2;
+}
+
+constexpr double min_step_time = 0.5;      // s: at most 120 steps per minute
+constexpr double climb_slowdown = 1.5;     // extra share of step time per metre of height change
+constexpr int checks_per_phase = 24;       // samples per phase at which a step is checked
+
+glm::dvec2 lerp(glm::dvec2 a, glm::dvec2 b, double s) { return a + s * (b - a); }
+double lerp(double a, double b, double s) { return a + s * (b - a); }
+glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}; }
+
+Error infeasible(const std::string& what, double x) { return Error{ErrorKind::infeasible, what, "", x, -1}; }
+
+// The trailing foot rolls about its toe tip: its ankle for a pitch.
+glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
+  return ankle_from_toe(body, toe_point(body, g.trailing_ankle, 0.0), pitch);
+}
+
+// At toe-off the trailing knee is already bent this much (it starts to fold before the toe leaves the ground, and
+// a straight leg could not follow the pelvis forward as the swing starts).
+constexpr double knee_at_toe_off = 10 * degrees;
+
+// Hip-to-ankle distance of a leg with the knee bent by `knee`.
+double reach_with_knee(const Body& body, double knee) {
+  return std::sqrt(body.thigh * body.thigh + body.shank * body.shank +
+                   2 * body.thigh * body.shank * std::cos(knee));
+}
+
+// The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes within
+// `reach` of the pelvis. The distance from pelvis to ankle shrinks as the heel rises, so bisection finds it.
+Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis, double reach_limit) {
+  auto too_far = [&](double pitch) { return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit; };
+  if (!too_far(0.0)) return 0.0;
+  double reach = -body.max_heel_rise;  // reaches
+  if (too_far(reach)) {
+    return infeasible("the trailing leg cannot reach the pelvis even with the heel raised", g.from.x);
+  }
+  double short_of = 0.0;  // does not reach
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (reach + short_of);
+    (too_far(mid) ? short_of : reach) = mid;
+  }
+  return reach;
+}
+
+// Phase 1 pelvis: on the arc around the trailing ankle (radius and angle interpolated, an exact arc when both
+// keyframes are at the same distance), or on the line between the keyframes when going down.
+glm::dvec2 land_pelvis(const StepGeometry& g, double s) {
+  if (g.kind == StepCase::down) return lerp(g.pelvis_kf1, g.pelvis_kf2, s);
+  const glm::dvec2 a = g.pelvis_kf1 - g.trailing_ankle, b = g.pelvis_kf2 - g.trailing_ankle;
+  const double angle = lerp(std::atan2(a.x, a.y), std::atan2(b.x, b.y), s);
+  const double radius = lerp(glm::length(a), glm::length(b), s);
+  return g.trailing_ankle + radius * glm::dvec2{std::sin(angle), std::cos(angle)};
+}
+
+// Phase 3: the standing leg's angles interpolated, and the pelvis found from them by forward kinematics upward from
+// the flat leading foot.
+LegAngles pass_leading_angles(const StepGeometry& g, double s) {
+  return {lerp(g.leading_kf3.hip, g.leading_next_kf1.hip, s), lerp(g.leading_kf3.knee, g.leading_next_kf1.knee, s),
+          lerp(g.leading_kf3.ankle, g.leading_next_kf1.ankle, s)};
+}
+glm::dvec2 pass_pelvis(const Body& body, const StepGeometry& g, double s) {
+  const LegAngles a = pass_leading_angles(g, s);
+  const double shank = -a.ankle;          // foot flat: pitch 0 = shank + ankle
+  const double thigh = shank + a.knee;    // thigh = shank + knee
+  return g.leading_ankle - body.shank * down_along(shank) - body.thigh * down_along(thigh);
+}
+
+// Phase 3: the swinging foot's pitch from its ankle joint angle, interpolated between the keyframes, and the
+// shank's direction for the ankle's place on the curve.
+double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
+  const Result<LegAngles> leg = solve_leg(body, pass_pelvis(body, g, s), ankle, 0.0);
+  if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
+  return (leg->hip - leg->knee) + lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
+}
+
+// KF3's pelvis x as a share of the step: the pelvis covers the second half of the step at an even mean speed
+// through double support (d of the step's time) and the pass phase ((1 - d) / 2).
+double kf3_share(double d) { return 0.5 + d / (1 + d); }
+
+std::string leg_problem(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, double pitch) {
+  const Result<LegAngles> a = solve_leg(body, pelvis, ankle, pitch);
+  if (!a) return a.error().message;
+  return limit_violation(body, *a);
+}
+
+}  // namespace
+
+StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
+  const StepCase kind = classify_step(from, to);
+  const double total = std::max(std::abs(to.x - from.x) / body.speed, min_step_time) *
+                       (1 + climb_slowdown * std::abs(to.height - from.height));
+  StepTiming t;
+  t.double_support = double_support_share(kind) * total;
+  t.land = 0.5 * (total - t.double_support);
+  t.pass = total - t.land - t.double_support;
+  return t;
+}
+
+std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {
+  const std::optional<double> h = terrain.support_height(x - body.heel_length, x + body.toe_length, body.edge_margin);
+  if (!h) return std::nullopt;
+  return Foothold{x, *h};
+}
+
+Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase, double s) {
+  s = std::clamp(s, 0.0, 1.0);
+  StepPose p;
+  switch (phase) {
+    case Phase::land:
+      p.pelvis = land_pelvis(g, s);
+      p.trailing = {g.trailing_ankle, 0.0, Contact::flat};
+      p.leading = {g.land_curve.at(ease_out(s)), 0.0, s < 1 ? Contact::none : Contact::flat};
+      break;
+    case Phase::double_support: {
+      p.pelvis = lerp(g.pelvis_kf2, g.pelvis_kf3, s);
+      // The trailing knee bends from straight (KF2) to its toe-off flexion (KF3) as the pelvis moves on.
+      const double reach = lerp(body.leg_length(), reach_with_knee(body, knee_at_toe_off), s);
+      const Result<double> needed = heel_rise_needed(body, g, p.pelvis, reach);
+      if (!needed) return needed.error();
+      // At least the steady roll toward the KF3 pitch, more if the leg needs it, so the heel meets KF3 exactly.
+      const double pitch = std::min(*needed, lerp(0.0, g.trailing_pitch_kf3, s));
+      p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
+      p.leading = {g.leading_ankle, 0.0, Contact::flat};
+      break;
+    }
+    case Phase::pass: {
+      p.pelvis = pass_pelvis(body, g, s);
+      const glm::dvec2 ankle = g.pass_curve.at(ease_in(s));
+      p.trailing = {ankle, pass_pitch(body, g, s, ankle), s > 0 ? Contact::none : Contact::toe};
+      p.leading = {g.leading_ankle, 0.0, Contact::flat};
+      break;
+    }
+    case Phase::start:
+    case Phase::stop:
+      return Error{ErrorKind::invalid_argument, "step_pose takes the land, double_support or pass phase", "phase", std::nan(""), -1};
+  }
+  const Result<LegAngles> trailing = solve_leg(body, p.pelvis, p.trailing.ankle, p.trailing.pitch);
+  if (!trailing) return trailing.error();
+  const Result<LegAngles> leading = solve_leg(body, p.pelvis, p.leading.ankle, p.leading.pitch);
+  if (!leading) return leading.error();
+  p.trailing_leg = *trailing;
+  p.leading_leg = *leading;
+  return p;
+}
+
+Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+  char text[256];
+  const double dx = to.x - from.x;
+  if (!std::isfinite(dx) || !std::isfinite(from.height) || !std::isfinite(to.height)) {
+    return infeasible("foothold is not finite", from.x);
+  }
+  if (dx <= 0) return infeasible("a step must go forward", to.x);
+  for (const Foothold* f : {&from, &to}) {
+    const std::optional<Foothold> standing = foothold_at(terrain, body, f->x);
+    if (!standing || std::abs(standing->height - f->height) > 1e-9) {
+      std::snprintf(text, sizeof text, "the foot at x = %.3f m is not fully supported on one level surface", f->x);
+      return infeasible(text, f->x);
+    }
+  }
+  const double leg = body.leg_length();
+  StepGeometry g;
+  g.from = from;
+  g.to = to;
+  g.kind = classify_step(from, to);
+  g.double_support_share = double_support_share(g.kind);
+  g.trailing_ankle = {from.x, from.height + body.ankle_height};
+  g.leading_ankle = {to.x, to.height + body.ankle_height};
+  g.raised_beside_trailing = g.trailing_ankle + glm::dvec2{0, body.lift_height};
+  g.raised_beside_leading = g.leading_ankle + glm::dvec2{0, body.lift_height};
+  g.pelvis_kf1 = g.trailing_ankle + glm::dvec2{0, leg};
+  g.pelvis_next_kf1 = g.leading_ankle + glm::dvec2{0, leg};
+
+  // KF2: pelvis halfway, the lower foot's leg straight (flat: the lower of the two, so the other one reaches).
+  const double half = 0.5 * dx;
+  if (half >= leg) return infeasible("the step is longer than two legs can span", to.x);
+  const glm::dvec2 lower = g.kind == StepCase::up ? g.trailing_ankle
+                           : g.kind == StepCase::down ? g.leading_ankle
+                           : (g.trailing_ankle.y <= g.leading_ankle.y ? g.trailing_ankle : g.leading_ankle);
+  g.pelvis_kf2 = {from.x + half, lower.y + std::sqrt(leg * leg - half * half)};
+
+  // KF3.
+  const double x3 = from.x + kf3_share(g.double_support_share) * dx;
+  const double behind_leading = to.x - x3;
+  const glm::dvec2 on_leading_arc{x3, g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
+  if (g.kind == StepCase::up) {
+    g.trailing_pitch_kf3 = -body.max_heel_rise;
+    const glm::dvec2 heel_up = rolled_ankle(body, g, g.trailing_pitch_kf3);
+    const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
+    if (std::abs(ahead) >= reach) return infeasible("the trailing leg cannot reach the pelvis at toe-off", from.x);
+    g.pelvis_kf3 = {x3, std::min(heel_up.y + std::sqrt(reach * reach - ahead * ahead), on_leading_arc.y)};
+  } else {
+    g.pelvis_kf3 = on_leading_arc;
+    const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach_with_knee(body, knee_at_toe_off));
+    if (!pitch) return pitch.error();
+    g.trailing_pitch_kf3 = *pitch;
+  }
+  const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
+  if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, to.x);
+  g.leading_kf3 = *leading_kf3;
+  g.leading_next_kf1 = LegAngles{};  // straight and upright over a flat foot
+  const Result<LegAngles> trailing_kf3 =
+      solve_leg(body, g.pelvis_kf3, rolled_ankle(body, g, g.trailing_pitch_kf3), g.trailing_pitch_kf3);
+  if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, from.x);
+  g.trailing_ankle_kf3 = trailing_kf3->ankle;
+  const Result<LegAngles> trailing_next_kf1 = solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading, 0.0);
+  if (!trailing_next_kf1) return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
+  g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
+
+  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold.
+  SwingProblem land;
+  land.start = g.raised_beside_trailing;
+  land.end = g.leading_ankle;
+  land.curve_parameter = ease_out;
+  land.foot_pitch = [](double, glm::dvec2) { return 0.0; };
+  land.leg_can_follow = [&](double s, glm::dvec2 ankle) { return leg_problem(body, land_pelvis(g, s), ankle, 0.0); };
+  Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
+  if (!land_curve) {
+    Error e = land_curve.error();
+    e.message = "landing swing: " + e.message;
+    return e;
+  }
+  g.land_curve = *land_curve;
+
+  // Phase 3 swing: the trailing ankle from toe-off to beside the leading foot (raised).
+  SwingProblem pass;
+  pass.start = rolled_ankle(body, g, g.trailing_pitch_kf3);
+  pass.end = g.raised_beside_leading;
+  pass.curve_parameter = ease_in;
+  pass.foot_pitch = [&](double s, glm::dvec2 ankle) { return pass_pitch(body, g, s, ankle); };
+  pass.leg_can_follow = [&](double s, glm::dvec2 ankle) {
+    return leg_problem(body, pass_pelvis(body, g, s), ankle, pass_pitch(body, g, s, ankle));
+  };
+  Result<CubicBezier> pass_curve = find_swing_curve(terrain, body, pass);
+  if (!pass_curve) {
+    Error e = pass_curve.error();
+    e.message = "passing swing: " + e.message;
+    return e;
+  }
+  g.pass_curve = *pass_curve;
+
+  // Every phase at evenly spaced points: both legs reachable and within their joint ranges.
+  for (Phase phase : {Phase::land, Phase::double_support, Phase::pass}) {
+    for (int i = 0; i <= checks_per_phase; ++i) {
+      const double s = static_cast<double>(i) / checks_per_phase;
+      const Result<StepPose> pose = step_pose(body, g, phase, s);
+      std::string problem;
+      if (!pose) {
+        problem = pose.error().message;
+      } else if (auto v = limit_violation(body, pose->trailing_leg); !v.empty()) {
+        problem = "trailing leg " + v;
+      } else if (auto w = limit_violation(body, pose->leading_leg); !w.empty()) {
+        problem = "leading leg " + w;
+      }
+      if (!problem.empty()) {
+        std::snprintf(text, sizeof text, "%s phase at %.0f%%: %s", to_string(phase), 100.0 * s, problem.c_str());
+        return infeasible(text, pose ? pose->pelvis.x : from.x);
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace stride

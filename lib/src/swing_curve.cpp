@@ -1,0 +1,93 @@
+#include "stride/swing_curve.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "stride/leg_ik.hpp"
+
+namespace stride {
+
+glm::dvec2 CubicBezier::at(double t) const {
+  const double u = 1 - t;
+  return u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3;
+}
+
+CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen) {
+  const glm::dvec2 mid = 0.5 * (start + end);
+  const double half = 0.5 * (end.x - start.x);
+  CubicBezier c;
+  c.p0 = start;
+  c.p3 = end;
+  c.p1 = {mid.x - widen * half, mid.y + raise};
+  c.p2 = {mid.x + widen * half, mid.y + raise};
+  return c;
+}
+
+double required_clearance(const Body& body, double t) {
+  constexpr double ramp = 0.2;
+  return body.clearance * std::clamp(std::min(t, 1 - t) / ramp, 0.0, 1.0);
+}
+
+namespace {
+constexpr double ease = 2.0 / 3.0;  // 0: even speed along the curve; 1: the foot starts (or ends) at rest
+}
+double ease_in(double s) { return (1 - ease) * s + ease * s * s; }
+double ease_out(double s) { return 1 - ease_in(1 - s); }
+
+double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double pitch) {
+  return terrain.lowest_clearance(heel_point(body, ankle, pitch), toe_point(body, ankle, pitch));
+}
+
+namespace {
+// How far apart the control points are tried at each height, in order: the paper's midpoint first, then apart.
+constexpr std::array<double, 7> widen_steps{0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5};
+constexpr double raise_step = 0.01;  // m
+}  // namespace
+
+Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem) {
+  const int samples = std::max(problem.samples, 2);
+  const double max_raise = body.leg_length();
+  double hit_x = std::nan("");
+  std::string reach_reason;
+  for (double raise = 0; raise <= max_raise + 1e-12; raise += raise_step) {
+    bool any_followable = false;
+    for (double widen : widen_steps) {
+      const CubicBezier curve = raised_curve(problem.start, problem.end, raise, widen);
+      // Collision first: it is the cheap test and the one the search is steered by.
+      bool clear = true;
+      for (int i = 0; i <= samples && clear; ++i) {
+        const double s = static_cast<double>(i) / samples, t = problem.curve_parameter(s);
+        const glm::dvec2 ankle = curve.at(t);
+        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) < required_clearance(body, t) - 1e-9) {
+          clear = false;
+          if (std::isnan(hit_x)) hit_x = ankle.x;
+        }
+      }
+      // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
+      // search cheap, and a curve that passes it is then checked in full.
+      std::string reason = problem.leg_can_follow(0.5, curve.at(problem.curve_parameter(0.5)));
+      if (reason.empty()) any_followable = true;
+      for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
+        const double s = static_cast<double>(i) / samples;
+        reason = problem.leg_can_follow(s, curve.at(problem.curve_parameter(s)));
+      }
+      if (clear && reason.empty()) return curve;
+      if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
+    }
+    // Raising further only takes the curve further from the hip's reach once no widening can be followed.
+    if (!any_followable && raise > 0) break;
+  }
+  char text[256];
+  if (std::isnan(hit_x)) {
+    std::snprintf(text, sizeof text, "the swing leg cannot follow any swing curve (%s)", reach_reason.c_str());
+  } else {
+    std::snprintf(text, sizeof text,
+                  "no swing curve clears the terrain at x = %.3f m within the leg's reach (%s)", hit_x,
+                  reach_reason.empty() ? "curve too high" : reach_reason.c_str());
+  }
+  return Error{ErrorKind::infeasible, text, "", std::isnan(hit_x) ? problem.start.x : hit_x, -1};
+}
+
+}  // namespace stride

@@ -1,0 +1,11 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+# Each test folder builds one executable; their tests are registered with ctest one by one.
+foreach(dir motion x3d cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
+    add_subdirectory(${dir})
+  endif()
+endforeach()
+if(STRIDE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# the stride CLI (filled in by the CLI issue)

@@ -1,0 +1,1 @@
+# stride::x3d — file formats (filled in by the exporter issue)
