@@ -1,0 +1,72 @@
+#pragma once
+// The exporter's entry points: a walk (Terrain + Motion) as an animated H-Anim humanoid in an X3D, VRML97 or
+// HTML scene. Everything else in stride/x3d/ (humanoid, timelines, key reduction, scene, writers) is the
+// machinery behind these calls, usable on its own.
+//
+// Frames: the engine works in its sagittal plane (x forward, z up, m); the scene is Y-up with the humanoid
+// facing +Z and its left side toward +X. Engine x becomes scene z, engine z becomes scene y, same origin.
+
+#include <cstddef>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "stride/motion.hpp"
+#include "stride/result.hpp"
+#include "stride/terrain.hpp"
+
+namespace stride::x3d {
+
+enum class Format {
+  x3d,         // X3D XML encoding (.x3d), HAnim nodes
+  vrml,        // VRML97 (.wrl), H-Anim 1.1 Humanoid / Joint / Segment / Site PROTOs declared in the file
+  x3dom_html,  // HTML page for X3DOM (.html): the skeleton as named Transforms (X3DOM's core has no HAnim)
+  xite_html,   // HTML page for X_ITE (.xite.html): HAnim nodes
+};
+const char* to_string(Format format);
+
+// Format from a file name: .x3d, .wrl, .xite.html (X_ITE page), .html (X3DOM page); nothing if unknown.
+// Case-insensitive.
+std::optional<Format> format_from_path(const std::string& path);
+
+struct ExportOptions {
+  std::string x3d_version =
+      "3.3";                      // "3.3" (ISO 19774 joint names, l_ankle) or "4.0" (HAnim 2.0, l_talocrural)
+  bool reduce_keys = true;        // drop keys the browser's interpolation reproduces within the bounds below
+  double joint_tolerance = 0.25;  // degrees per joint, in (0, 10]
+  double foot_tolerance = 0.002;  // m at the feet (ankle, heel and toe), in (0, 0.1]
+  bool markers = false;           // footstep markers (a flat disc at each foothold)
+  bool pelvis_path = false;       // the pelvis path as a line (paper's Fig. 15-17)
+  bool loop = true;               // TimeSensor loop
+  std::string title = "stride walk";
+  // Script and style sheet addresses for the HTML pages; empty: the projects' published addresses.
+  std::string x3dom_script, x3dom_css, x_ite_script;
+};
+
+// Rules: x3d_version is "3.3" or "4.0"; the tolerances are finite and in the ranges above; the title has no
+// control characters; the script addresses contain no quote, '<' or '>'. One Error per broken rule (the
+// first).
+stride::Status validate(const ExportOptions& options);
+
+// Statistics for the benchmark and the README: bytes written, frames of the motion, keys kept per
+// interpolator (named by its DEF, e.g. "l_knee_rotation" / "humanoid_root_translation").
+struct ExportStats {
+  std::size_t bytes = 0;
+  std::size_t frames = 0;
+  std::vector<std::pair<std::string, std::size_t>> keys_per_interpolator;
+};
+
+// Writes the scene. Fails (ErrorKind::invalid_argument) on invalid options, an empty motion, a body whose
+// dimensions are invalid, or a stream error. When `stats` is given it is filled in.
+stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, const stride::Motion& motion,
+                           Format format, const ExportOptions& options, ExportStats* stats = nullptr);
+
+// Writes to a temporary file beside `path` and renames it; on any failure nothing is left at `path` (an
+// existing file stays untouched). Error message names the path.
+stride::Status write_scene_file(const std::string& path, const stride::Terrain& terrain,
+                                const stride::Motion& motion, Format format, const ExportOptions& options,
+                                ExportStats* stats = nullptr);
+
+}  // namespace stride::x3d
