@@ -1,21 +1,63 @@
 #pragma once
 // Footstep planner (paper §3.2, §5.3): where each foot lands so that the walk reaches its goal.
 //
-// A candidate step is feasible exactly when synthesise_step() accepts it (both feet fully on one level surface,
-// keyframes reachable and within joint limits, a swing curve that clears the terrain).
+// A candidate step is feasible exactly when synthesise_step() accepts it (both feet fully on one level
+// surface, keyframes reachable and within joint limits, a swing curve that clears the terrain). A step
+// depends only on its two footholds, the body and the terrain, so its feasibility is computed once per (from,
+// to) pair and kept (StepCache).
 //
-//   Search::paper    the paper's planner: candidates for the next step in order of closeness to the preferred
-//                    step length, n steps ahead depth first, backing up to step i-1 when step i has no feasible
-//                    foothold; the first feasible n-step plan is taken, its first step committed, and planning
-//                    starts again from there.
+//   Search::paper    the paper's planner: candidates for the next step in order of closeness to the target
+//   step
+//                    length, n steps ahead depth first, backing up to step i-1 when step i has no feasible
+//                    foothold; the first feasible n-step plan is taken, its first step committed, and
+//                    planning starts again from there.
 //   Search::optimal  beyond the paper (its §6 future work): the plan of least cost to the goal over the whole
 //                    route, each step's feasibility computed once and reused. Finds a way wherever one exists
-//                    among the candidates, and says so, naming the x where the walk cannot go on, where none does.
+//                    among the candidates, and says so, naming the x where the walk cannot go on, where none
+//                    does.
 //
-// (Interface fixed here; the implementation and its documented rules belong to the footstep-planner issue.)
+// Rules the paper leaves open, chosen here:
+//
+//   Candidates.  Footholds lie on a grid along x: x = route.from + k * resolution (k >= 0, integer), so the
+//     standing foot is always on the grid and every step length is a whole number of grid spacings. The
+//     lengths tried run from step_range(body).min to step_range(body).max (see StepRange), every spacing in
+//     between: lengths k * resolution for k = ceil(min / resolution - 1e-9) .. floor(max / resolution +
+//     1e-9). A candidate whose foot is not fully on one level surface (foothold_at) is dropped before any
+//     step is synthesised.
+//   Target length and order (paper planner).  With r = goal - x metres still to go, the step aims at
+//     r / max(1, round(r / preferred)): the preferred length (body.step_length) stretched or shrunk so that
+//     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
+//     tried by increasing |length - target|; on a tie the longer step first.
+//   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
+//   rounded
+//     to the grid, or anywhere beyond it when no foot can stand there). A route whose start already reaches
+//     the goal has no steps.
+//   Automatic look-ahead (lookahead 0, automatic_lookahead()).  Counted again before every committed step:
+//   the
+//     terrain breaks (ends of level surfaces: risers, block sides, gap edges, slopes) within 3 preferred step
+//     lengths ahead of the standing foot. None: smooth ground, n = 5; one or two: n = 3; three or more: rough
+//     ground, n = 2 (the paper: 2-3 usually, 4-5 on flat ground, fewer on rough).
+//   Cost (optimal planner).  Each step costs weights.per_step + weights.length_deviation * |length -
+//   preferred|
+//     + weights.climb * max(0, rise) + weights.drop * max(0, -rise), rise being the height change of the
+//     foot. The plan minimises the sum over the route (A* with an admissible, consistent estimate from steps
+//     and length deviation alone, so the result is a least-cost plan among the candidates).
+//   Budgets.  Every planning call (one committed step of the paper planner, the whole route of the optimal
+//   one)
+//     stops after node_budget search nodes or time_budget seconds and fails with ErrorKind::no_plan saying
+//     which ran out. Paper planner: a node is one visit of a foothold in the depth-first search. Optimal: one
+//     foothold taken off the open list. The optimal search only considers footholds from route.from to one
+//     longest step beyond the goal, so it ends even with an unlimited budget.
+//   Stuck.  When no plan exists the planners fail with ErrorKind::no_plan, Error::x the x where the walk
+//   cannot
+//     go on: for the paper planner the foothold it stands on (it committed to it), for the optimal one the
+//     furthest foothold reachable from the start.
 
 #include <cstddef>
+#include <cstdint>
+#include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 #include "stride/body.hpp"
@@ -39,30 +81,36 @@ struct CostWeights {
 
 struct PlannerSettings {
   Search search = Search::paper;
-  int lookahead = 3;                    // steps planned ahead, 1..6; 0 means automatic (rule in planner.cpp)
-  double resolution = 0.02;             // spacing of candidate footholds along x, m
+  int lookahead = 3;         // steps planned ahead, 1..6; 0 means automatic (automatic_lookahead)
+  double resolution = 0.02;  // spacing of candidate footholds along x, m
   CostWeights weights;
   std::size_t node_budget = 2'000'000;  // search nodes per planning call before giving up with a clear result
   double time_budget = 10.0;            // s of planning per call before giving up with a clear result
+  // Keep each step's feasibility once computed (and, in the paper planner, which footholds are known dead
+  // ends for how many steps ahead). false: the paper's plain depth-first search, every step synthesised anew
+  // each time it is met. The plans are the same either way; only the time differs.
+  bool reuse_feasibility = true;
 };
 
-// Where the walk starts (both feet standing, ankle x) and where it should end (ankle x of the last foothold at or
-// beyond `to`, within the planner's tolerance), engine frame, m.
+// Where the walk starts (both feet standing, ankle x) and where it should end (ankle x of the last foothold
+// at or beyond `to`, within the planner's tolerance), engine frame, m.
 struct Route {
   double from = 0;
   double to = 0;
 };
 
-// A user's command while walking: from the first step that starts at or after `at` (s), the named values change.
+// A user's command while walking: from the first step that starts at or after `at` (s), the named values
+// change.
 struct WalkInput {
   double at = 0;
   std::optional<double> speed, step_length, lift_height, goal;
 };
 
 struct PlanStats {
-  std::size_t nodes = 0;               // search nodes expanded
-  std::size_t feasibility_checks = 0;  // synthesise_step calls
-  std::vector<double> seconds_per_step;  // planning time for each committed step
+  std::size_t nodes = 0;                 // search nodes expanded
+  std::size_t feasibility_checks = 0;    // synthesise_step calls
+  std::vector<double> seconds_per_step;  // planning time for each committed step (optimal: the whole search
+                                         // is counted against the first step, later steps cost 0)
 };
 
 struct Plan {
@@ -70,15 +118,116 @@ struct Plan {
   PlanStats stats;
 };
 
+// Rules: settings: lookahead in 0..6; resolution in [0.005, 0.2] m; every weight finite and >= 0; node_budget
+// >= 1; time_budget finite, > 0 and <= 3600 s. route: both ends finite and within max_terrain_extent.
 Status validate(const PlannerSettings& settings);
 Status validate(const Route& route);
 
+// The step lengths candidates are drawn from, m, and why:
+//   min = min(0.5 * foot length, preferred): shorter steps are shuffles, not steps.
+//   max = max(2 * leg length * sin(|hip.min|), preferred), at most 1.6 * leg length: at keyframe 2 of a flat
+//   or
+//     upward step the trailing leg is straight, the pelvis halfway; a longer step would need the trailing hip
+//     extended beyond its limit (2 * 0.846 * sin 30 deg = 0.846 m for the default body).
+struct StepRange {
+  double min = 0, max = 0;
+};
+StepRange step_range(const Body& body);
+
+// The look-ahead the automatic rule picks with the standing foot at x (rule in the header comment above).
+int automatic_lookahead(const Terrain& terrain, const Body& body, double x);
+
+// The cost of one step under the weights (rule in the header comment above).
+double step_cost(const CostWeights& weights, const Body& body, Foothold from, Foothold to);
+
+// Feasibility of the steps between grid footholds (x = origin + k * resolution), each computed at most once
+// and kept with its geometry (so a walk along a plan synthesises nothing again). Holds a pointer to the
+// terrain, which must outlive it. The geometry of a step does not depend on the body's speed or step_length,
+// so changing those keeps the cache; any other change of the body empties it (rebind).
+class StepCache {
+ public:
+  StepCache(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse = true);
+
+  double x(std::int64_t k) const { return origin_ + static_cast<double>(k) * resolution_; }
+  // Where a foot at grid point k stands, or nothing (foothold_at, cached).
+  std::optional<Foothold> foothold(std::int64_t k);
+  // The step from grid point `from` to `to`, or nullptr when it is infeasible (or a foot is unsupported). The
+  // pointer stays valid as long as the cache and its body; without reuse only until the next call.
+  const StepGeometry* step(std::int64_t from, std::int64_t to);
+  // Adopts a new body: keeps what is known when only speed or step_length changed, forgets it otherwise.
+  void rebind(const Body& body);
+
+  const Terrain& terrain() const { return *terrain_; }
+  const Body& body() const { return body_; }
+  double origin() const { return origin_; }
+  double resolution() const { return resolution_; }
+  std::size_t syntheses() const { return syntheses_; }  // synthesise_step calls so far
+  std::size_t known_steps() const { return steps_.size(); }
+
+ private:
+  const Terrain* terrain_;
+  Body body_;
+  double origin_, resolution_;
+  bool reuse_;
+  std::size_t syntheses_ = 0;
+  std::unordered_map<std::int64_t, std::optional<Foothold>> holds_;
+  std::unordered_map<std::uint64_t, std::optional<StepGeometry>> steps_;
+  std::optional<StepGeometry> scratch_;
+};
+
 // Plans the footholds from route.from to route.to. Fails with ErrorKind::no_plan and the x where the walk is
-// blocked when no way is found (or the budget runs out, said so in the message).
+// blocked when no way is found (or the budget runs out, said so in the message); with invalid_argument when
+// the settings, route or body break their rules or no foot can stand at route.from.
 Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                         const Route& route);
 
-// Plans and synthesises the whole walk, applying the inputs as it goes.
+// One committed step of a live walk: where the foot went and which frames it added.
+struct LiveStep {
+  Foot foot = Foot::right;      // the foot that swung (for the closing stop phase: the foot set down)
+  Foothold from, to;            // trailing and leading foothold (stop phase: both the last foothold)
+  std::size_t first_frame = 0;  // the step's frames are motion().frames[first_frame, end_frame)
+  std::size_t end_frame = 0;
+  double planning_seconds = 0;  // time spent choosing this step
+  bool finished = false;        // this was the closing stop phase: the walk is over
+};
+
+// The step-at-a-time interface for programs that drive a character live (the paper's EAI link): ask for the
+// next step and its frames, change speed, step length, lift height or goal between steps. Each call plans one
+// step (paper planner: one bounded look-ahead search from the standing foot; optimal: the route is planned on
+// the first call and again after a command that changes the goal or the body, then followed) and synthesises
+// its frames. A command takes effect from the first step that starts at or after its `at` (an `at` already
+// past: the next step), and the next plan is made from the standing foot with the new body and goal, so it
+// stays feasible. A goal at or behind the standing foot ends the walk at the next call. The terrain must
+// outlive the walker.
+class LiveWalker {
+ public:
+  static Result<LiveWalker> start(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
+                                  const Route& route, const WalkOptions& options = {});
+  LiveWalker(LiveWalker&&) noexcept;
+  LiveWalker& operator=(LiveWalker&&) noexcept;
+  ~LiveWalker();
+
+  // Queues a command. Fails (and queues nothing) when a value breaks the body's rules or is not finite.
+  Status command(const WalkInput& input);
+  // Plans and synthesises the next step, or, once the goal is reached, the closing stop phase. Fails with
+  // ErrorKind::no_plan (and x) when the walk is stuck; the walk so far stays readable in motion().
+  Result<LiveStep> next_step();
+
+  bool done() const;             // the stop phase has been added
+  const Motion& motion() const;  // every frame so far
+  const Plan& plan() const;      // footholds so far and planning statistics
+  Foothold standing() const;     // where the leading foot stands now
+  const Body& body() const;      // the body in use for the next step
+  double goal() const;
+  double time() const;  // s, the end of the frames so far
+
+ private:
+  struct State;
+  explicit LiveWalker(std::unique_ptr<State> state);
+  std::unique_ptr<State> state_;
+};
+
+// Plans and synthesises the whole walk, applying the inputs as it goes: LiveWalker run to the goal.
 Result<Motion> walk_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                           const Route& route, const std::vector<WalkInput>& inputs = {},
                           const WalkOptions& options = {});

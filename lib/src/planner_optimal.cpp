@@ -1,0 +1,111 @@
+// The cost-optimal footstep planner: A* over grid footholds, each step's feasibility checked lazily (when the
+// search first takes the step off its open list) and kept in the StepCache.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <queue>
+
+#include "planner_internal.hpp"
+
+namespace stride::detail {
+
+namespace {
+
+// A lower bound on the cost still to pay over `distance` metres (planner.hpp: Cost): k steps cost k *
+// per_step, and as their lengths add up to at least the distance, their deviations from the preferred length
+// add up to at least distance - k * preferred. Minimised over k >= the fewest steps that can span the
+// distance. Consistent.
+double cost_to_go(const CostWeights& w, double distance, double preferred, double longest) {
+  if (distance <= 0) return 0;
+  const double fewest = std::max(1.0, std::ceil(distance / longest - 1e-9));
+  auto at = [&](double k) {
+    return k * w.per_step + w.length_deviation * std::max(0.0, distance - k * preferred);
+  };
+  double best = at(fewest);
+  for (double k : {std::floor(distance / preferred), std::ceil(distance / preferred)}) {
+    if (k >= fewest) best = std::min(best, at(k));
+  }
+  return best;
+}
+
+struct Entry {
+  double f, g;
+  std::int64_t node, parent;
+};
+struct Later {
+  bool operator()(const Entry& a, const Entry& b) const {
+    if (a.f != b.f) return a.f > b.f;
+    return a.g < b.g;  // ties: the one further along first
+  }
+};
+
+}  // namespace
+
+Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSettings& settings,
+                                               std::int64_t from, double goal, Budget& budget) {
+  const Body& body = cache.body();
+  const double res = cache.resolution();
+  const LengthRange lengths = candidate_lengths(body, res);
+  const double longest = static_cast<double>(lengths.max) * res;
+  const double goal_line = goal - 0.5 * res;
+  // Footholds considered: from `from` to one longest step beyond the first grid point that reaches the goal.
+  const std::int64_t goal_k = static_cast<std::int64_t>(std::ceil((goal_line - cache.origin()) / res - 1e-9));
+  const std::int64_t last = std::max(from, goal_k + lengths.max);
+  const std::size_t count = static_cast<std::size_t>(last - from + 1);
+  std::vector<std::int64_t> parent(count, -1);
+  std::vector<char> closed(count, 0);
+  auto slot = [&](std::int64_t k) { return static_cast<std::size_t>(k - from); };
+
+  std::priority_queue<Entry, std::vector<Entry>, Later> open;
+  auto h = [&](std::int64_t k) {
+    return cost_to_go(settings.weights, goal_line - cache.x(k), body.step_length, longest);
+  };
+  open.push({h(from), 0.0, from, -1});
+  std::int64_t furthest = from, reached = -1;
+  while (!open.empty()) {
+    const Entry e = open.top();
+    open.pop();
+    if (closed[slot(e.node)]) continue;
+    if (!budget.spend()) break;
+    if (e.parent >= 0 && !cache.step(e.parent, e.node)) continue;  // the step is infeasible: not this way
+    closed[slot(e.node)] = 1;
+    parent[slot(e.node)] = e.parent;
+    furthest = std::max(furthest, e.node);
+    if (reaches_goal(cache.x(e.node), goal, res)) {
+      reached = e.node;
+      break;
+    }
+    const std::optional<Foothold> here = cache.foothold(e.node);
+    for (std::int64_t l = lengths.min; l <= lengths.max; ++l) {
+      const std::int64_t c = e.node + l;
+      if (c > last) break;
+      if (closed[slot(c)]) continue;
+      const std::optional<Foothold> there = cache.foothold(c);
+      if (!there) continue;
+      const double g = e.g + step_cost(settings.weights, body, *here, *there);
+      open.push({g + h(c), g, c, e.node});
+    }
+  }
+  char text[240];
+  const double x_far = cache.x(furthest);
+  if (reached < 0) {
+    if (budget.exhausted()) {
+      std::snprintf(text, sizeof text,
+                    "the optimal planner ran out of its %s; the furthest foothold reached was x = %.3f m",
+                    budget.why().c_str(), x_far);
+    } else {
+      std::snprintf(
+          text, sizeof text,
+          "no way to the goal at x = %.3f m among the candidate footholds: the walk cannot go on beyond "
+          "x = %.3f m",
+          goal, x_far);
+    }
+    return no_plan(text, x_far);
+  }
+  std::vector<std::int64_t> path;
+  for (std::int64_t k = reached; k >= 0; k = parent[slot(k)]) path.push_back(k);
+  std::reverse(path.begin(), path.end());
+  return path;
+}
+
+}  // namespace stride::detail
