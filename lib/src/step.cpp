@@ -47,6 +47,9 @@ double double_support_share(StepCase c) {
 constexpr double min_step_time = 0.5;      // s: at most 120 steps per minute
 constexpr double climb_slowdown = 1.5;     // extra share of step time per metre of height change
 constexpr int checks_per_phase = 24;       // samples per phase at which a step is checked
+// The landing phase takes a little more of the swing than the passing one: the knee has to straighten fully
+// before the foot lands, and must not snap straight in the last frame.
+constexpr double land_share_of_swing = 0.55;
 
 glm::dvec2 lerp(glm::dvec2 a, glm::dvec2 b, double s) { return a + s * (b - a); }
 double lerp(double a, double b, double s) { return a + s * (b - a); }
@@ -61,7 +64,7 @@ glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
 
 // At toe-off the trailing knee is already bent this much (it starts to fold before the toe leaves the ground, and
 // a straight leg could not follow the pelvis forward as the swing starts).
-constexpr double knee_at_toe_off = 10 * degrees;
+constexpr double knee_at_toe_off = 25 * degrees;
 
 // Hip-to-ankle distance of a leg with the knee bent by `knee`.
 double reach_with_knee(const Body& body, double knee) {
@@ -109,17 +112,47 @@ glm::dvec2 pass_pelvis(const Body& body, const StepGeometry& g, double s) {
   return g.leading_ankle - body.shank * down_along(shank) - body.thigh * down_along(thigh);
 }
 
+// Phase 3's swing curve is also laid in the pelvis's frame: the foot's path relative to the hip is what the knee
+// follows, so this keeps the knee's folding and unfolding even.
+glm::dvec2 pass_ankle(const Body& body, const StepGeometry& g, double s, const CubicBezier& curve) {
+  return pass_pelvis(body, g, s) + curve.at(s);
+}
+
 // Phase 3: the swinging foot's pitch from its ankle joint angle, interpolated between the keyframes, and the
 // shank's direction for the ankle's place on the curve.
 double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
   const Result<LegAngles> leg = solve_leg(body, pass_pelvis(body, g, s), ankle, 0.0);
   if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
-  return (leg->hip - leg->knee) + lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
+  // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in swing to
+  // clear the ground), most in mid-swing, and never beyond the range.
+  const double between = lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
+  const double toe_up = std::max(0.0, 0.8 * body.ankle.max - between) * std::sin(3.14159265358979323846 * s);
+  return (leg->hip - leg->knee) + between + toe_up;
+}
+
+// Phase 1's swing curve is laid in the pelvis's frame (engine axes, origin at the moving pelvis), from the raised
+// foot at KF1 to the landed foot at KF2. The paper's search moves the first control point (raised and widened);
+// the second is fixed by how the foot lands: on the tangent of the leg's reach circle at KF2, on the side that
+// swings the leg back (terminal-swing retraction), as far as makes the foot's horizontal speed zero at contact.
+// So the foot comes down without skidding, and where the leg lands straight its length approaches the straight
+// leg smoothly (no sudden knee snap in the last frames).
+glm::dvec2 land_pelvis(const StepGeometry& g, double s);
+CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen) {
+  const glm::dvec2 start = g.raised_beside_trailing - g.pelvis_kf1, end = g.leading_ankle - g.pelvis_kf2;
+  const glm::dvec2 pelvis_velocity = (land_pelvis(g, 1.0) - land_pelvis(g, 1.0 - 1e-6)) / 1e-6;
+  const glm::dvec2 forward_tangent = glm::dvec2{-end.y, end.x} / glm::length(end);
+  const double retraction = forward_tangent.x > 0.1 ? pelvis_velocity.x / (3 * forward_tangent.x) : 0.0;
+  CubicBezier c = raised_curve(start, end, raise, widen);
+  c.p2 = end + retraction * forward_tangent;
+  return c;
+}
+glm::dvec2 land_ankle(const StepGeometry& g, double s, const CubicBezier& curve) {
+  return land_pelvis(g, s) + curve.at(s);
 }
 
 // KF3's pelvis x as a share of the step: the pelvis covers the second half of the step at an even mean speed
-// through double support (d of the step's time) and the pass phase ((1 - d) / 2).
-double kf3_share(double d) { return 0.5 + d / (1 + d); }
+// through double support (d of the step's time) and the pass phase.
+double kf3_share(double d) { return 0.5 + 0.5 * d / (d + (1 - land_share_of_swing) * (1 - d)); }
 
 std::string leg_problem(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, double pitch) {
   const Result<LegAngles> a = solve_leg(body, pelvis, ankle, pitch);
@@ -135,7 +168,7 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
                        (1 + climb_slowdown * std::abs(to.height - from.height));
   StepTiming t;
   t.double_support = double_support_share(kind) * total;
-  t.land = 0.5 * (total - t.double_support);
+  t.land = land_share_of_swing * (total - t.double_support);
   t.pass = total - t.land - t.double_support;
   return t;
 }
@@ -153,23 +186,22 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     case Phase::land:
       p.pelvis = land_pelvis(g, s);
       p.trailing = {g.trailing_ankle, 0.0, Contact::flat};
-      p.leading = {g.land_curve.at(ease_out(s)), 0.0, s < 1 ? Contact::none : Contact::flat};
+      p.leading = {land_ankle(g, s, g.land_curve), 0.0, s < 1 ? Contact::none : Contact::flat};
       break;
     case Phase::double_support: {
       p.pelvis = lerp(g.pelvis_kf2, g.pelvis_kf3, s);
-      // The trailing knee bends from straight (KF2) to its toe-off flexion (KF3) as the pelvis moves on.
-      const double reach = lerp(body.leg_length(), reach_with_knee(body, knee_at_toe_off), s);
+      // The trailing knee's least flexion grows evenly from straight (KF2) to that of toe-off (KF3).
+      const double reach = reach_with_knee(body, lerp(0.0, knee_at_toe_off, s));
       const Result<double> needed = heel_rise_needed(body, g, p.pelvis, reach);
       if (!needed) return needed.error();
-      // At least the steady roll toward the KF3 pitch, more if the leg needs it, so the heel meets KF3 exactly.
-      const double pitch = std::min(*needed, lerp(0.0, g.trailing_pitch_kf3, s));
+      const double pitch = *needed;
       p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
     }
     case Phase::pass: {
       p.pelvis = pass_pelvis(body, g, s);
-      const glm::dvec2 ankle = g.pass_curve.at(ease_in(s));
+      const glm::dvec2 ankle = pass_ankle(body, g, s, g.pass_curve);
       p.trailing = {ankle, pass_pitch(body, g, s, ankle), s > 0 ? Contact::none : Contact::toe};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
@@ -232,6 +264,10 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
     if (std::abs(ahead) >= reach) return infeasible("the trailing leg cannot reach the pelvis at toe-off", from.x);
     g.pelvis_kf3 = {x3, std::min(heel_up.y + std::sqrt(reach * reach - ahead * ahead), on_leading_arc.y)};
+    // Where the leading leg held the pelvis lower, the heel need not rise as far.
+    const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach);
+    if (!pitch) return pitch.error();
+    g.trailing_pitch_kf3 = *pitch;
   } else {
     g.pelvis_kf3 = on_leading_arc;
     const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach_with_knee(body, knee_at_toe_off));
@@ -250,11 +286,11 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   if (!trailing_next_kf1) return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
   g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
 
-  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold.
+  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve laid
+  // in the pelvis's frame (see land_curve_candidate).
   SwingProblem land;
-  land.start = g.raised_beside_trailing;
-  land.end = g.leading_ankle;
-  land.curve_parameter = ease_out;
+  land.candidate = [&](double raise, double widen) { return land_curve_candidate(g, raise, widen); };
+  land.ankle_at = [&](double s, const CubicBezier& curve) { return land_ankle(g, s, curve); };
   land.foot_pitch = [](double, glm::dvec2) { return 0.0; };
   land.leg_can_follow = [&](double s, glm::dvec2 ankle) { return leg_problem(body, land_pelvis(g, s), ankle, 0.0); };
   Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
@@ -267,9 +303,11 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
 
   // Phase 3 swing: the trailing ankle from toe-off to beside the leading foot (raised).
   SwingProblem pass;
-  pass.start = rolled_ankle(body, g, g.trailing_pitch_kf3);
-  pass.end = g.raised_beside_leading;
-  pass.curve_parameter = ease_in;
+  const glm::dvec2 toe_off = rolled_ankle(body, g, g.trailing_pitch_kf3);
+  pass.candidate = [&](double raise, double widen) {
+    return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen);
+  };
+  pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_ankle(body, g, s, curve); };
   pass.foot_pitch = [&](double s, glm::dvec2 ankle) { return pass_pitch(body, g, s, ankle); };
   pass.leg_can_follow = [&](double s, glm::dvec2 ankle) {
     return leg_problem(body, pass_pelvis(body, g, s), ankle, pass_pitch(body, g, s, ankle));

@@ -25,16 +25,10 @@ CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double 
   return c;
 }
 
-double required_clearance(const Body& body, double t) {
-  constexpr double ramp = 0.2;
-  return body.clearance * std::clamp(std::min(t, 1 - t) / ramp, 0.0, 1.0);
+double required_clearance(const Body& body, double s) {
+  constexpr double ramp = 0.3;
+  return body.clearance * std::clamp(std::min(s, 1 - s) / ramp, 0.0, 1.0);
 }
-
-namespace {
-constexpr double ease = 2.0 / 3.0;  // 0: even speed along the curve; 1: the foot starts (or ends) at rest
-}
-double ease_in(double s) { return (1 - ease) * s + ease * s * s; }
-double ease_out(double s) { return 1 - ease_in(1 - s); }
 
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double pitch) {
   return terrain.lowest_clearance(heel_point(body, ankle, pitch), toe_point(body, ankle, pitch));
@@ -54,24 +48,24 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
   for (double raise = 0; raise <= max_raise + 1e-12; raise += raise_step) {
     bool any_followable = false;
     for (double widen : widen_steps) {
-      const CubicBezier curve = raised_curve(problem.start, problem.end, raise, widen);
+      const CubicBezier curve = problem.candidate(raise, widen);
       // Collision first: it is the cheap test and the one the search is steered by.
       bool clear = true;
       for (int i = 0; i <= samples && clear; ++i) {
-        const double s = static_cast<double>(i) / samples, t = problem.curve_parameter(s);
-        const glm::dvec2 ankle = curve.at(t);
-        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) < required_clearance(body, t) - 1e-9) {
+        const double s = static_cast<double>(i) / samples;
+        const glm::dvec2 ankle = problem.ankle_at(s, curve);
+        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) < required_clearance(body, s) - 1e-9) {
           clear = false;
           if (std::isnan(hit_x)) hit_x = ankle.x;
         }
       }
       // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
       // search cheap, and a curve that passes it is then checked in full.
-      std::string reason = problem.leg_can_follow(0.5, curve.at(problem.curve_parameter(0.5)));
+      std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
       if (reason.empty()) any_followable = true;
       for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
         const double s = static_cast<double>(i) / samples;
-        reason = problem.leg_can_follow(s, curve.at(problem.curve_parameter(s)));
+        reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
       }
       if (clear && reason.empty()) return curve;
       if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
@@ -87,7 +81,7 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
                   "no swing curve clears the terrain at x = %.3f m within the leg's reach (%s)", hit_x,
                   reach_reason.empty() ? "curve too high" : reach_reason.c_str());
   }
-  return Error{ErrorKind::infeasible, text, "", std::isnan(hit_x) ? problem.start.x : hit_x, -1};
+  return Error{ErrorKind::infeasible, text, "", hit_x, -1};
 }
 
 }  // namespace stride

@@ -5,7 +5,7 @@
 // Y up): hip 0.912, knee 0.487, ankle 0.066 above the ground, so thigh 0.425, shank 0.421 and ankle height 0.066.
 // Foot length 0.26 m (about 0.15 of a 1.75 m stature, Winter's anthropometric tables) split 0.06 behind the ankle
 // and 0.20 ahead of it. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers:
-// 1.3 m/s preferred speed, 0.65 m step, 5 cm lift of the swing foot at mid-swing, 2 cm toe clearance.
+// 1.25 m/s preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
 //   hip   thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
@@ -47,8 +47,8 @@ struct Body {
 
   // Gait preferences.
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
-  double lift_height = 0.05;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
-  double speed = 1.3;         // preferred walking speed on level ground, m/s
+  double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
+  double speed = 1.25;        // preferred walking speed on level ground, m/s
   double clearance = 0.02;    // least gap between the swing sole and the terrain away from take-off and landing, m
   double edge_margin = 0.02;  // a foot keeps this far from the edge of the surface it stands on, m
 

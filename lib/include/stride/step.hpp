@@ -10,24 +10,24 @@
 //        height by Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading).
 //   KF3  the trailing toe is about to leave the ground.
 //        flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
-//          x = from + (0.5 + d / (1 + d)) * (to − from) where d is the double-support share of the step (so the
-//          pelvis covers the second half of the step at an even mean speed); the trailing heel rises about its
-//          toe just as far as the leg needs to reach the pelvis with its knee bent 10 degrees (the knee starts to
+//          x = from + (0.5 + 0.5 d / (d + 0.45 (1 − d))) * (to − from) where d is the double-support share of the
+//          step (so the pelvis covers the second half of the step at an even mean speed); the trailing heel rises about its
+//          toe just as far as the leg needs to reach the pelvis with its knee bent 25 degrees (the knee starts to
 //          fold before toe-off; not at all if it reaches so flat-footed).
 //        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the same
-//          x with the trailing knee bent 10 degrees (IK), or as high as the leading leg allows if that is lower.
+//          x with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is lower.
 //   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or on
 //        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp).
 //   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3 (the
 //        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take the
-//        arc of infinite radius); the trailing heel rises about the toe as the pelvis needs, while the trailing
-//        knee's least flexion grows from 0 to the 10 degrees of toe-off.
+//        arc of infinite radius); the trailing knee bends evenly from straight to its toe-off flexion while the
+//        trailing heel rises about the toe just as far as the leg then needs to reach the pelvis.
 //   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from KF3
 //        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics; the
 //        trailing ankle swings along a second swing curve to its place beside the leading foot, raised; its ankle
-//        joint angle goes linearly from its KF3 value to its value at the next KF1 (foot flat), and the foot's
-//        pitch follows from it, so the foot trails the shank after toe-off as a real one does and the ankle never
-//        leaves the range spanned by the two keyframes. Along both swing curves the foot eases out of take-off and
+//        joint angle goes from its KF3 value to its value at the next KF1 (foot flat), dorsiflexing toward 80% of
+//        its range in mid-swing to lift the toe, and the foot's pitch follows from it, so the foot trails the
+//        shank after toe-off as a real one does and the ankle stays within its range. Along both swing curves the foot eases out of take-off and
 //        into landing and is fastest at keyframe 1 (ease_in / ease_out in swing_curve.hpp).
 //
 // Cases: up when the leading sole is more than 1 cm above the trailing one, down when more than 1 cm below,
@@ -65,8 +65,8 @@ StepCase classify_step(Foothold from, Foothold to);
 // Seconds each phase of a step lasts. Rules (the paper leaves timing open; DESIGN.md's reference numbers):
 //   step time = max(|to.x − from.x| / speed, 0.5 s) × (1 + 1.5 /m × |height change|): at most 120 steps/min, and
 //   slower on stairs; double support = 20% of the step on flat ground (20% of a gait cycle in all, stance:swing
-//   60:40), 25% up, 30% down (stance:swing 65:35 going down stairs); land (phase 1) and pass (phase 3) share the
-//   rest equally, so keyframe 1 is at mid-swing.
+//   60:40), 25% up, 30% down (stance:swing 65:35 going down stairs); land (phase 1) takes 55% of the rest and
+//   pass (phase 3) 45%, so keyframe 1 is near mid-swing and the knee has time to straighten before landing.
 struct StepTiming {
   double land = 0, double_support = 0, pass = 0;  // s
   double total() const { return land + double_support + pass; }
@@ -86,7 +86,7 @@ struct StepGeometry {
   double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
   double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised, flat), rad
   LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
-  CubicBezier land_curve;                    // phase 1: leading ankle from KF1 to `to`
+  CubicBezier land_curve;                    // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
   CubicBezier pass_curve;                    // phase 3: trailing ankle from its KF3 place to beside `to`
 };
 
