@@ -1,0 +1,76 @@
+#pragma once
+// World files: a walk described in XML (worlds/*.xml, schema worlds/world.xsd) — the terrain, the body, the
+// planner, the route and the user's commands while walking.
+//
+//   <world name="staircase">
+//     <body thigh="0.425" stepLength="0.65" maxHeelRise="35"/>    every Body field, camelCase, angles in
+//     degrees <planner lookahead="3" search="paper">                      every PlannerSettings field
+//       <weights perStep="1" lengthDeviation="2" climb="3" drop="1.5"/>
+//     </planner>
+//     <motion fps="30"/>                                          WalkOptions
+//     <terrain startX="0" startHeight="0" width="1.2">            features laid end to end (terrain.hpp)
+//       <flat length="2"/> <stairs count="8" rise="0.17" tread="0.30"/> <step rise="-0.3"/>
+//       <block length="0.1" height="0.15"/> <gap length="0.4"/> <profile points="0 0  1 0  1 0.2  2 0.2"/>
+//     </terrain>
+//     <route from="0.3" to="9.5"/>                                Route
+//     <input at="4.0" speed="0.9"/>                               WalkInput, any number, `at` ascending
+//   </world>
+//
+// Children come in that order; only <terrain> is required. Units: metres, seconds, degrees for angles.
+// Reading checks the file twice: against the schema (structure, types, no unknown elements or attributes, no
+// NaN or infinity), then by the engine's own rules (Body::validate, Terrain::from_features, validate() of the
+// planner settings and the route, inputs in time order). Every message reads "FILE:LINE: element attribute:
+// what is wrong", one line per problem.
+//
+// Defaults when absent: name = the file's stem; route.from = the terrain's start + 0.3 m, route.to = its end
+// − 0.3 m (clamped inside the terrain).
+//
+// Safety: the parser never loads external entities, DTDs or anything from the network, refuses any DOCTYPE
+// (so no entity expansion), and refuses input over max_world_bytes.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "stride/body.hpp"
+#include "stride/motion.hpp"
+#include "stride/planner.hpp"
+#include "stride/result.hpp"
+#include "stride/terrain.hpp"
+
+namespace stride::x3d {
+
+inline constexpr std::size_t max_world_bytes = 16u << 20;  // 16 MiB
+
+struct World {
+  std::string name;
+  std::vector<TerrainFeature> features;  // in order along the walk
+  double start_x = 0;                    // where the terrain starts, engine frame, m
+  double start_height = 0;               // its height there, m
+  double width = 1.2;                    // terrain width across the walk, for scenes only, m
+  Body body;
+  PlannerSettings planner;
+  WalkOptions walk;
+  Route route;
+  std::vector<WalkInput> inputs;  // ordered by `at`
+  // Built from `features` by the reader (and by check_world); empty until then.
+  std::optional<Terrain> terrain;
+};
+
+// Reads and checks a world file. Error kind invalid_argument (bad file or world) or, when the file cannot be
+// read, with field "io". The message has one line per problem, each "FILE:LINE: ...".
+Result<World> read_world_file(const std::string& path);
+// The same for text in memory; `name_for_messages` stands for the file name in messages.
+Result<World> read_world_string(const std::string& text, const std::string& name_for_messages);
+
+// Writes the world as a world file (a document read_world_string accepts and reads back to the same world).
+// Body, planner and motion fields equal to their defaults are left out.
+std::string write_world(const World& world);
+
+// Builds world.terrain from the features and checks the world by the engine's rules (messages without lines).
+Status check_world(World& world);
+
+// The schema (worlds/world.xsd), built into the library.
+const char* world_schema();
+
+}  // namespace stride::x3d

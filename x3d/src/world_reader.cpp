@@ -1,0 +1,463 @@
+// The world reader: XML text -> World. Order of checks: size, DOCTYPE (refused), well-formedness (libxml2, no
+// network, no entity substitution, no DTD loading), the schema (worlds/world.xsd, built in), the values
+// (finite numbers), then the engine's rules (world_reader_check.cpp).
+
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <libxml/xmlerror.h>
+#include <libxml/xmlschemas.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <string_view>
+
+#include "stride/x3d/world.hpp"
+#include "world_reader_internal.hpp"
+
+namespace stride::x3d {
+
+namespace detail {
+std::string where(const std::string& file, int line) {
+  return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
+}
+}  // namespace detail
+
+namespace {
+
+using detail::where;
+
+Error world_error(std::vector<std::string> problems, std::string field = "world") {
+  std::string message;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (i) message += '\n';
+    message += problems[i];
+  }
+  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+}
+
+// Collects libxml2's errors as "FILE:LINE: message" (libxml2 would otherwise print them to stderr).
+struct ErrorCollector {
+  std::string file;
+  std::vector<std::string> problems;
+};
+
+// libxml2's schema messages quote our long number pattern; say what it means instead.
+std::string tidy_message(std::string message) {
+  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+  const std::string facet = "[facet 'pattern'] The value '";
+  if (auto at = message.find(facet); at != std::string::npos) {
+    const auto value_start = at + facet.size();
+    const auto value_end = message.find('\'', value_start);
+    if (value_end != std::string::npos) {
+      const std::string value = message.substr(value_start, value_end - value_start);
+      const bool points = message.find("'points'") != std::string::npos;
+      message = message.substr(0, at) + "'" + value + "' is not " +
+                (points ? "a list of at least two \"x h\" pairs of numbers"
+                        : "a number (write digits, e.g. 0.25; NaN and INF are not allowed)");
+    }
+  }
+  return message;
+}
+
+void collect_error(void* user_data, xmlErrorPtr error) {
+  auto* collector = static_cast<ErrorCollector*>(user_data);
+  if (error == nullptr || error->level == XML_ERR_WARNING) return;
+  if (collector->problems.size() >= 50) {
+    if (collector->problems.size() == 50)
+      collector->problems.push_back(collector->file + ": (more errors left out)");
+    return;
+  }
+  std::string message = error->message ? tidy_message(error->message) : std::string("unknown XML error");
+  collector->problems.push_back(where(collector->file, error->line) + message);
+}
+
+// Installs the collector for libxml2's errors for as long as it lives (libxml2 keeps the handler per thread).
+class ScopedErrorHandler {
+ public:
+  explicit ScopedErrorHandler(ErrorCollector* collector) {
+    xmlSetStructuredErrorFunc(collector, collect_error);
+  }
+  ~ScopedErrorHandler() { xmlSetStructuredErrorFunc(nullptr, nullptr); }
+  ScopedErrorHandler(const ScopedErrorHandler&) = delete;
+  ScopedErrorHandler& operator=(const ScopedErrorHandler&) = delete;
+};
+
+struct DocDeleter {
+  void operator()(xmlDoc* doc) const { xmlFreeDoc(doc); }
+};
+struct ParserDeleter {
+  void operator()(xmlParserCtxt* ctxt) const { xmlFreeParserCtxt(ctxt); }
+};
+struct ValidDeleter {
+  void operator()(xmlSchemaValidCtxt* ctxt) const { xmlSchemaFreeValidCtxt(ctxt); }
+};
+
+// The built-in schema, parsed once. Null (and the reason in `schema_problem`) if it does not parse.
+xmlSchema* world_schema_model(std::string& schema_problem) {
+  static std::once_flag once;
+  static xmlSchema* schema = nullptr;
+  static std::string problem;
+  std::call_once(once, [] {
+    xmlInitParser();
+    ErrorCollector collector{"world.xsd (built in)", {}};
+    ScopedErrorHandler handler(&collector);
+    const char* text = world_schema();
+    xmlSchemaParserCtxt* parser = xmlSchemaNewMemParserCtxt(text, static_cast<int>(std::strlen(text)));
+    if (parser != nullptr) {
+      xmlSchemaSetParserStructuredErrors(parser, collect_error, &collector);
+      schema = xmlSchemaParse(parser);
+      xmlSchemaFreeParserCtxt(parser);
+    }
+    if (schema == nullptr) {
+      problem =
+          collector.problems.empty() ? "the built-in world schema does not parse" : collector.problems[0];
+    }
+  });
+  schema_problem = problem;
+  return schema;
+}
+
+int line_of(const xmlNode* node) { return node ? static_cast<int>(xmlGetLineNo(node)) : 0; }
+
+std::string element_name(const xmlNode* node) { return reinterpret_cast<const char*>(node->name); }
+
+std::optional<std::string> attribute(const xmlNode* node, const char* name) {
+  xmlChar* value = xmlGetNoNsProp(node, reinterpret_cast<const xmlChar*>(name));
+  if (value == nullptr) return std::nullopt;
+  std::string text(reinterpret_cast<const char*>(value));
+  xmlFree(value);
+  return text;
+}
+
+std::string_view trim(std::string_view text) {
+  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!text.empty() && space(text.front())) text.remove_prefix(1);
+  while (!text.empty() && space(text.back())) text.remove_suffix(1);
+  return text;
+}
+
+// Reads the values of one element, reporting each bad value with the element's line.
+class ElementReader {
+ public:
+  ElementReader(const xmlNode* node, const std::string& file, std::vector<std::string>& problems)
+      : node_(node), file_(file), problems_(problems) {}
+
+  int line() const { return line_of(node_); }
+
+  // Sets `out` from the attribute when present; the schema has checked its form already.
+  void number(const char* name, double& out, double scale = 1.0) {
+    if (auto text = attribute(node_, name)) {
+      if (auto value = parse_number(name, *text)) out = *value * scale;
+    }
+  }
+  void optional_number(const char* name, std::optional<double>& out) {
+    if (auto text = attribute(node_, name)) {
+      if (auto value = parse_number(name, *text)) out = *value;
+    }
+  }
+  void integer(const char* name, long long& out, long long lo, long long hi) {
+    auto text = attribute(node_, name);
+    if (!text) return;
+    const std::string_view digits = trim(*text);
+    long long value = 0;
+    auto [end, error] = std::from_chars(digits.data() + (digits.starts_with('+') ? 1 : 0),
+                                        digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size() || value < lo || value > hi) {
+      fail(name, "'" + *text + "' is not a whole number in [" + std::to_string(lo) + ", " +
+                     std::to_string(hi) + "]");
+      return;
+    }
+    out = value;
+  }
+  std::optional<std::vector<glm::dvec2>> points(const char* name) {
+    auto text = attribute(node_, name);
+    if (!text) return std::nullopt;
+    std::vector<double> values;
+    std::string_view rest = *text;
+    while (true) {
+      while (!rest.empty() && (rest.front() == ',' || trim(rest.substr(0, 1)).empty())) rest.remove_prefix(1);
+      if (rest.empty()) break;
+      std::size_t length = 0;
+      while (length < rest.size() && rest[length] != ',' && !trim(rest.substr(length, 1)).empty()) ++length;
+      auto value = parse_number(name, std::string(rest.substr(0, length)));
+      if (!value) return std::nullopt;
+      values.push_back(*value);
+      rest.remove_prefix(length);
+    }
+    if (values.size() % 2 != 0) {
+      fail(name, "has " + std::to_string(values.size()) + " numbers; it needs \"x h\" pairs (an even count)");
+      return std::nullopt;
+    }
+    std::vector<glm::dvec2> result;
+    for (std::size_t i = 0; i + 1 < values.size(); i += 2) result.emplace_back(values[i], values[i + 1]);
+    return result;
+  }
+  void fail(const char* name, const std::string& what) {
+    problems_.push_back(where(file_, line()) + element_name(node_) + " attribute '" + name + "': " + what);
+  }
+
+ private:
+  std::optional<double> parse_number(const char* name, const std::string& text) {
+    std::string_view digits = trim(text);
+    if (digits.starts_with('+')) digits.remove_prefix(1);
+    double value = 0;
+    auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error == std::errc::result_out_of_range) {
+      fail(name, "'" + text + "' is out of range");
+      return std::nullopt;
+    }
+    if (error != std::errc() || end != digits.data() + digits.size() || !std::isfinite(value)) {
+      fail(name, "'" + text + "' is not a finite number");
+      return std::nullopt;
+    }
+    return value;
+  }
+  const xmlNode* node_;
+  const std::string& file_;
+  std::vector<std::string>& problems_;
+};
+
+std::string stem_of(const std::string& path) {
+  std::string name = path.substr(path.find_last_of('/') + 1);
+  if (auto dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
+  return name;
+}
+
+// The line of the first "<!DOCTYPE" or "<!ENTITY", or 0.
+int doctype_line(const std::string& text) {
+  for (const char* marker : {"<!DOCTYPE", "<!ENTITY"}) {
+    if (auto at = text.find(marker); at != std::string::npos) {
+      return 1 +
+             static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(at), '\n'));
+    }
+  }
+  return 0;
+}
+
+void read_body(ElementReader& r, Body& body) {
+  r.number("thigh", body.thigh);
+  r.number("shank", body.shank);
+  r.number("ankleHeight", body.ankle_height);
+  r.number("heelLength", body.heel_length);
+  r.number("toeLength", body.toe_length);
+  r.number("hipWidth", body.hip_width);
+  r.number("hipMin", body.hip.min, degrees);
+  r.number("hipMax", body.hip.max, degrees);
+  r.number("kneeMin", body.knee.min, degrees);
+  r.number("kneeMax", body.knee.max, degrees);
+  r.number("ankleMin", body.ankle.min, degrees);
+  r.number("ankleMax", body.ankle.max, degrees);
+  r.number("maxHeelRise", body.max_heel_rise, degrees);
+  r.number("stepLength", body.step_length);
+  r.number("liftHeight", body.lift_height);
+  r.number("speed", body.speed);
+  r.number("clearance", body.clearance);
+  r.number("edgeMargin", body.edge_margin);
+}
+
+void read_planner(ElementReader& r, const xmlNode* node, PlannerSettings& planner) {
+  if (auto search = attribute(node, "search")) {
+    planner.search = trim(*search) == "optimal" ? Search::optimal : Search::paper;
+  }
+  if (auto lookahead = attribute(node, "lookahead")) {
+    if (trim(*lookahead) == "auto") {
+      planner.lookahead = 0;
+    } else {
+      long long value = planner.lookahead;
+      r.integer("lookahead", value, 1, 6);
+      planner.lookahead = static_cast<int>(value);
+    }
+  }
+  r.number("resolution", planner.resolution);
+  long long budget = static_cast<long long>(planner.node_budget);
+  r.integer("nodeBudget", budget, 1, 1'000'000'000'000LL);
+  planner.node_budget = static_cast<std::size_t>(budget);
+  r.number("timeBudget", planner.time_budget);
+}
+
+std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node) {
+  const std::string kind = element_name(node);
+  TerrainFeature f;
+  if (kind == "flat") {
+    f.kind = TerrainFeature::Kind::flat;
+    r.number("length", f.length);
+  } else if (kind == "step") {
+    f.kind = TerrainFeature::Kind::step;
+    r.number("rise", f.rise);
+  } else if (kind == "stairs") {
+    f.kind = TerrainFeature::Kind::stairs;
+    long long count = 0;
+    r.integer("count", count, 1, 10000);
+    f.count = static_cast<int>(count);
+    r.number("rise", f.rise);
+    r.number("tread", f.tread);
+  } else if (kind == "block") {
+    f.kind = TerrainFeature::Kind::block;
+    r.number("length", f.length);
+    r.number("height", f.height);
+  } else if (kind == "gap") {
+    f.kind = TerrainFeature::Kind::gap;
+    r.number("length", f.length);
+  } else if (kind == "profile") {
+    f.kind = TerrainFeature::Kind::profile;
+    auto points = r.points("points");
+    if (!points) return std::nullopt;
+    f.points = std::move(*points);
+  } else {
+    return std::nullopt;  // the schema allows no other
+  }
+  return f;
+}
+
+Result<World> convert(const xmlNode* root, const std::string& file) {
+  std::vector<std::string> problems;
+  World world;
+  detail::WorldLines lines;
+  lines.file = file;
+  lines.world = line_of(root);
+  world.name = attribute(root, "name").value_or(stem_of(file));
+  bool has_route_from = false, has_route_to = false;
+  for (const xmlNode* node = root->children; node != nullptr; node = node->next) {
+    if (node->type != XML_ELEMENT_NODE) continue;
+    const std::string name = element_name(node);
+    ElementReader r(node, file, problems);
+    if (name == "body") {
+      lines.body = r.line();
+      read_body(r, world.body);
+    } else if (name == "planner") {
+      lines.planner = r.line();
+      read_planner(r, node, world.planner);
+      for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
+        if (child->type != XML_ELEMENT_NODE) continue;
+        ElementReader w(child, file, problems);
+        lines.weights = w.line();
+        w.number("perStep", world.planner.weights.per_step);
+        w.number("lengthDeviation", world.planner.weights.length_deviation);
+        w.number("climb", world.planner.weights.climb);
+        w.number("drop", world.planner.weights.drop);
+      }
+    } else if (name == "motion") {
+      lines.motion = r.line();
+      r.number("fps", world.walk.fps);
+    } else if (name == "terrain") {
+      lines.terrain = r.line();
+      r.number("startX", world.start_x);
+      r.number("startHeight", world.start_height);
+      r.number("width", world.width);
+      for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
+        if (child->type != XML_ELEMENT_NODE) continue;
+        ElementReader f(child, file, problems);
+        if (auto feature = read_feature(f, child)) {
+          world.features.push_back(std::move(*feature));
+          lines.features.push_back(f.line());
+        }
+      }
+    } else if (name == "route") {
+      lines.route = r.line();
+      has_route_from = attribute(node, "from").has_value();
+      has_route_to = attribute(node, "to").has_value();
+      r.number("from", world.route.from);
+      r.number("to", world.route.to);
+    } else if (name == "input") {
+      WalkInput input;
+      r.number("at", input.at);
+      r.optional_number("speed", input.speed);
+      r.optional_number("stepLength", input.step_length);
+      r.optional_number("liftHeight", input.lift_height);
+      r.optional_number("goal", input.goal);
+      world.inputs.push_back(input);
+      lines.inputs.push_back(r.line());
+    }
+  }
+  if (!problems.empty()) return world_error(std::move(problems));
+  // Route defaults need the terrain's extent: build it first (check_engine_rules builds it again, cheaply).
+  if (!has_route_from || !has_route_to) {
+    if (auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height)) {
+      const double lo = terrain->start_x(), hi = terrain->end_x();
+      const double margin = std::min(0.3, (hi - lo) / 4);
+      if (!has_route_from) world.route.from = lo + margin;
+      if (!has_route_to) world.route.to = hi - margin;
+    }
+  }
+  problems = detail::check_engine_rules(world, lines);
+  if (!problems.empty()) return world_error(std::move(problems));
+  return world;
+}
+
+}  // namespace
+
+Result<World> read_world_string(const std::string& text, const std::string& name_for_messages) {
+  const std::string& file = name_for_messages;
+  if (text.size() > max_world_bytes) {
+    return world_error({where(file, 0) + "the file is " + std::to_string(text.size()) +
+                        " bytes; world files " + "may be at most " + std::to_string(max_world_bytes) +
+                        " bytes"});
+  }
+  if (int line = doctype_line(text)) {
+    return world_error(
+        {where(file, line) + "DOCTYPE and ENTITY declarations are not allowed in world files"});
+  }
+  std::string schema_problem;
+  xmlSchema* schema = world_schema_model(schema_problem);
+  if (schema == nullptr) return world_error({schema_problem}, "schema");
+
+  ErrorCollector collector{file, {}};
+  ScopedErrorHandler handler(&collector);
+  std::unique_ptr<xmlParserCtxt, ParserDeleter> parser(xmlNewParserCtxt());
+  if (!parser) return world_error({where(file, 0) + "out of memory"});
+  // No XML_PARSE_NOENT (entities are not substituted), no XML_PARSE_DTDLOAD / DTDATTR / DTDVALID (no DTD is
+  // loaded), XML_PARSE_NONET (nothing from the network); no XInclude processing is ever run.
+  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_NOCDATA;
+  std::unique_ptr<xmlDoc, DocDeleter> doc(xmlCtxtReadMemory(
+      parser.get(), text.data(), static_cast<int>(text.size()), file.c_str(), nullptr, options));
+  if (!doc || !collector.problems.empty()) {
+    if (collector.problems.empty())
+      collector.problems.push_back(where(file, 0) + "not a well-formed XML document");
+    return world_error(std::move(collector.problems));
+  }
+  if (doc->intSubset != nullptr || doc->extSubset != nullptr) {
+    return world_error({where(file, 1) + "DOCTYPE declarations are not allowed in world files"});
+  }
+  std::unique_ptr<xmlSchemaValidCtxt, ValidDeleter> validator(xmlSchemaNewValidCtxt(schema));
+  if (!validator) return world_error({where(file, 0) + "out of memory"});
+  xmlSchemaSetValidStructuredErrors(validator.get(), collect_error, &collector);
+  const int valid = xmlSchemaValidateDoc(validator.get(), doc.get());
+  if (valid != 0 || !collector.problems.empty()) {
+    if (collector.problems.empty()) collector.problems.push_back(where(file, 0) + "does not match world.xsd");
+    return world_error(std::move(collector.problems));
+  }
+  const xmlNode* root = xmlDocGetRootElement(doc.get());
+  if (root == nullptr) return world_error({where(file, 0) + "the document is empty"});
+  return convert(root, file);
+}
+
+Result<World> read_world_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    return Error{ErrorKind::invalid_argument,
+                 path + ": cannot open the world file (" + std::strerror(errno) + ")", "io", std::nan(""),
+                 -1};
+  }
+  std::string text;
+  char buffer[65536];
+  while (in) {
+    in.read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_world_bytes) {
+      return world_error({where(path, 0) + "the file is larger than " + std::to_string(max_world_bytes) +
+                          " bytes, the most a world file may be"});
+    }
+  }
+  if (in.bad()) {
+    return Error{ErrorKind::invalid_argument, path + ": cannot read the world file", "io", std::nan(""), -1};
+  }
+  return read_world_string(text, path);
+}
+
+}  // namespace stride::x3d

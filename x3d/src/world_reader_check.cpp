@@ -1,0 +1,170 @@
+// The engine's rules applied to a world read from a file, each broken rule reported with the file, the line
+// of the element it concerns and the world-file name of the field.
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+
+#include "stride/step.hpp"
+#include "stride/x3d/world.hpp"
+#include "world_reader_internal.hpp"
+
+namespace stride::x3d {
+
+namespace detail {
+
+namespace {
+
+// step_length -> stepLength
+std::string camel_case(const std::string& snake) {
+  std::string out;
+  bool upper = false;
+  for (char c : snake) {
+    if (c == '_') {
+      upper = true;
+    } else {
+      out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
+      upper = false;
+    }
+  }
+  return out;
+}
+
+bool is_angle(const std::string& field) {
+  return field == "hip" || field == "knee" || field == "ankle" || field == "max_heel_rise" ||
+         field.ends_with("_min") || field.ends_with("_max");
+}
+
+// The world-file attribute for an engine field name ("body.step_length" -> "stepLength"; "body.hip" ->
+// "hipMin/hipMax").
+std::string attribute_for(const std::string& engine_field) {
+  std::string field = engine_field;
+  if (auto dot = field.rfind('.'); dot != std::string::npos) field = field.substr(dot + 1);
+  if (field == "hip" || field == "knee" || field == "ankle") return field + "Min/" + field + "Max";
+  return camel_case(field);
+}
+
+std::string body_problem(const std::string& prefix, const std::string& element, const Error& e) {
+  std::string field = e.field;
+  if (auto dot = field.rfind('.'); dot != std::string::npos) field = field.substr(dot + 1);
+  std::string message = prefix + element + " attribute '" + attribute_for(e.field) + "': " + e.message;
+  if (is_angle(field) && message.find(" is ") != std::string::npos &&
+      message.find_first_of("0123456789", message.find(" is ")) != std::string::npos) {
+    message += " (the engine states angles in radians; the world file takes degrees)";
+  }
+  return message;
+}
+
+}  // namespace
+
+std::vector<std::string> check_engine_rules(World& world, const WorldLines& lines) {
+  std::vector<std::string> problems;
+  const std::string& file = lines.file;
+  auto at = [&](int line) { return where(file, line); };
+
+  // Body.
+  for (const Error& e : world.body.validate()) {
+    problems.push_back(body_problem(at(lines.body ? lines.body : lines.world), "body", e));
+  }
+
+  // Terrain.
+  world.terrain.reset();
+  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
+  if (!terrain) {
+    const Error& e = terrain.error();
+    int line = lines.terrain;
+    const std::string marker = "terrain feature ";
+    if (e.field.starts_with(marker)) {
+      const std::size_t index = static_cast<std::size_t>(std::atoi(e.field.c_str() + marker.size()));
+      if (index >= 1 && index <= lines.features.size()) line = lines.features[index - 1];
+    }
+    problems.push_back(at(line) + e.message);
+  } else {
+    world.terrain = std::move(*terrain);
+  }
+  if (!std::isfinite(world.width) || world.width <= 0 || world.width > 100) {
+    problems.push_back(at(lines.terrain) + "terrain attribute 'width': must be in (0, 100] m");
+  }
+
+  // Planner and motion.
+  if (auto status = validate(world.planner); !status) {
+    const Error& e = status.error();
+    const bool weight = e.field.find("weights") != std::string::npos;
+    const int line = weight && lines.weights ? lines.weights : lines.planner ? lines.planner : lines.world;
+    problems.push_back(at(line) + (weight ? "weights" : "planner") + " attribute '" + attribute_for(e.field) +
+                       "': " + e.message);
+  }
+  if (!std::isfinite(world.walk.fps) || world.walk.fps < 1 || world.walk.fps > 1000) {
+    char text[64];
+    std::snprintf(text, sizeof text, "%g", world.walk.fps);
+    problems.push_back(at(lines.motion ? lines.motion : lines.world) + "motion attribute 'fps': is " + text +
+                       "; it must be in [1, 1000] frames per second");
+  }
+
+  // Route: valid by the planner's rules, inside the terrain, and the start standable.
+  const int route_line = lines.route ? lines.route : lines.world;
+  if (auto status = validate(world.route); !status) {
+    problems.push_back(at(route_line) + "route attribute '" + attribute_for(status.error().field) +
+                       "': " + status.error().message);
+  } else if (world.terrain) {
+    const double lo = world.terrain->start_x(), hi = world.terrain->end_x();
+    char text[200];
+    if (world.route.from < lo || world.route.from > hi) {
+      std::snprintf(text, sizeof text, "route attribute 'from': %g is outside the terrain [%g, %g]",
+                    world.route.from, lo, hi);
+      problems.push_back(at(route_line) + text);
+    } else if (world.route.to < lo || world.route.to > hi) {
+      std::snprintf(text, sizeof text, "route attribute 'to': %g is outside the terrain [%g, %g]",
+                    world.route.to, lo, hi);
+      problems.push_back(at(route_line) + text);
+    } else if (problems.empty() && !foothold_at(*world.terrain, world.body, world.route.from)) {
+      std::snprintf(
+          text, sizeof text,
+          "route attribute 'from': the feet cannot stand at x = %g (the sole, with the edge margin, "
+          "is not wholly on one level surface)",
+          world.route.from);
+      problems.push_back(at(route_line) + text);
+    }
+  }
+
+  // Inputs: in time order, and each leaves a valid body.
+  Body body = world.body;
+  for (std::size_t i = 0; i < world.inputs.size(); ++i) {
+    const WalkInput& input = world.inputs[i];
+    const int line = i < lines.inputs.size() ? lines.inputs[i] : lines.world;
+    if (!std::isfinite(input.at) || input.at < 0) {
+      problems.push_back(at(line) + "input attribute 'at': must be a time >= 0 s");
+    } else if (i > 0 && input.at < world.inputs[i - 1].at) {
+      problems.push_back(at(line) +
+                         "input attribute 'at': inputs must be in time order (this one is earlier " +
+                         "than the one before it)");
+    }
+    if (input.speed) body.speed = *input.speed;
+    if (input.step_length) body.step_length = *input.step_length;
+    if (input.lift_height) body.lift_height = *input.lift_height;
+    for (const Error& e : body.validate()) problems.push_back(body_problem(at(line), "input", e));
+    if (input.goal) {
+      if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
+        problems.push_back(at(line) + "input attribute 'goal': " + status.error().message);
+      } else if (world.terrain &&
+                 (*input.goal < world.terrain->start_x() || *input.goal > world.terrain->end_x())) {
+        problems.push_back(at(line) + "input attribute 'goal': outside the terrain");
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace detail
+
+Status check_world(World& world) {
+  detail::WorldLines lines;
+  lines.file = world.name.empty() ? std::string("world") : world.name;
+  auto problems = detail::check_engine_rules(world, lines);
+  if (problems.empty()) return Ok{};
+  std::string message;
+  for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "\n" : "") + problems[i];
+  return Error{ErrorKind::invalid_argument, message, "world", std::nan(""), -1};
+}
+
+}  // namespace stride::x3d

@@ -1,0 +1,182 @@
+// write_world: a World back to world-file text (used by `stride stairs`), and the shortest round-trip number
+// format shared with the reader's messages.
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "stride/x3d/world.hpp"
+#include "world_reader_internal.hpp"
+
+namespace stride::x3d {
+
+namespace detail {
+
+std::string format_number(double value) {
+  char text[64];
+  auto [end, error] = std::to_chars(text, text + sizeof text, value);
+  if (error != std::errc()) return "0";
+  return std::string(text, end);
+}
+
+}  // namespace detail
+
+namespace {
+
+using detail::format_number;
+
+// Degrees for the file: 12 significant digits, so 35 * degrees / degrees reads "35", not
+// "35.000000000000007".
+std::string format_degrees(double radians) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.12g", radians / degrees);
+  return text;
+}
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+  }
+  return out;
+}
+
+class Attributes {
+ public:
+  void add(const char* name, const std::string& value) {
+    text_ += std::string(" ") + name + "=\"" + value + "\"";
+  }
+  void number(const char* name, double value) { add(name, format_number(value)); }
+  void number_if(const char* name, double value, double default_value) {
+    if (value != default_value) number(name, value);
+  }
+  void degrees_if(const char* name, double value, double default_value) {
+    if (value != default_value) add(name, format_degrees(value));
+  }
+  bool empty() const { return text_.empty(); }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+}  // namespace
+
+std::string write_world(const World& world) {
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<world name=\"" << escape(world.name) << "\">\n";
+
+  const Body b = world.body, d{};
+  Attributes body;
+  body.number_if("thigh", b.thigh, d.thigh);
+  body.number_if("shank", b.shank, d.shank);
+  body.number_if("ankleHeight", b.ankle_height, d.ankle_height);
+  body.number_if("heelLength", b.heel_length, d.heel_length);
+  body.number_if("toeLength", b.toe_length, d.toe_length);
+  body.number_if("hipWidth", b.hip_width, d.hip_width);
+  body.degrees_if("hipMin", b.hip.min, d.hip.min);
+  body.degrees_if("hipMax", b.hip.max, d.hip.max);
+  body.degrees_if("kneeMin", b.knee.min, d.knee.min);
+  body.degrees_if("kneeMax", b.knee.max, d.knee.max);
+  body.degrees_if("ankleMin", b.ankle.min, d.ankle.min);
+  body.degrees_if("ankleMax", b.ankle.max, d.ankle.max);
+  body.degrees_if("maxHeelRise", b.max_heel_rise, d.max_heel_rise);
+  body.number_if("stepLength", b.step_length, d.step_length);
+  body.number_if("liftHeight", b.lift_height, d.lift_height);
+  body.number_if("speed", b.speed, d.speed);
+  body.number_if("clearance", b.clearance, d.clearance);
+  body.number_if("edgeMargin", b.edge_margin, d.edge_margin);
+  if (!body.empty()) out << "  <body" << body.text() << "/>\n";
+
+  const PlannerSettings p = world.planner, pd{};
+  Attributes planner;
+  if (p.search != pd.search) planner.add("search", to_string(p.search));
+  if (p.lookahead != pd.lookahead)
+    planner.add("lookahead", p.lookahead == 0 ? "auto" : std::to_string(p.lookahead));
+  planner.number_if("resolution", p.resolution, pd.resolution);
+  if (p.node_budget != pd.node_budget) planner.add("nodeBudget", std::to_string(p.node_budget));
+  planner.number_if("timeBudget", p.time_budget, pd.time_budget);
+  Attributes weights;
+  weights.number_if("perStep", p.weights.per_step, pd.weights.per_step);
+  weights.number_if("lengthDeviation", p.weights.length_deviation, pd.weights.length_deviation);
+  weights.number_if("climb", p.weights.climb, pd.weights.climb);
+  weights.number_if("drop", p.weights.drop, pd.weights.drop);
+  if (!weights.empty()) {
+    out << "  <planner" << planner.text() << ">\n    <weights" << weights.text() << "/>\n  </planner>\n";
+  } else if (!planner.empty()) {
+    out << "  <planner" << planner.text() << "/>\n";
+  }
+
+  if (world.walk.fps != WalkOptions{}.fps)
+    out << "  <motion fps=\"" << format_number(world.walk.fps) << "\"/>\n";
+
+  Attributes terrain;
+  terrain.number_if("startX", world.start_x, 0.0);
+  terrain.number_if("startHeight", world.start_height, 0.0);
+  terrain.number_if("width", world.width, World{}.width);
+  out << "  <terrain" << terrain.text() << ">\n";
+  for (const TerrainFeature& f : world.features) {
+    out << "    ";
+    switch (f.kind) {
+      case TerrainFeature::Kind::flat:
+        out << "<flat length=\"" << format_number(f.length) << "\"/>";
+        break;
+      case TerrainFeature::Kind::step:
+        out << "<step rise=\"" << format_number(f.rise) << "\"/>";
+        break;
+      case TerrainFeature::Kind::stairs:
+        out << "<stairs count=\"" << f.count << "\" rise=\"" << format_number(f.rise) << "\" tread=\""
+            << format_number(f.tread) << "\"/>";
+        break;
+      case TerrainFeature::Kind::block:
+        out << "<block length=\"" << format_number(f.length) << "\" height=\"" << format_number(f.height)
+            << "\"/>";
+        break;
+      case TerrainFeature::Kind::gap:
+        out << "<gap length=\"" << format_number(f.length) << "\"/>";
+        break;
+      case TerrainFeature::Kind::profile: {
+        out << "<profile points=\"";
+        for (std::size_t i = 0; i < f.points.size(); ++i) {
+          out << (i ? "  " : "") << format_number(f.points[i].x) << ' ' << format_number(f.points[i].y);
+        }
+        out << "\"/>";
+        break;
+      }
+    }
+    out << '\n';
+  }
+  out << "  </terrain>\n";
+  out << "  <route from=\"" << format_number(world.route.from) << "\" to=\"" << format_number(world.route.to)
+      << "\"/>\n";
+  for (const WalkInput& input : world.inputs) {
+    Attributes a;
+    a.number("at", input.at);
+    if (input.speed) a.number("speed", *input.speed);
+    if (input.step_length) a.number("stepLength", *input.step_length);
+    if (input.lift_height) a.number("liftHeight", *input.lift_height);
+    if (input.goal) a.number("goal", *input.goal);
+    out << "  <input" << a.text() << "/>\n";
+  }
+  out << "</world>\n";
+  return out.str();
+}
+
+}  // namespace stride::x3d
