@@ -1,11 +1,17 @@
 #include "stride/x3d/export.hpp"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "stride/x3d/scene.hpp"
+#include "stride/x3d/writers.hpp"
 
 namespace stride::x3d {
 
@@ -73,30 +79,69 @@ stride::Status validate(const ExportOptions& options) {
 
 stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, const stride::Motion& motion,
                            Format format, const ExportOptions& options, ExportStats* stats) {
-  (void)out;
-  (void)terrain;
-  (void)motion;
-  (void)format;
-  (void)stats;
-  if (auto status = validate(options); !status) return status;
-  return invalid("the exporter is not written yet");
+  auto scene = build_scene(terrain, motion, options);
+  if (!scene) return scene.error();
+  // Count what goes out (for the statistics) while writing it.
+  std::ostringstream text;
+  stride::Status status = Ok{};
+  switch (format) {
+    case Format::x3d:
+      status = write_x3d(text, *scene, options.x3d_version);
+      break;
+    case Format::vrml:
+      status = write_vrml(text, *scene);
+      break;
+    case Format::x3dom_html:
+      status = write_x3dom_page(text, *scene, options);
+      break;
+    case Format::xite_html:
+      status = write_xite_page(text, *scene, options);
+      break;
+  }
+  if (!status) return status;
+  const std::string bytes = text.str();
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) return invalid("the output stream failed");
+  if (stats) {
+    stats->bytes = bytes.size();
+    stats->frames = scene->timelines.frames;
+    stats->keys_per_interpolator.clear();
+    stats->keys_per_interpolator.emplace_back("humanoid_root_translation", scene->timelines.root.key.size());
+    for (const AngleTrack& track : scene->timelines.rotations) {
+      stats->keys_per_interpolator.emplace_back(scene->humanoid.joint(track.joint).name + "_rotation",
+                                                track.key.size());
+    }
+  }
+  return Ok{};
 }
 
 stride::Status write_scene_file(const std::string& path, const stride::Terrain& terrain,
                                 const stride::Motion& motion, Format format, const ExportOptions& options,
                                 ExportStats* stats) {
   if (path.empty()) return invalid("output path is empty", "path");
-  const std::string temporary = path + ".tmp-stride";
+  // A fresh temporary name beside the target (same directory, so the rename is atomic).
+  std::string pattern = path + ".stride-XXXXXX";
+  const int fd = ::mkstemp(pattern.data());
+  if (fd < 0) return invalid(path + ": cannot create a temporary file beside it", "path");
+  // mkstemp makes the file private; give it the permissions a plain new file would have.
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
+  ::close(fd);
+  const std::string temporary = pattern;
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return invalid("cannot create '" + temporary + "' to write " + path, "path");
+    if (!file) {
+      std::remove(temporary.c_str());
+      return invalid(path + ": cannot open a temporary file beside it", "path");
+    }
     auto status = write_scene(file, terrain, motion, format, options, stats);
     if (status) {
       file.flush();
-      if (!file) status = invalid("cannot write '" + path + "'", "path");
+      if (!file) status = invalid("write failed", "path");
     }
     file.close();
-    if (status && file.fail()) status = invalid("cannot write '" + path + "'", "path");
+    if (status && file.fail()) status = invalid("write failed", "path");
     if (!status) {
       std::remove(temporary.c_str());
       Error error = status.error();
@@ -106,7 +151,7 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
-    return invalid("cannot rename '" + temporary + "' to '" + path + "'", "path");
+    return invalid(path + ": cannot rename the temporary file '" + temporary + "' to it", "path");
   }
   return Ok{};
 }

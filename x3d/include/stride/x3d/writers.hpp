@@ -1,0 +1,46 @@
+#pragma once
+// Writers: format a Scene (scene.hpp) as a file. Each writes to a std::ostream and fails only when the stream
+// or libxml2 does; export.hpp's write_scene_file() wraps them with a temporary file and a rename.
+//
+// Names in every format: joints, segments and sites are DEF'd "hanim_" + their H-Anim name; the clock is
+// "walk_clock"; interpolators are "<joint name>_rotation" and "humanoid_root_translation".
+//
+//   write_x3d         X3D XML through libxml2's xmlTextWriter. "3.3": profile Immersive + component H-Anim
+//                     level 1, DOCTYPE and schema of X3D 3.3, HAnimHumanoid version 2.0, ISO 19774 names.
+//                     "4.0": profile Immersive + component HAnim level 1, HAnim 2.0 names, loa 1. The
+//                     skeleton's root joint has containerField "skeleton"; every joint, segment and site is
+//                     listed again by USE in the humanoid's joints, segments and sites.
+//   write_vrml        VRML97 with the H-Anim 1.1 Humanoid, Joint, Segment and Site PROTOs declared in the
+//   file
+//                     (the skeleton goes in humanoidBody), ISO 19774 names.
+//   write_x3dom_page  an HTML page for X3DOM: the same scene inline, the skeleton as named Transforms
+//   (X3DOM's
+//                     core build has no HAnim nodes), every element with an explicit closing tag.
+//   write_xite_page   an HTML page for X_ITE: an <x3d-canvas> and the X3D scene (HAnim nodes) in a
+//                     <script type="model/x3d+xml"> block, loaded with Browser.createX3DFromString.
+// When the TimeSensor does not loop, a large ProximitySensor starts it when the page or file is opened.
+
+#include <ostream>
+#include <string>
+
+#include "stride/result.hpp"
+#include "stride/x3d/export.hpp"
+#include "stride/x3d/scene.hpp"
+
+namespace stride::x3d {
+
+// Default script addresses (the projects' published builds).
+inline constexpr const char* default_x3dom_script = "https://www.x3dom.org/download/1.8.3/x3dom.js";
+inline constexpr const char* default_x3dom_css = "https://www.x3dom.org/download/1.8.3/x3dom.css";
+inline constexpr const char* default_x_ite_script =
+    "https://cdn.jsdelivr.net/npm/x_ite@15.0.1/dist/x_ite.min.js";
+
+stride::Status write_x3d(std::ostream& out, const Scene& scene, const std::string& x3d_version);
+stride::Status write_vrml(std::ostream& out, const Scene& scene);
+stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const ExportOptions& options);
+stride::Status write_xite_page(std::ostream& out, const Scene& scene, const ExportOptions& options);
+
+// "0.25", "-1.5", "0": fixed `decimals`, trailing zeros dropped, never "-0".
+std::string format_number(double value, int decimals);
+
+}  // namespace stride::x3d

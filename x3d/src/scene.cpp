@@ -1,0 +1,172 @@
+#include "stride/x3d/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+namespace stride::x3d {
+
+namespace {
+
+constexpr double terrain_half_width = 0.6;  // m, scene x
+const glm::dvec3 stone_a{0.63, 0.61, 0.57};
+const glm::dvec3 stone_b{0.50, 0.49, 0.46};
+const glm::dvec3 ground_colour{0.42, 0.55, 0.35};
+
+Error invalid(std::string message, std::string field = {}) {
+  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+}
+
+SceneShape box_between(glm::dvec3 low, glm::dvec3 high, glm::dvec3 colour) {
+  SceneShape s;
+  s.kind = SceneShape::Kind::box;
+  s.translation = (low + high) * 0.5;
+  s.size = high - low;
+  s.colour = colour;
+  return s;
+}
+
+// A prism across the walk under the sloped top from (z0, y0) to (z1, y1), down to `base`.
+SceneShape slope_prism(double z0, double y0, double z1, double y1, double base, glm::dvec3 colour) {
+  SceneShape s;
+  s.kind = SceneShape::Kind::faces;
+  s.colour = colour;
+  const double w = terrain_half_width;
+  // 0..3 at x = -w, 4..7 at x = +w: bottom-start, bottom-end, top-end, top-start.
+  for (double x : {-w, w}) {
+    s.points.push_back({x, base, z0});
+    s.points.push_back({x, base, z1});
+    s.points.push_back({x, y1, z1});
+    s.points.push_back({x, y0, z0});
+  }
+  s.index = {0, 3, 2, 1, -1,   // -X side (seen from -X)
+             4, 5, 6, 7, -1,   // +X side
+             3, 7, 6, 2, -1,   // sloped top
+             0, 1, 5, 4, -1,   // bottom
+             0, 4, 7, 3, -1,   // start face (-Z)
+             1, 2, 6, 5, -1};  // end face (+Z)
+  return s;
+}
+
+}  // namespace
+
+ViewpointModel look_at(std::string name, std::string description, glm::dvec3 position, glm::dvec3 target) {
+  ViewpointModel v;
+  v.name = std::move(name);
+  v.description = std::move(description);
+  v.position = position;
+  const glm::dvec3 dir = glm::normalize(target - position);
+  const double yaw = std::atan2(-dir.x, -dir.z);
+  const double pitch = std::asin(std::clamp(dir.y, -1.0, 1.0));
+  const glm::dquat q = glm::angleAxis(yaw, glm::dvec3{0, 1, 0}) * glm::angleAxis(pitch, glm::dvec3{1, 0, 0});
+  const double angle = 2 * std::acos(std::clamp(q.w, -1.0, 1.0));
+  const double s = std::sqrt(std::max(0.0, 1 - q.w * q.w));
+  v.angle = angle;
+  v.axis = s > 1e-9 ? glm::dvec3{q.x / s, q.y / s, q.z / s} : glm::dvec3{0, 1, 0};
+  return v;
+}
+
+Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const ExportOptions& options) {
+  if (auto status = validate(options); !status) return status.error();
+  if (const auto errors = motion.body.validate(); !errors.empty()) return errors.front();
+  if (motion.frames.empty()) return invalid("the motion has no frames", "motion");
+  if (!(motion.duration > 0) || !std::isfinite(motion.duration)) {
+    return invalid("the motion's duration must be positive", "motion.duration");
+  }
+  for (const Frame& f : motion.frames) {
+    if (!std::isfinite(f.time) || !std::isfinite(f.pelvis.x) || !std::isfinite(f.pelvis.y)) {
+      return invalid("the motion has a frame that is not finite", "motion.frames");
+    }
+  }
+
+  Scene scene;
+  scene.title = options.title;
+  scene.loop = options.loop;
+  const NameSet names = options.x3d_version == "4.0" ? NameSet::hanim_v2 : NameSet::iso19774_v1;
+  scene.humanoid = build_humanoid(motion.body, names);
+  Timelines full = sample_timelines(scene.humanoid, motion.body, motion);
+  if (options.reduce_keys) {
+    ReductionBounds bounds;
+    bounds.joint = options.joint_tolerance * degrees;
+    bounds.foot = options.foot_tolerance;
+    scene.timelines = reduce_keys(full, scene.humanoid, bounds);
+  } else {
+    scene.timelines = std::move(full);
+  }
+
+  // Terrain.
+  double lowest = 0, highest = 0;
+  bool first = true;
+  for (const TerrainSegment& s : terrain.segments()) {
+    const double lo = std::min(s.z0, s.z1), hi = std::max(s.z0, s.z1);
+    lowest = first ? lo : std::min(lowest, lo);
+    highest = first ? hi : std::max(highest, hi);
+    first = false;
+  }
+  const double base = lowest - 0.1;
+  std::size_t piece = 0;
+  for (const TerrainSegment& s : terrain.segments()) {
+    if (!s.solid || s.x1 <= s.x0) continue;
+    const glm::dvec3 colour = piece++ % 2 == 0 ? stone_a : stone_b;
+    if (s.level()) {
+      scene.terrain.push_back(box_between({-terrain_half_width, base, s.x0},
+                                          {terrain_half_width, std::max(s.z0, base + 0.001), s.x1}, colour));
+    } else {
+      scene.terrain.push_back(slope_prism(s.x0, s.z0, s.x1, s.z1, base, colour));
+    }
+  }
+  const double start = terrain.start_x(), end = terrain.end_x();
+  const double margin = 6.0;
+  SceneShape ground = box_between({-margin - 4, base - 0.05, start - margin},
+                                  {margin + 4, base - 0.002, end + margin}, ground_colour);
+  scene.terrain.push_back(ground);
+
+  // Footstep markers: a thin slab under each sole where the foot is set down.
+  if (options.markers) {
+    const Body& body = motion.body;
+    for (const Footstep& step : motion.footsteps) {
+      const double x = (step.foot == Foot::left ? 1 : -1) * body.hip_width / 2;
+      const glm::dvec3 colour =
+          step.foot == Foot::left ? glm::dvec3{0.15, 0.35, 0.95} : glm::dvec3{0.95, 0.3, 0.1};
+      SceneShape m =
+          box_between({x - 0.06, step.hold.height + 0.001, step.hold.x - body.heel_length - 0.01},
+                      {x + 0.06, step.hold.height + 0.005, step.hold.x + body.toe_length + 0.01}, colour);
+      m.transparency = 0.3;
+      scene.markers.push_back(m);
+    }
+  }
+  if (options.pelvis_path) {
+    SceneShape path;
+    path.kind = SceneShape::Kind::lines;
+    path.colour = {0.9, 0.1, 0.6};
+    for (const Frame& f : motion.frames) path.points.push_back({0, f.pelvis.y, f.pelvis.x});
+    scene.pelvis_path = std::move(path);
+  }
+
+  // Viewpoints from the extent of the walk.
+  double first_x = motion.frames.front().pelvis.x, last_x = first_x, top = motion.frames.front().pelvis.y;
+  double bottom = top;
+  for (const Frame& f : motion.frames) {
+    first_x = std::min(first_x, f.pelvis.x);
+    last_x = std::max(last_x, f.pelvis.x);
+    top = std::max(top, f.pelvis.y);
+    bottom = std::min(bottom, f.pelvis.y);
+  }
+  const double hip_height = scene.humanoid.hip_height;
+  const double stature = hip_height / 0.53;
+  const glm::dvec3 centre{0, 0.5 * (bottom - hip_height + top - hip_height + stature),
+                          0.5 * (first_x + last_x)};
+  const double fov = 0.785398;
+  const double half_extent =
+      std::max(0.5 * (last_x - first_x) + 1.0, 0.5 * (top - bottom + stature) + 0.5) * 1.05;
+  const double distance = std::max(3.0, half_extent / std::tan(fov / 2));
+  scene.viewpoints.push_back(look_at("side", "Side view", {-distance, centre.y, centre.z}, centre));
+  const double near = std::min(distance, 2.2 * stature + 0.5 * (last_x - first_x));
+  scene.viewpoints.push_back(look_at("three_quarter", "Three-quarter view",
+                                     centre + glm::dvec3{0.55 * near, 0.45 * near, 0.65 * near}, centre));
+  (void)highest;
+  return scene;
+}
+
+}  // namespace stride::x3d

@@ -1,0 +1,236 @@
+#include "stride/x3d/timeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <glm/geometric.hpp>
+
+namespace stride::x3d {
+
+namespace {
+
+constexpr std::array<JointId, 10> moving_joints = {
+    JointId::l_hip,   JointId::l_knee,     JointId::l_ankle, JointId::r_hip,      JointId::r_knee,
+    JointId::r_ankle, JointId::l_shoulder, JointId::l_elbow, JointId::r_shoulder, JointId::r_elbow};
+
+// Index of the last key <= fraction (0 when before the first).
+std::size_t segment_of(const std::vector<double>& key, double fraction) {
+  auto it = std::upper_bound(key.begin(), key.end(), fraction);
+  if (it == key.begin()) return 0;
+  return static_cast<std::size_t>(it - key.begin()) - 1;
+}
+
+template <class T>
+T interpolate(const std::vector<double>& key, const std::vector<T>& value, double fraction) {
+  if (fraction <= key.front()) return value.front();
+  if (fraction >= key.back()) return value.back();
+  const std::size_t i = segment_of(key, fraction);
+  const double span = key[i + 1] - key[i];
+  const double u = span > 0 ? (fraction - key[i]) / span : 1.0;
+  return value[i] + (value[i + 1] - value[i]) * u;
+}
+
+// Douglas-Peucker over sample indices [first, last]: marks in `keep` the samples needed so that interpolating
+// between kept samples reproduces every sample within `bound`. error(a, b, i) is the error at i between a and
+// b.
+void simplify(std::size_t first, std::size_t last, double bound,
+              const std::function<double(std::size_t, std::size_t, std::size_t)>& error,
+              std::vector<char>& keep) {
+  std::vector<std::pair<std::size_t, std::size_t>> stack{{first, last}};
+  while (!stack.empty()) {
+    auto [a, b] = stack.back();
+    stack.pop_back();
+    keep[a] = keep[b] = 1;
+    if (b <= a + 1) continue;
+    double worst = -1;
+    std::size_t worst_i = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double e = error(a, b, i);
+      if (e > worst) {
+        worst = e;
+        worst_i = i;
+      }
+    }
+    if (worst > bound) {
+      stack.push_back({a, worst_i});
+      stack.push_back({worst_i, b});
+    }
+  }
+}
+
+template <class T>
+std::pair<std::vector<double>, std::vector<T>> kept(const std::vector<double>& key,
+                                                    const std::vector<T>& value,
+                                                    const std::vector<char>& keep) {
+  std::pair<std::vector<double>, std::vector<T>> out;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (keep[i]) {
+      out.first.push_back(key[i]);
+      out.second.push_back(value[i]);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+HumanoidPose scene_pose(const HumanoidModel& humanoid, const Body& body, const Frame& frame) {
+  (void)body;
+  HumanoidPose pose;
+  pose.root_translation = {0, frame.pelvis.y - humanoid.hip_height, frame.pelvis.x};
+  auto& a = pose.angle;
+  a[index(JointId::l_hip)] = -frame.left.hip;
+  a[index(JointId::l_knee)] = frame.left.knee;
+  a[index(JointId::l_ankle)] = -frame.left.ankle;
+  a[index(JointId::r_hip)] = -frame.right.hip;
+  a[index(JointId::r_knee)] = frame.right.knee;
+  a[index(JointId::r_ankle)] = -frame.right.ankle;
+  const double left_arm = 0.5 * (frame.right.hip - frame.left.hip);
+  const double right_arm = -left_arm;
+  a[index(JointId::l_shoulder)] = -left_arm;
+  a[index(JointId::r_shoulder)] = -right_arm;
+  a[index(JointId::l_elbow)] = -(12 * degrees + 0.4 * std::max(0.0, left_arm));
+  a[index(JointId::r_elbow)] = -(12 * degrees + 0.4 * std::max(0.0, right_arm));
+  return pose;
+}
+
+Timelines sample_timelines(const HumanoidModel& humanoid, const Body& body, const Motion& motion) {
+  Timelines t;
+  t.duration = motion.duration;
+  t.rotations.resize(moving_joints.size());
+  for (std::size_t j = 0; j < moving_joints.size(); ++j) t.rotations[j].joint = moving_joints[j];
+  double last_time = -1;
+  for (const Frame& frame : motion.frames) {
+    if (t.frames > 0 && frame.time <= last_time) continue;
+    last_time = frame.time;
+    ++t.frames;
+    const double fraction = std::clamp(motion.duration > 0 ? frame.time / motion.duration : 0.0, 0.0, 1.0);
+    const HumanoidPose pose = scene_pose(humanoid, body, frame);
+    t.root.key.push_back(fraction);
+    t.root.value.push_back(pose.root_translation);
+    for (AngleTrack& track : t.rotations) {
+      track.key.push_back(fraction);
+      track.angle.push_back(pose.angle[index(track.joint)]);
+    }
+  }
+  return t;
+}
+
+glm::dvec3 evaluate(const PositionTrack& track, double fraction) {
+  return interpolate(track.key, track.value, fraction);
+}
+
+double evaluate(const AngleTrack& track, double fraction) {
+  return interpolate(track.key, track.angle, fraction);
+}
+
+HumanoidPose evaluate_pose(const Timelines& timelines, double fraction) {
+  HumanoidPose pose;
+  pose.root_translation = evaluate(timelines.root, fraction);
+  for (const AngleTrack& track : timelines.rotations)
+    pose.angle[index(track.joint)] = evaluate(track, fraction);
+  return pose;
+}
+
+Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
+  const std::size_t n = full.root.key.size();
+  if (n <= 2) return full;
+  constexpr double margin = 0.95;
+  const std::vector<double>& key = full.root.key;
+
+  std::vector<char> keep_root(n, 0);
+  simplify(
+      0, n - 1, margin * bounds.foot / 2,
+      [&](std::size_t a, std::size_t b, std::size_t i) {
+        const double u = (key[i] - key[a]) / (key[b] - key[a]);
+        const glm::dvec3 p = full.root.value[a] + (full.root.value[b] - full.root.value[a]) * u;
+        return glm::length(p - full.root.value[i]);
+      },
+      keep_root);
+  std::vector<std::vector<char>> keep(full.rotations.size(), std::vector<char>(n, 0));
+  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+    const std::vector<double>& angle = full.rotations[r].angle;
+    simplify(
+        0, n - 1, margin * bounds.joint,
+        [&](std::size_t a, std::size_t b, std::size_t i) {
+          const double u = (key[i] - key[a]) / (key[b] - key[a]);
+          return std::abs(angle[a] + (angle[b] - angle[a]) * u - angle[i]);
+        },
+        keep[r]);
+  }
+
+  // Which rotation tracks move each foot.
+  auto leg_tracks = [&](Side side) {
+    std::vector<std::size_t> tracks;
+    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+      const JointModel& j = humanoid.joint(full.rotations[r].joint);
+      const JointId id = j.id;
+      const bool leg = id == JointId::l_hip || id == JointId::l_knee || id == JointId::l_ankle ||
+                       id == JointId::r_hip || id == JointId::r_knee || id == JointId::r_ankle;
+      if (leg && j.side == side) tracks.push_back(r);
+    }
+    return tracks;
+  };
+  const std::array<Side, 2> sides = {Side::left, Side::right};
+  std::array<std::vector<FootPoints>, 2> target;
+  for (std::size_t s = 0; s < 2; ++s) {
+    target[s].reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      HumanoidPose pose;
+      pose.root_translation = full.root.value[i];
+      for (const AngleTrack& track : full.rotations) pose.angle[index(track.joint)] = track.angle[i];
+      target[s].push_back(foot_points(humanoid, pose, sides[s]));
+    }
+  }
+
+  auto build = [&]() {
+    Timelines out;
+    out.duration = full.duration;
+    out.frames = full.frames;
+    std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep_root);
+    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+      AngleTrack track;
+      track.joint = full.rotations[r].joint;
+      std::tie(track.key, track.angle) = kept(full.rotations[r].key, full.rotations[r].angle, keep[r]);
+      out.rotations.push_back(std::move(track));
+    }
+    return out;
+  };
+
+  const double foot_bound = margin * bounds.foot;
+  for (int pass = 0; pass < 10000; ++pass) {
+    Timelines reduced = build();
+    bool changed = false;
+    for (std::size_t s = 0; s < 2; ++s) {
+      std::size_t run_worst = n;
+      double run_error = 0;
+      auto close_run = [&]() {
+        if (run_worst == n) return;
+        keep_root[run_worst] = 1;
+        for (std::size_t r : leg_tracks(sides[s])) keep[r][run_worst] = 1;
+        changed = true;
+        run_worst = n;
+        run_error = 0;
+      };
+      for (std::size_t i = 0; i < n; ++i) {
+        const FootPoints got = foot_points(humanoid, evaluate_pose(reduced, key[i]), sides[s]);
+        const FootPoints& want = target[s][i];
+        const double error = std::max({glm::length(got.ankle - want.ankle), glm::length(got.heel - want.heel),
+                                       glm::length(got.toe - want.toe)});
+        if (error > foot_bound) {
+          if (error > run_error) {
+            run_error = error;
+            run_worst = i;
+          }
+        } else {
+          close_run();
+        }
+      }
+      close_run();
+    }
+    if (!changed) return reduced;
+  }
+  return full;
+}
+
+}  // namespace stride::x3d

@@ -1,0 +1,344 @@
+// VRML97 writer with the H-Anim 1.1 PROTOs declared in the file.
+#include <cmath>
+#include <sstream>
+
+#include "stride/x3d/writers.hpp"
+
+namespace stride::x3d {
+
+namespace {
+
+std::string vec(glm::dvec3 v, int decimals = 5) {
+  return format_number(v.x, decimals) + " " + format_number(v.y, decimals) + " " +
+         format_number(v.z, decimals);
+}
+
+// VRML string literal: quotes and backslashes escaped, control characters dropped.
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
+}
+
+// The H-Anim 1.1 node PROTOs (field lists of the H-Anim 1.1 specification's Humanoid, Joint, Segment, Site).
+constexpr const char* hanim_protos = R"(PROTO Joint [
+  exposedField SFVec3f center 0 0 0
+  exposedField MFNode children []
+  exposedField MFFloat llimit []
+  exposedField SFRotation limitOrientation 0 0 1 0
+  exposedField SFString name ""
+  exposedField SFRotation rotation 0 0 1 0
+  exposedField SFVec3f scale 1 1 1
+  exposedField SFRotation scaleOrientation 0 0 1 0
+  exposedField MFInt32 skinCoordIndex []
+  exposedField MFFloat skinCoordWeight []
+  exposedField MFFloat stiffness [0 0 0]
+  exposedField SFVec3f translation 0 0 0
+  exposedField MFFloat ulimit []
+  eventIn MFNode addChildren
+  eventIn MFNode removeChildren
+] {
+  Transform {
+    center IS center
+    children IS children
+    rotation IS rotation
+    scale IS scale
+    scaleOrientation IS scaleOrientation
+    translation IS translation
+    addChildren IS addChildren
+    removeChildren IS removeChildren
+  }
+}
+PROTO Segment [
+  field SFVec3f bboxCenter 0 0 0
+  field SFVec3f bboxSize -1 -1 -1
+  exposedField SFVec3f centerOfMass 0 0 0
+  exposedField MFNode children []
+  exposedField SFNode coord NULL
+  exposedField MFNode displacers []
+  exposedField SFFloat mass 0
+  exposedField MFFloat momentsOfInertia [0 0 0 0 0 0 0 0 0]
+  exposedField SFString name ""
+  eventIn MFNode addChildren
+  eventIn MFNode removeChildren
+] {
+  Group {
+    addChildren IS addChildren
+    bboxCenter IS bboxCenter
+    bboxSize IS bboxSize
+    children IS children
+    removeChildren IS removeChildren
+  }
+}
+PROTO Site [
+  exposedField SFVec3f center 0 0 0
+  exposedField MFNode children []
+  exposedField SFString name ""
+  exposedField SFRotation rotation 0 0 1 0
+  exposedField SFVec3f scale 1 1 1
+  exposedField SFRotation scaleOrientation 0 0 1 0
+  exposedField SFVec3f translation 0 0 0
+  eventIn MFNode addChildren
+  eventIn MFNode removeChildren
+] {
+  Transform {
+    addChildren IS addChildren
+    center IS center
+    children IS children
+    removeChildren IS removeChildren
+    rotation IS rotation
+    scale IS scale
+    scaleOrientation IS scaleOrientation
+    translation IS translation
+  }
+}
+PROTO Humanoid [
+  field SFVec3f bboxCenter 0 0 0
+  field SFVec3f bboxSize -1 -1 -1
+  exposedField SFVec3f center 0 0 0
+  exposedField MFNode humanoidBody []
+  exposedField MFString info []
+  exposedField MFNode joints []
+  exposedField SFString name ""
+  exposedField SFRotation rotation 0 0 1 0
+  exposedField SFVec3f scale 1 1 1
+  exposedField SFRotation scaleOrientation 0 0 1 0
+  exposedField MFNode segments []
+  exposedField MFNode sites []
+  exposedField SFVec3f translation 0 0 0
+  exposedField SFString version "1.1"
+  exposedField MFNode viewpoints []
+] {
+  Transform {
+    bboxCenter IS bboxCenter
+    bboxSize IS bboxSize
+    center IS center
+    rotation IS rotation
+    scale IS scale
+    scaleOrientation IS scaleOrientation
+    translation IS translation
+    children [
+      Group { children IS viewpoints }
+      Group { children IS humanoidBody }
+    ]
+  }
+}
+)";
+
+class Vrml {
+ public:
+  explicit Vrml(std::ostream& out) : out_(out) {}
+
+  void line(const std::string& text) {
+    out_ << std::string(static_cast<std::size_t>(2 * depth_), ' ') << text << '\n';
+  }
+  void open(const std::string& text) {
+    line(text);
+    ++depth_;
+  }
+  void close(const std::string& text = "}") {
+    --depth_;
+    line(text);
+  }
+
+  void shape(const SceneShape& s) {
+    open("Transform {");
+    if (s.translation != glm::dvec3{0}) line("translation " + vec(s.translation));
+    if (s.angle != 0) line("rotation " + vec(s.axis, 6) + " " + format_number(s.angle, 6));
+    open("children Shape {");
+    open("appearance Appearance {");
+    std::string material = "material Material { ";
+    if (s.kind == SceneShape::Kind::lines) {
+      material += "diffuseColor 0 0 0 emissiveColor " + vec(s.colour, 3);
+    } else {
+      material += "diffuseColor " + vec(s.colour, 3);
+    }
+    if (s.transparency > 0) material += " transparency " + format_number(s.transparency, 3);
+    line(material + " }");
+    close();
+    switch (s.kind) {
+      case SceneShape::Kind::box:
+        line("geometry Box { size " + vec(s.size) + " }");
+        break;
+      case SceneShape::Kind::cylinder:
+        line("geometry Cylinder { radius " + format_number(s.radius, 5) + " height " +
+             format_number(s.height, 5) + " }");
+        break;
+      case SceneShape::Kind::sphere:
+        line("geometry Sphere { radius " + format_number(s.radius, 5) + " }");
+        break;
+      case SceneShape::Kind::faces: {
+        open("geometry IndexedFaceSet {");
+        line("solid FALSE");
+        points(s);
+        std::string index;
+        for (int i : s.index) index += (index.empty() ? "" : " ") + std::to_string(i);
+        line("coordIndex [ " + index + " ]");
+        close();
+        break;
+      }
+      case SceneShape::Kind::lines: {
+        open("geometry IndexedLineSet {");
+        points(s);
+        std::string index;
+        for (std::size_t i = 0; i < s.points.size(); ++i) index += std::to_string(i) + " ";
+        line("coordIndex [ " + index + "-1 ]");
+        close();
+        break;
+      }
+    }
+    close();
+    close();
+  }
+  void points(const SceneShape& s) {
+    std::string p;
+    for (std::size_t i = 0; i < s.points.size(); ++i) p += (i ? ", " : "") + vec(s.points[i]);
+    line("coord Coordinate { point [ " + p + " ] }");
+  }
+  void primitive(const Primitive& p) {
+    SceneShape s;
+    s.kind = p.kind == Primitive::Kind::box        ? SceneShape::Kind::box
+             : p.kind == Primitive::Kind::cylinder ? SceneShape::Kind::cylinder
+                                                   : SceneShape::Kind::sphere;
+    s.translation = p.translation;
+    s.axis = p.axis;
+    s.angle = p.angle;
+    s.size = p.size;
+    s.radius = p.radius;
+    s.height = p.height;
+    s.colour = p.colour;
+    shape(s);
+  }
+
+  void joint(const HumanoidModel& h, std::size_t i) {
+    const JointModel& j = h.joints[i];
+    open("DEF hanim_" + j.name + " Joint {");
+    line("name " + quoted(j.name));
+    line("center " + vec(j.center));
+    open("children [");
+    if (!j.segment.name.empty()) {
+      open("DEF hanim_" + j.segment.name + " Segment {");
+      line("name " + quoted(j.segment.name));
+      open("children [");
+      for (const Primitive& p : j.segment.shapes) primitive(p);
+      for (const SiteModel& site : j.segment.sites) {
+        line("DEF hanim_" + site.name + " Site { name " + quoted(site.name) + " translation " +
+             vec(site.position) + " }");
+      }
+      close("]");
+      close();
+    }
+    for (std::size_t c = 0; c < h.joints.size(); ++c) {
+      if (h.joints[c].parent == static_cast<int>(i)) joint(h, c);
+    }
+    close("]");
+    close();
+  }
+
+  void humanoid(const HumanoidModel& h) {
+    open("DEF hanim_" + h.name + " Humanoid {");
+    line("name " + quoted(h.name));
+    line("version \"1.1\"");
+    line("info [ \"authorName=stride\" ]");
+    open("humanoidBody [");
+    joint(h, 0);
+    close("]");
+    std::string joints, segments, sites;
+    for (const JointModel& j : h.joints) {
+      joints += " USE hanim_" + j.name;
+      if (!j.segment.name.empty()) segments += " USE hanim_" + j.segment.name;
+      for (const SiteModel& s : j.segment.sites) sites += " USE hanim_" + s.name;
+    }
+    line("joints [" + joints + " ]");
+    line("segments [" + segments + " ]");
+    line("sites [" + sites + " ]");
+    close();
+  }
+
+  void animation(const Scene& scene) {
+    const Timelines& t = scene.timelines;
+    line("DEF walk_clock TimeSensor { cycleInterval " + format_number(t.duration, 6) + " loop " +
+         (scene.loop ? "TRUE" : "FALSE") + " }");
+    if (!scene.loop) line("DEF walk_start ProximitySensor { size 100000 100000 100000 }");
+    auto keys = [](const std::vector<double>& key) {
+      std::string s;
+      for (std::size_t i = 0; i < key.size(); ++i) s += (i ? " " : "") + format_number(key[i], 8);
+      return s;
+    };
+    open("DEF humanoid_root_translation PositionInterpolator {");
+    line("key [ " + keys(t.root.key) + " ]");
+    std::string values;
+    for (std::size_t i = 0; i < t.root.value.size(); ++i) values += (i ? ", " : "") + vec(t.root.value[i]);
+    line("keyValue [ " + values + " ]");
+    close();
+    for (const AngleTrack& track : t.rotations) {
+      open("DEF " + scene.humanoid.joint(track.joint).name + "_rotation OrientationInterpolator {");
+      line("key [ " + keys(track.key) + " ]");
+      std::string v;
+      for (std::size_t i = 0; i < track.angle.size(); ++i) {
+        v += (i ? ", " : "") + std::string("1 0 0 ") + format_number(track.angle[i], 6);
+      }
+      line("keyValue [ " + v + " ]");
+      close();
+    }
+    if (!scene.loop) line("ROUTE walk_start.enterTime TO walk_clock.set_startTime");
+    line("ROUTE walk_clock.fraction_changed TO humanoid_root_translation.set_fraction");
+    line("ROUTE humanoid_root_translation.value_changed TO hanim_humanoid_root.set_translation");
+    for (const AngleTrack& track : t.rotations) {
+      const std::string& name = scene.humanoid.joint(track.joint).name;
+      line("ROUTE walk_clock.fraction_changed TO " + name + "_rotation.set_fraction");
+      line("ROUTE " + name + "_rotation.value_changed TO hanim_" + name + ".set_rotation");
+    }
+  }
+
+  void scene(const Scene& s) {
+    out_ << "#VRML V2.0 utf8\n";
+    out_ << "# " << s.title
+         << "\n# Written by stride: an H-Anim 1.1 humanoid walking, driven by interpolators.\n\n";
+    out_ << hanim_protos << '\n';
+    line("WorldInfo { title " + quoted(s.title) + " info [ \"Walk synthesised by stride\" ] }");
+    line("NavigationInfo { type [ \"EXAMINE\" \"ANY\" ] }");
+    line("Background { skyColor [ " + vec(s.sky_colour, 3) + " ] }");
+    for (const ViewpointModel& v : s.viewpoints) {
+      line("DEF " + v.name + " Viewpoint { description " + quoted(v.description) + " position " +
+           vec(v.position, 4) + " orientation " + vec(v.axis, 6) + " " + format_number(v.angle, 6) +
+           " fieldOfView " + format_number(v.field_of_view, 6) + " }");
+    }
+    line("DirectionalLight { direction " + vec(s.light_direction, 4) + " intensity 0.8 }");
+    open("DEF terrain Group { children [");
+    for (const SceneShape& shape_ : s.terrain) shape(shape_);
+    close("] }");
+    if (!s.markers.empty()) {
+      open("DEF footstep_markers Group { children [");
+      for (const SceneShape& m : s.markers) shape(m);
+      close("] }");
+    }
+    if (s.pelvis_path) {
+      open("DEF pelvis_path Group { children [");
+      shape(*s.pelvis_path);
+      close("] }");
+    }
+    humanoid(s.humanoid);
+    animation(s);
+  }
+
+ private:
+  std::ostream& out_;
+  int depth_ = 0;
+};
+
+}  // namespace
+
+stride::Status write_vrml(std::ostream& out, const Scene& scene) {
+  std::ostringstream text;
+  Vrml(text).scene(scene);
+  const std::string s = text.str();
+  out.write(s.data(), static_cast<std::streamsize>(s.size()));
+  if (!out) return Error{ErrorKind::invalid_argument, "the output stream failed", "", std::nan(""), -1};
+  return Ok{};
+}
+
+}  // namespace stride::x3d
