@@ -113,6 +113,31 @@ Timelines sample_timelines(const HumanoidModel& humanoid, const Body& body, cons
       track.angle.push_back(pose.angle[index(track.joint)]);
     }
   }
+  if (!t.root.key.empty() && t.root.key.front() > 0.0) {
+    t.root.key.insert(t.root.key.begin(), 0.0);
+    t.root.value.insert(t.root.value.begin(), t.root.value.front());
+    for (AngleTrack& track : t.rotations) {
+      track.key.insert(track.key.begin(), 0.0);
+      track.angle.insert(track.angle.begin(), track.angle.front());
+    }
+  }
+  // The engine's last frame may fall short of the duration; the last pose then holds to the end of the cycle.
+  if (!t.root.key.empty() && t.root.key.back() < 1.0) {
+    t.root.key.push_back(1.0);
+    t.root.value.push_back(t.root.value.back());
+    for (AngleTrack& track : t.rotations) {
+      track.key.push_back(1.0);
+      track.angle.push_back(track.angle.back());
+    }
+  }
+  if (t.root.key.size() == 1) {  // a single frame: a still pose over the whole cycle
+    t.root.key = {0.0, 1.0};
+    t.root.value.push_back(t.root.value.back());
+    for (AngleTrack& track : t.rotations) {
+      track.key = {0.0, 1.0};
+      track.angle.push_back(track.angle.back());
+    }
+  }
   return t;
 }
 

@@ -16,8 +16,10 @@
 //     forward), and the elbow bends 12 deg plus 0.4 of the forward swing, scene angle -elbow.
 //
 // Keys are frame times over the duration, ascending in [0, 1] (a frame at the same time as the previous one
-// is skipped). Every joint angle stays inside the body's ranges, so consecutive key values of a joint differ
-// by less than 130 deg < pi and the browser's shortest-arc slerp turns the same way as the angle.
+// is skipped); the first key is 0 and the last 1: when the motion's first frame comes after 0 or its last
+// before the duration, that frame's pose is held (an extra key). Every joint angle stays inside the body's
+// ranges, so consecutive key values of a joint differ by less than 130 deg < pi and the browser's
+// shortest-arc slerp turns the same way as the angle.
 
 #include <cstddef>
 #include <glm/vec3.hpp>
