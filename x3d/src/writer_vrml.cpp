@@ -307,7 +307,8 @@ class Vrml {
            vec(v.position, 4) + " orientation " + vec(v.axis, 6) + " " + format_number(v.angle, 6) +
            " fieldOfView " + format_number(v.field_of_view, 6) + " }");
     }
-    line("DirectionalLight { direction " + vec(s.light_direction, 4) + " intensity 0.8 }");
+    line("DirectionalLight { direction " + vec(s.light_direction, 4) +
+         " intensity 0.8 ambientIntensity 0.3 }");
     open("DEF terrain Group { children [");
     for (const SceneShape& shape_ : s.terrain) shape(shape_);
     close("] }");

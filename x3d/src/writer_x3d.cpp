@@ -224,7 +224,6 @@ struct Emitter {
     out.attr("DEF", "hanim_" + h.name);
     out.attr("name", h.name);
     out.attr("version", "2.0");
-    if (dialect == Dialect::x3d40) out.attr("loa", "1");
     out.attr("info", "\"authorName=stride\" \"humanoidVersion=1\"");
     joint(h, 0);
     for (const JointModel& j : h.joints) {
@@ -329,6 +328,7 @@ struct Emitter {
     out.start("DirectionalLight");
     out.attr("direction", vec(scene.light_direction, 4));
     out.attr("intensity", "0.8");
+    out.attr("ambientIntensity", "0.3");
     out.end();
     out.start("Group");
     out.attr("DEF", "terrain");

@@ -62,8 +62,8 @@ struct Scene {
   std::vector<SceneShape> terrain;  // terrain pieces, then the ground
   std::vector<SceneShape> markers;  // footstep markers (empty unless asked for)
   std::optional<SceneShape> pelvis_path;
-  std::vector<ViewpointModel> viewpoints;  // the first is bound first
-  glm::dvec3 light_direction{-0.4, -1.0, -0.3};
+  std::vector<ViewpointModel> viewpoints;      // the first is bound first
+  glm::dvec3 light_direction{0.5, -1.0, 0.6};  // lights the tops, the risers (facing -Z) and the -X sides
   glm::dvec3 sky_colour{0.78, 0.86, 0.95};
 };
 

@@ -7,9 +7,10 @@
 //
 //   write_x3d         X3D XML through libxml2's xmlTextWriter. "3.3": profile Immersive + component H-Anim
 //                     level 1, DOCTYPE and schema of X3D 3.3, HAnimHumanoid version 2.0, ISO 19774 names.
-//                     "4.0": profile Immersive + component HAnim level 1, HAnim 2.0 names, loa 1. The
-//                     skeleton's root joint has containerField "skeleton"; every joint, segment and site is
-//                     listed again by USE in the humanoid's joints, segments and sites.
+//                     "4.0": profile Immersive + component HAnim level 1, HAnim 2.0 names (loa left at its
+//                     default: view3dscene 4.2 rejects it). The skeleton's root joint has containerField
+//                     "skeleton"; every joint, segment and site is listed again by USE in the humanoid's
+//                     joints, segments and sites.
 //   write_vrml        VRML97 with the H-Anim 1.1 Humanoid, Joint, Segment and Site PROTOs declared in the
 //   file
 //                     (the skeleton goes in humanoidBody), ISO 19774 names.
