@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -73,11 +74,13 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
 class RoutePlanner {
  public:
   RoutePlanner(const Terrain& terrain, const Body& body, const PlannerSettings& settings, const Route& route);
-  StepCache& cache() { return cache_; }
+  RoutePlanner(const Terrain& terrain, const Body& body, const PlannerSettings& settings, const Route& route,
+               StepCache& shared);
+  StepCache& cache() { return *cache_; }
   const Body& body() const { return body_; }
   double goal() const { return goal_; }
   std::int64_t current() const { return current_; }
-  bool at_goal() const { return reaches_goal(cache_.x(current_), goal_, settings_.resolution); }
+  bool at_goal() const { return reaches_goal(cache_->x(current_), goal_, settings_.resolution); }
   // The next grid point; adds the nodes searched to stats. Errors carry the standing foot's x.
   Result<std::int64_t> next(PlanStats& stats);
   void advance(std::int64_t k) {
@@ -93,7 +96,8 @@ class RoutePlanner {
   Body body_;
   PlannerSettings settings_;
   double goal_;
-  StepCache cache_;
+  std::unique_ptr<StepCache> own_cache_;
+  StepCache* cache_;
   std::int64_t current_ = 0;
   PaperSearch paper_;
   std::vector<std::int64_t> path_;  // optimal: the planned route, path_[path_position_] == current_

@@ -147,6 +147,8 @@ double step_cost(const CostWeights& weights, const Body& body, Foothold from, Fo
 class StepCache {
  public:
   StepCache(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse = true);
+  // For plan_route: made for this terrain, origin, resolution and reuse, with a body of the same step geometry.
+  bool fits(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse) const;
 
   double x(std::int64_t k) const { return origin_ + static_cast<double>(k) * resolution_; }
   // Where a foot at grid point k stands, or nothing (foothold_at, cached).
@@ -180,6 +182,12 @@ class StepCache {
 // the settings, route or body break their rules or no foot can stand at route.from.
 Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                         const Route& route);
+
+// The same, sharing feasibility with other calls on the same terrain and body: the cache must have been made for
+// this terrain with origin route.from, the settings' resolution and reuse, and a body of the same step geometry
+// (otherwise invalid_argument). Planning several routes or searches from one start reuses every step known.
+Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
+                        const Route& route, StepCache& cache);
 
 // One committed step of a live walk: where the foot went and which frames it added.
 struct LiveStep {

@@ -1,0 +1,191 @@
+// 500 seeded random courses (stairs up and down, landings, blocks, gaps, traps).
+//   - An exhaustive breadth-first search over the same candidate footholds (its own search code and candidate
+//     rule, written from planner.hpp's comment) decides whether a way to the goal exists. It asks the same
+//     StepCache as the planners for each step's feasibility, so a course's steps are synthesised once for all
+//     five searches (StepCacheAgreesWithTheEngine checks the cache against synthesise_step itself).
+//   - The cost-optimal planner must reach the goal on every course where one does, and report no way (naming
+//   the
+//     furthest reachable foothold, the same one the exhaustive search finds) on the rest.
+//   - The paper's planner with n = 1, 3, 5 runs on the same courses; its success rates are printed; it never
+//     succeeds where no way exists.
+//   - Every successful plan is synthesised with walk() and the walk must pass check_walk.
+// The candidate spacing is 4 cm here (the default is 2 cm) to keep the exhaustive search quick: 500 courses
+// in a few tens of seconds.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <map>
+#include <random>
+#include <set>
+
+#include "course.hpp"
+#include "stride/planner.hpp"
+#include "walk_checks.hpp"
+
+namespace stride {
+namespace {
+
+constexpr int course_count = 500;
+constexpr double test_resolution = 0.05;
+
+struct Exhaustive {
+  bool reachable = false;
+  double furthest = 0;  // furthest foothold reached (before the goal), m
+  std::size_t syntheses = 0;
+};
+
+// Breadth-first reachability over the candidate footholds of planner.hpp: grid x = from + k * resolution,
+// step lengths k * resolution from ceil(min / res) to floor(max / res) of step_range, the goal reached at x
+// >= to - res / 2. Written apart from the planner on purpose.
+Exhaustive exhaustive_search(const Terrain& terrain, const Body& body, const Route& route, double res,
+                             StepCache& cache) {
+  const StepRange range = step_range(body);
+  const long shortest = std::max(1L, static_cast<long>(std::ceil(range.min / res - 1e-9)));
+  const long longest = std::max(shortest, static_cast<long>(std::floor(range.max / res + 1e-9)));
+  auto x_of = [&](long k) { return route.from + static_cast<double>(k) * res; };
+  std::map<long, std::optional<Foothold>> holds;
+  auto hold = [&](long k) {
+    auto it = holds.find(k);
+    if (it == holds.end()) it = holds.emplace(k, foothold_at(terrain, body, x_of(k))).first;
+    return it->second;
+  };
+  Exhaustive out;
+  out.furthest = route.from;
+  if (!hold(0)) return out;
+  std::set<long> seen{0};
+  std::deque<long> queue{0};
+  while (!queue.empty()) {
+    const long k = queue.front();
+    queue.pop_front();
+    if (x_of(k) >= route.to - 0.5 * res) {
+      out.reachable = true;
+      return out;
+    }
+    out.furthest = std::max(out.furthest, x_of(k));
+    for (long l = shortest; l <= longest; ++l) {
+      const long c = k + l;
+      if (seen.count(c) || !hold(c)) continue;
+      ++out.syntheses;
+      if (!cache.step(k, c)) continue;
+      seen.insert(c);
+      queue.push_back(c);
+    }
+  }
+  return out;
+}
+
+TEST(PlannerCourses, StepCacheAgreesWithTheEngine) {
+  const Body body;
+  testing::CourseGenerator generator(7);
+  std::mt19937 rng(11);
+  int feasible = 0;
+  for (int i = 0; i < 10; ++i) {
+    const testing::Course course = generator.next(2);
+    const Terrain terrain = Terrain::from_features(course.features).value();
+    StepCache cache(terrain, body, course.from, test_resolution);
+    for (int j = 0; j < 20; ++j) {
+      const std::int64_t a = rng() % 80, b = a + 3 + rng() % 14;
+      const std::optional<Foothold> fa = foothold_at(terrain, body, cache.x(a)),
+                                    fb = foothold_at(terrain, body, cache.x(b));
+      const bool engine = fa && fb && synthesise_step(terrain, body, *fa, *fb).ok();
+      EXPECT_EQ(cache.step(a, b) != nullptr, engine) << course.description << " " << a << " -> " << b;
+      EXPECT_EQ(cache.step(a, b) != nullptr, engine);  // and again, from the cache
+      feasible += engine;
+    }
+  }
+  EXPECT_GT(feasible, 0);
+}
+
+TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasured) {
+  const Body body;
+  testing::CourseGenerator generator(20240611);
+  int ways = 0, optimal_ok = 0;
+  int paper_ok[3] = {0, 0, 0};
+  const int lookaheads[3] = {1, 3, 5};
+  int walks = 0, walk_failures = 0;
+  std::size_t syntheses = 0;
+  std::map<std::string, int> failing_kinds;
+  double exhaustive_seconds = 0, planner_seconds = 0;
+  std::set<std::vector<double>> walked;  // plans already walked on this course
+  for (int i = 0; i < course_count; ++i) {
+    const testing::Course course = generator.next(i % 10 == 9 ? 2 : 1);
+    const Terrain terrain = Terrain::from_features(course.features).value();
+    const Route route{course.from, course.to};
+    SCOPED_TRACE("course " + std::to_string(i) + ": " + course.description);
+    StepCache cache(terrain, body, route.from, test_resolution);
+    const auto t0 = std::chrono::steady_clock::now();
+    const Exhaustive truth = exhaustive_search(terrain, body, route, test_resolution, cache);
+    const auto t1 = std::chrono::steady_clock::now();
+    exhaustive_seconds += std::chrono::duration<double>(t1 - t0).count();
+    syntheses += truth.syntheses;
+    ways += truth.reachable;
+
+    PlannerSettings settings;
+    settings.resolution = test_resolution;
+    auto check_walk_of = [&](const Plan& plan, const char* who) {
+      std::vector<double> xs;
+      for (const Foothold& f : plan.footholds) xs.push_back(f.x);
+      if (!walked.insert(xs).second) return;
+      const Result<Motion> motion = walk(terrain, body, xs);
+      ASSERT_TRUE(motion.ok()) << who << ": " << motion.error().message;
+      ++walks;
+      const auto failures = testing::check_walk(terrain, *motion);
+      if (!failures.empty()) {
+        ++walk_failures;
+        ++failing_kinds[course.description.substr(0, course.description.find(' '))];
+      }
+      EXPECT_TRUE(failures.empty()) << who << " walk fails check_walk:\n" << testing::join(failures);
+    };
+
+    walked.clear();
+    settings.search = Search::optimal;
+    const auto t2 = std::chrono::steady_clock::now();
+    const Result<Plan> optimal = plan_route(terrain, body, settings, route, cache);
+    planner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+    if (truth.reachable) {
+      EXPECT_TRUE(optimal.ok()) << optimal.error().message;
+    } else {
+      ASSERT_FALSE(optimal.ok());
+      EXPECT_EQ(optimal.error().kind, ErrorKind::no_plan);
+      EXPECT_NEAR(optimal.error().x, truth.furthest, 1e-9) << optimal.error().message;
+    }
+    if (optimal.ok()) {
+      ++optimal_ok;
+      check_walk_of(*optimal, "optimal");
+    }
+    settings.search = Search::paper;
+    for (int n = 0; n < 3; ++n) {
+      settings.lookahead = lookaheads[n];
+      const auto t3 = std::chrono::steady_clock::now();
+      const Result<Plan> paper = plan_route(terrain, body, settings, route, cache);
+      planner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
+      if (!paper.ok()) {
+        EXPECT_EQ(paper.error().kind, ErrorKind::no_plan);
+        continue;
+      }
+      EXPECT_TRUE(truth.reachable);
+      ++paper_ok[n];
+      check_walk_of(*paper, "paper");
+    }
+  }
+  std::printf("[ courses  ] %d courses, a way exists on %d (exhaustive search, %zu steps asked)\n",
+              course_count, ways, syntheses);
+  std::printf(
+      "[ time     ] exhaustive search %.1f s, planners %.1f s (all four, sharing one StepCache per course)\n",
+      exhaustive_seconds, planner_seconds);
+  std::printf("[ optimal  ] reached the goal on %d of %d\n", optimal_ok, ways);
+  for (int n = 0; n < 3; ++n) {
+    std::printf("[ paper n=%d] reached the goal on %d of %d (%.1f%%)\n", lookaheads[n], paper_ok[n], ways,
+                ways ? 100.0 * paper_ok[n] / ways : 0.0);
+  }
+  std::printf("[ walks    ] %d synthesised, %d fail check_walk", walks, walk_failures);
+  for (const auto& [kind, count] : failing_kinds) std::printf(" (%s first: %d)", kind.c_str(), count);
+  std::printf("\n");
+  EXPECT_EQ(optimal_ok, ways);
+}
+
+}  // namespace
+}  // namespace stride
