@@ -498,7 +498,7 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Expo
   page.raw(
       "\n(async function () {\n"
       "  const browser = X3D.getBrowser(\"#stride_canvas\");\n"
-      "  const text = document.getElementById(\"stride_scene\").textContent;\n"
+      "  const text = document.getElementById(\"stride_scene\").textContent.trim();\n"
       "  const scene = await browser.createX3DFromString(text);\n"
       "  await browser.replaceWorld(scene);\n"
       "  document.body.dataset.strideLoaded = \"true\";\n"
