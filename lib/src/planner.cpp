@@ -131,17 +131,49 @@ const StepGeometry* StepCache::step(std::int64_t from, std::int64_t to) {
     return scratch_ ? &*scratch_ : nullptr;
   }
   auto [it, inserted] = steps_.try_emplace(pair_key(from, to));
-  if (inserted) it->second = compute();
+  if (inserted) {
+    it->second = compute();
+    known_[pair_key(from, to)] = it->second.has_value();
+  }
   return it->second ? &*it->second : nullptr;
 }
 
-bool StepCache::fits(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse) const {
+bool StepCache::fits(const Terrain& terrain, const Body& body, double origin, double resolution,
+                     bool reuse) const {
   return &terrain == terrain_ && same_step_geometry(body, body_) && body.heel_length == body_.heel_length &&
          origin == origin_ && resolution == resolution_ && reuse == reuse_;
 }
 
+bool StepCache::on_open_ground(std::int64_t from, std::int64_t to) {
+  const std::optional<Foothold> a = foothold(from);
+  if (!a) return false;
+  const double reach = body_.leg_length() + body_.foot_length();
+  const std::optional<double> h = terrain_->support_height(x(from) - reach, x(to) + reach, 0.0);
+  return h && *h == a->height;
+}
+
+bool StepCache::feasible(std::int64_t from, std::int64_t to) {
+  if (!reuse_) return step(from, to) != nullptr;
+  const std::uint64_t key = pair_key(from, to);
+  if (auto it = known_.find(key); it != known_.end()) return it->second;
+  bool ok = false;
+  if (to > from && on_open_ground(from, to)) {
+    auto [it, inserted] = open_ground_.try_emplace(to - from, false);
+    if (inserted) it->second = step(from, to) != nullptr;
+    ok = it->second;
+  } else {
+    ok = step(from, to) != nullptr;
+  }
+  known_[key] = ok;
+  return ok;
+}
+
 void StepCache::rebind(const Body& body) {
-  if (!same_step_geometry(body, body_)) steps_.clear();
+  if (!same_step_geometry(body, body_)) {
+    steps_.clear();
+    known_.clear();
+    open_ground_.clear();
+  }
   if (body.heel_length != body_.heel_length || body.toe_length != body_.toe_length ||
       body.edge_margin != body_.edge_margin) {
     holds_.clear();
@@ -227,7 +259,8 @@ Result<std::int64_t> RoutePlanner::next(PlanStats& stats) {
     stats.feasibility_checks += cache_->syntheses() - checks_before;
   };
   if (settings_.search == Search::paper) {
-    Result<std::int64_t> k = paper_.next(*cache_, settings_, lookahead_for_current(), current_, goal_, budget);
+    Result<std::int64_t> k =
+        paper_.next(*cache_, settings_, lookahead_for_current(), current_, goal_, budget);
     account();
     return k;
   }
@@ -291,7 +324,8 @@ Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerS
   if (Status s = check_inputs(body, settings, route); !s) return s.error();
   if (!cache.fits(terrain, body, route.from, settings.resolution, settings.reuse_feasibility)) {
     return Error{ErrorKind::invalid_argument,
-                 "the step cache was made for another terrain, start, resolution or body", "cache", std::nan(""), -1};
+                 "the step cache was made for another terrain, start, resolution or body", "cache",
+                 std::nan(""), -1};
   }
   detail::RoutePlanner planner(terrain, body, settings, route, cache);
   return run_planner(planner, route);

@@ -12,17 +12,20 @@ namespace stride::detail {
 namespace {
 
 // A lower bound on the cost still to pay over `distance` metres (planner.hpp: Cost): k steps cost k *
-// per_step, and as their lengths add up to at least the distance, their deviations from the preferred length
-// add up to at least distance - k * preferred. Minimised over k >= the fewest steps that can span the
-// distance. Consistent.
-double cost_to_go(const CostWeights& w, double distance, double preferred, double longest) {
+// per_step; each deviates from the preferred length by at least `least` (the nearest candidate length), and
+// as their lengths add up to at least the distance, their deviations add up to at least distance - k *
+// preferred. Minimised over k >= the fewest steps that can span the distance (the minimum of a convex
+// function of k: at its kink or the bound). Consistent: an actual step costs at least per_step +
+// length_deviation * max(least, length - preferred).
+double cost_to_go(const CostWeights& w, double distance, double preferred, double least, double longest) {
   if (distance <= 0) return 0;
   const double fewest = std::max(1.0, std::ceil(distance / longest - 1e-9));
   auto at = [&](double k) {
-    return k * w.per_step + w.length_deviation * std::max(0.0, distance - k * preferred);
+    return k * w.per_step + w.length_deviation * std::max(k * least, distance - k * preferred);
   };
   double best = at(fewest);
-  for (double k : {std::floor(distance / preferred), std::ceil(distance / preferred)}) {
+  const double kink = distance / (preferred + least);
+  for (double k : {std::floor(kink), std::ceil(kink)}) {
     if (k >= fewest) best = std::min(best, at(k));
   }
   return best;
@@ -57,8 +60,18 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
   auto slot = [&](std::int64_t k) { return static_cast<std::size_t>(k - from); };
 
   std::priority_queue<Entry, std::vector<Entry>, Later> open;
+  double least = 1e9;  // the least deviation from the preferred length any candidate length has
+  for (std::int64_t l = lengths.min; l <= lengths.max; ++l) {
+    least = std::min(least, std::abs(static_cast<double>(l) * res - body.step_length));
+  }
+  least = std::max(0.0, least - 1e-12);
   auto h = [&](std::int64_t k) {
-    return cost_to_go(settings.weights, goal_line - cache.x(k), body.step_length, longest);
+    return cost_to_go(settings.weights, goal_line - cache.x(k), body.step_length, least, longest);
+  };
+  auto overshoot = [&](std::int64_t k) {
+    const double beyond = cache.x(k) - (goal + 0.5 * res);
+    return beyond > 0 && reaches_goal(cache.x(k), goal, res) ? settings.weights.length_deviation * beyond
+                                                             : 0.0;
   };
   open.push({h(from), 0.0, from, -1});
   std::int64_t furthest = from, reached = -1;
@@ -67,7 +80,7 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
     open.pop();
     if (closed[slot(e.node)]) continue;
     if (!budget.spend()) break;
-    if (e.parent >= 0 && !cache.step(e.parent, e.node)) continue;  // the step is infeasible: not this way
+    if (e.parent >= 0 && !cache.feasible(e.parent, e.node)) continue;  // the step is infeasible: not this way
     closed[slot(e.node)] = 1;
     parent[slot(e.node)] = e.parent;
     furthest = std::max(furthest, e.node);
@@ -82,7 +95,7 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
       if (closed[slot(c)]) continue;
       const std::optional<Foothold> there = cache.foothold(c);
       if (!there) continue;
-      const double g = e.g + step_cost(settings.weights, body, *here, *there);
+      const double g = e.g + step_cost(settings.weights, body, *here, *there) + overshoot(c);
       open.push({g + h(c), g, c, e.node});
     }
   }

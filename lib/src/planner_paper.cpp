@@ -38,7 +38,7 @@ bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
   for (std::int64_t l : order) {
     const std::int64_t c = k + l;
     if (!cache_->foothold(c)) continue;
-    if (!cache_->step(k, c)) continue;
+    if (!cache_->feasible(k, c)) continue;
     if (search(c, remaining - 1, nullptr)) {
       if (first) *first = c;
       if (memo) {

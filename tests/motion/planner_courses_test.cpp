@@ -69,7 +69,7 @@ Exhaustive exhaustive_search(const Terrain& terrain, const Body& body, const Rou
       const long c = k + l;
       if (seen.count(c) || !hold(c)) continue;
       ++out.syntheses;
-      if (!cache.step(k, c)) continue;
+      if (!cache.feasible(k, c)) continue;
       seen.insert(c);
       queue.push_back(c);
     }
@@ -91,8 +91,9 @@ TEST(PlannerCourses, StepCacheAgreesWithTheEngine) {
       const std::optional<Foothold> fa = foothold_at(terrain, body, cache.x(a)),
                                     fb = foothold_at(terrain, body, cache.x(b));
       const bool engine = fa && fb && synthesise_step(terrain, body, *fa, *fb).ok();
-      EXPECT_EQ(cache.step(a, b) != nullptr, engine) << course.description << " " << a << " -> " << b;
-      EXPECT_EQ(cache.step(a, b) != nullptr, engine);  // and again, from the cache
+      EXPECT_EQ(cache.feasible(a, b), engine) << course.description << " " << a << " -> " << b;
+      EXPECT_EQ(cache.feasible(a, b), engine);  // and again, from the cache
+      EXPECT_EQ(cache.step(a, b) != nullptr, engine);
       feasible += engine;
     }
   }

@@ -147,14 +147,21 @@ double step_cost(const CostWeights& weights, const Body& body, Foothold from, Fo
 class StepCache {
  public:
   StepCache(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse = true);
-  // For plan_route: made for this terrain, origin, resolution and reuse, with a body of the same step geometry.
+  // For plan_route: made for this terrain, origin, resolution and reuse, with a body of the same step
+  // geometry.
   bool fits(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse) const;
 
   double x(std::int64_t k) const { return origin_ + static_cast<double>(k) * resolution_; }
   // Where a foot at grid point k stands, or nothing (foothold_at, cached).
   std::optional<Foothold> foothold(std::int64_t k);
-  // The step from grid point `from` to `to`, or nullptr when it is infeasible (or a foot is unsupported). The
-  // pointer stays valid as long as the cache and its body; without reuse only until the next call.
+  // Whether the step from grid point `from` to `to` is feasible (synthesise_step succeeds; both feet
+  // supported). With reuse, a step on open level ground (one level surface from one leg-plus-foot length
+  // behind the trailing ankle to as far beyond the leading one, so nothing else is within the step's reach)
+  // is the same step wherever it is taken: its feasibility is known from its length once one such step has
+  // been synthesised.
+  bool feasible(std::int64_t from, std::int64_t to);
+  // The step's geometry, or nullptr when it is infeasible (or a foot is unsupported). The pointer stays valid
+  // as long as the cache and its body; without reuse only until the next call.
   const StepGeometry* step(std::int64_t from, std::int64_t to);
   // Adopts a new body: keeps what is known when only speed or step_length changed, forgets it otherwise.
   void rebind(const Body& body);
@@ -174,6 +181,9 @@ class StepCache {
   std::size_t syntheses_ = 0;
   std::unordered_map<std::int64_t, std::optional<Foothold>> holds_;
   std::unordered_map<std::uint64_t, std::optional<StepGeometry>> steps_;
+  std::unordered_map<std::uint64_t, bool> known_;       // feasibility of (from, to) pairs
+  std::unordered_map<std::int64_t, bool> open_ground_;  // feasibility on open level ground, by length
+  bool on_open_ground(std::int64_t from, std::int64_t to);
   std::optional<StepGeometry> scratch_;
 };
 
@@ -183,9 +193,10 @@ class StepCache {
 Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                         const Route& route);
 
-// The same, sharing feasibility with other calls on the same terrain and body: the cache must have been made for
-// this terrain with origin route.from, the settings' resolution and reuse, and a body of the same step geometry
-// (otherwise invalid_argument). Planning several routes or searches from one start reuses every step known.
+// The same, sharing feasibility with other calls on the same terrain and body: the cache must have been made
+// for this terrain with origin route.from, the settings' resolution and reuse, and a body of the same step
+// geometry (otherwise invalid_argument). Planning several routes or searches from one start reuses every step
+// known.
 Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                         const Route& route, StepCache& cache);
 
