@@ -1,0 +1,114 @@
+// The exporter's API: formats from file names, option rules, the file wrapper (temporary file + rename;
+// nothing left behind on failure, an existing file untouched), statistics, and what each format starts with.
+#include "stride/x3d/export.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "test_walks.hpp"
+
+namespace stride::x3d {
+namespace {
+
+std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Export, FormatFromPath) {
+  EXPECT_EQ(format_from_path("walk.x3d"), Format::x3d);
+  EXPECT_EQ(format_from_path("dir/WALK.X3D"), Format::x3d);
+  EXPECT_EQ(format_from_path("walk.wrl"), Format::vrml);
+  EXPECT_EQ(format_from_path("walk.html"), Format::x3dom_html);
+  EXPECT_EQ(format_from_path("walk.xite.html"), Format::xite_html);
+  EXPECT_EQ(format_from_path("walk.svg"), std::nullopt);
+  EXPECT_EQ(format_from_path("x3d"), std::nullopt);
+}
+
+TEST(Export, ValidateNamesTheBrokenOption) {
+  EXPECT_TRUE(validate(ExportOptions{}).ok());
+  ExportOptions o;
+  o.x3d_version = "3.0";
+  EXPECT_EQ(validate(o).error().field, "x3d_version");
+  o = {};
+  o.joint_tolerance = 0;
+  EXPECT_EQ(validate(o).error().field, "joint_tolerance");
+  o = {};
+  o.foot_tolerance = std::nan("");
+  EXPECT_EQ(validate(o).error().field, "foot_tolerance");
+  o = {};
+  o.x_ite_script = "x.js\"><script>";
+  EXPECT_EQ(validate(o).error().field, "x_ite_script");
+  o = {};
+  o.title = "two\nlines";
+  EXPECT_EQ(validate(o).error().field, "title");
+}
+
+TEST(Export, RefusesAnEmptyMotion) {
+  const testing::Walk w = testing::flat_walk(2);
+  Motion empty;
+  std::ostringstream out;
+  const auto status = write_scene(out, w.terrain, empty, Format::x3d, {});
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
+  EXPECT_TRUE(out.str().empty());
+}
+
+TEST(Export, EachFormatStartsAsItShould) {
+  const testing::Walk w = testing::flat_walk(2);
+  const std::pair<Format, std::string> starts[] = {
+      {Format::x3d, "<?xml version=\"1.0\" encoding=\"UTF-8\"?>"},
+      {Format::vrml, "#VRML V2.0 utf8"},
+      {Format::x3dom_html, "<!DOCTYPE html>"},
+      {Format::xite_html, "<!DOCTYPE html>"}};
+  for (const auto& [format, start] : starts) {
+    std::ostringstream out;
+    ExportStats stats;
+    ASSERT_TRUE(write_scene(out, w.terrain, w.motion, format, {}, &stats).ok()) << to_string(format);
+    EXPECT_EQ(out.str().rfind(start, 0), 0u) << to_string(format);
+    EXPECT_EQ(stats.bytes, out.str().size());
+    EXPECT_GT(stats.frames, 10u);
+    EXPECT_EQ(stats.keys_per_interpolator.size(), 11u);  // root + hips, knees, ankles, shoulders, elbows
+  }
+  // X3DOM: no HAnim nodes, explicit closing tags; X_ITE: HAnim nodes.
+  std::ostringstream x3dom, xite;
+  ASSERT_TRUE(write_scene(x3dom, w.terrain, w.motion, Format::x3dom_html, {}).ok());
+  ASSERT_TRUE(write_scene(xite, w.terrain, w.motion, Format::xite_html, {}).ok());
+  EXPECT_EQ(x3dom.str().find("HAnim"), std::string::npos);
+  EXPECT_EQ(x3dom.str().find("/>", x3dom.str().find("<x3d")), std::string::npos);
+  EXPECT_NE(x3dom.str().find("</Transform>"), std::string::npos);
+  EXPECT_NE(xite.str().find("<HAnimHumanoid"), std::string::npos);
+}
+
+TEST(Export, FileWrapperReplacesAtomicallyAndLeavesNothingOnFailure) {
+  const testing::Walk w = testing::flat_walk(2);
+  const auto dir = testing::fresh_dir("export");
+  const auto path = dir / "walk.x3d";
+  ASSERT_TRUE(write_scene_file(path.string(), w.terrain, w.motion, Format::x3d, {}).ok());
+  const std::string first = read_all(path);
+  EXPECT_NE(first.find("<HAnimHumanoid"), std::string::npos);
+  // A failing export (invalid options) leaves the existing file as it was and no temporary file.
+  ExportOptions bad;
+  bad.x3d_version = "9";
+  const auto status = write_scene_file(path.string(), w.terrain, w.motion, Format::x3d, bad);
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.error().message.find(path.string()), std::string::npos) << status.error().message;
+  EXPECT_EQ(read_all(path), first);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1u);
+  // A directory that does not exist: an error naming the path, nothing created.
+  const auto missing = dir / "no" / "walk.wrl";
+  const auto s2 = write_scene_file(missing.string(), w.terrain, w.motion, Format::vrml, {});
+  ASSERT_FALSE(s2.ok());
+  EXPECT_NE(s2.error().message.find(missing.string()), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(missing));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace stride::x3d
