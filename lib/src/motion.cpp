@@ -26,7 +26,7 @@ Frame standing_frame(const Body& body, glm::dvec2 ankle, Foot raised_foot, doubl
   // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
   const LegAngles raised_leg = solve_leg(body, f.pelvis, raised, 0.0).value();
   (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
-  (raised_foot == Foot::left ? f.left_contact : f.right_contact) = lift > 0 ? Contact::none : Contact::flat;
+  (raised_foot == Foot::left ? f.left_contact : f.right_contact) = lift > 1e-9 ? Contact::none : Contact::flat;
   return f;
 }
 }  // namespace
@@ -99,6 +99,13 @@ std::size_t MotionBuilder::finish() {
   emit(time_, time_ + stop_time,
        [&](double s) { return standing_frame(body, ankle, lowering, 1 - s, Phase::stop); }, true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
+  // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
+  if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {
+    Frame f = standing_frame(body, ankle, lowering, 0.0, Phase::stop);
+    f.time = time_;
+    f.step = steps_ + 1;
+    motion_.frames.push_back(f);
+  }
   return first;
 }
 

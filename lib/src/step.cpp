@@ -75,7 +75,9 @@ double reach_with_knee(const Body& body, double knee) {
 // The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes within
 // `reach` of the pelvis. The distance from pelvis to ankle shrinks as the heel rises, so bisection finds it.
 Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis, double reach_limit) {
-  auto too_far = [&](double pitch) { return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit; };
+  auto too_far = [&](double pitch) {
+    return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
+  };
   if (!too_far(0.0)) return 0.0;
   double reach = -body.max_heel_rise;  // reaches
   if (too_far(reach)) {
@@ -87,6 +89,23 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
     (too_far(mid) ? short_of : reach) = mid;
   }
   return reach;
+}
+
+// The least heel rise that keeps the trailing ankle's dorsiflexion within 80% of its range with the pelvis at
+// `pelvis` (raising the heel plantarflexes the ankle).
+double heel_rise_for_ankle(const Body& body, const StepGeometry& g, glm::dvec2 pelvis) {
+  auto too_bent = [&](double pitch) {
+    const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, pitch), pitch);
+    return leg && leg->ankle > 0.8 * body.ankle.max;
+  };
+  if (!too_bent(0.0)) return 0.0;
+  double ok = -body.max_heel_rise, bent = 0.0;
+  if (too_bent(ok)) return ok;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (ok + bent);
+    (too_bent(mid) ? bent : ok) = mid;
+  }
+  return ok;
 }
 
 // Phase 1 pelvis: on the arc around the trailing ankle (radius and angle interpolated, an exact arc when both
@@ -138,6 +157,9 @@ double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 
 // leg smoothly (no sudden knee snap in the last frames).
 glm::dvec2 land_pelvis(const StepGeometry& g, double s);
 CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen) {
+  // Going down, the pelvis falls along a line while the foot must first clear the upper edge: there the curve is
+  // the paper's, in the world frame (land_ankle then ignores the pelvis).
+  if (g.kind == StepCase::down) return raised_curve(g.raised_beside_trailing, g.leading_ankle, raise, widen);
   const glm::dvec2 start = g.raised_beside_trailing - g.pelvis_kf1, end = g.leading_ankle - g.pelvis_kf2;
   const glm::dvec2 pelvis_velocity = (land_pelvis(g, 1.0) - land_pelvis(g, 1.0 - 1e-6)) / 1e-6;
   const glm::dvec2 forward_tangent = glm::dvec2{-end.y, end.x} / glm::length(end);
@@ -147,7 +169,16 @@ CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double wid
   return c;
 }
 glm::dvec2 land_ankle(const StepGeometry& g, double s, const CubicBezier& curve) {
+  if (g.kind == StepCase::down) return curve.at(s);
   return land_pelvis(g, s) + curve.at(s);
+}
+// Phase 1: the swinging foot is held flat, ready to land, unless that would take the ankle out of its range; then
+// it tilts just enough to keep the ankle at the range's edge.
+double land_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
+  const Result<LegAngles> leg = solve_leg(body, land_pelvis(g, s), ankle, 0.0);
+  if (!leg) return 0.0;  // out of reach: the leg check reports it
+  const double shank = leg->hip - leg->knee;
+  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
 }
 
 // KF3's pelvis x as a share of the step: the pelvis covers the second half of the step at an even mean speed
@@ -183,18 +214,21 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
   s = std::clamp(s, 0.0, 1.0);
   StepPose p;
   switch (phase) {
-    case Phase::land:
+    case Phase::land: {
       p.pelvis = land_pelvis(g, s);
       p.trailing = {g.trailing_ankle, 0.0, Contact::flat};
-      p.leading = {land_ankle(g, s, g.land_curve), 0.0, s < 1 ? Contact::none : Contact::flat};
+      const glm::dvec2 ankle = land_ankle(g, s, g.land_curve);
+      p.leading = {ankle, s < 1 ? land_pitch(body, g, s, ankle) : 0.0, s < 1 ? Contact::none : Contact::flat};
       break;
+    }
     case Phase::double_support: {
       p.pelvis = lerp(g.pelvis_kf2, g.pelvis_kf3, s);
       // The trailing knee's least flexion grows evenly from straight (KF2) to that of toe-off (KF3).
       const double reach = reach_with_knee(body, lerp(0.0, knee_at_toe_off, s));
       const Result<double> needed = heel_rise_needed(body, g, p.pelvis, reach);
       if (!needed) return needed.error();
-      const double pitch = *needed;
+      // The heel rises at least toward its KF3 pitch (late: s squared), more if the leg needs it.
+      const double pitch = std::min(*needed, g.trailing_pitch_kf3 * s * s);
       p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
@@ -272,7 +306,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     g.pelvis_kf3 = on_leading_arc;
     const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach_with_knee(body, knee_at_toe_off));
     if (!pitch) return pitch.error();
-    g.trailing_pitch_kf3 = *pitch;
+    // Going down the trailing shank leans far forward over its foot: the heel rises further if the ankle would
+    // otherwise pass 80% of its dorsiflexion.
+    g.trailing_pitch_kf3 = std::min(*pitch, heel_rise_for_ankle(body, g, g.pelvis_kf3));
   }
   const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
   if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, to.x);
@@ -291,8 +327,10 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   SwingProblem land;
   land.candidate = [&](double raise, double widen) { return land_curve_candidate(g, raise, widen); };
   land.ankle_at = [&](double s, const CubicBezier& curve) { return land_ankle(g, s, curve); };
-  land.foot_pitch = [](double, glm::dvec2) { return 0.0; };
-  land.leg_can_follow = [&](double s, glm::dvec2 ankle) { return leg_problem(body, land_pelvis(g, s), ankle, 0.0); };
+  land.foot_pitch = [&](double s, glm::dvec2 ankle) { return land_pitch(body, g, s, ankle); };
+  land.leg_can_follow = [&](double s, glm::dvec2 ankle) {
+    return leg_problem(body, land_pelvis(g, s), ankle, land_pitch(body, g, s, ankle));
+  };
   Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
   if (!land_curve) {
     Error e = land_curve.error();

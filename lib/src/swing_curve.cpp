@@ -45,6 +45,7 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
   const double max_raise = body.leg_length();
   double hit_x = std::nan("");
   std::string reach_reason;
+  bool ever_followable = false;
   for (double raise = 0; raise <= max_raise + 1e-12; raise += raise_step) {
     bool any_followable = false;
     for (double widen : widen_steps) {
@@ -70,8 +71,10 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
       if (clear && reason.empty()) return curve;
       if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
     }
-    // Raising further only takes the curve further from the hip's reach once no widening can be followed.
-    if (!any_followable && raise > 0) break;
+    // Raising further only takes the curve further from the hip's reach once, after heights the leg could follow,
+    // no widening can be followed any more.
+    if (any_followable) ever_followable = true;
+    if (ever_followable && !any_followable) break;
   }
   char text[256];
   if (std::isnan(hit_x)) {

@@ -3,8 +3,8 @@
 //
 // Default dimensions are an average adult taken from the H-Anim default joint centres (ISO/IEC 19774, metres,
 // Y up): hip 0.912, knee 0.487, ankle 0.066 above the ground, so thigh 0.425, shank 0.421 and ankle height 0.066.
-// Foot length 0.26 m (about 0.15 of a 1.75 m stature, Winter's anthropometric tables) split 0.06 behind the ankle
-// and 0.20 ahead of it. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers:
+// Foot length 0.24 m (a smaller adult foot: Winter's anthropometric tables give about 0.15 of stature) split 0.05
+// behind the ankle and 0.19 ahead of it, so a standard 0.26 m stair tread holds it with a 5 mm edge margin. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers:
 // 1.25 m/s preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
@@ -35,8 +35,8 @@ struct Body {
   double thigh = 0.425;         // hip joint centre to knee joint centre
   double shank = 0.421;         // knee to ankle
   double ankle_height = 0.066;  // ankle above the sole with the foot flat
-  double heel_length = 0.06;    // back of the heel behind the ankle, along the sole
-  double toe_length = 0.20;     // toe tip ahead of the ankle, along the sole
+  double heel_length = 0.05;    // back of the heel behind the ankle, along the sole
+  double toe_length = 0.19;     // toe tip ahead of the ankle, along the sole
   double hip_width = 0.18;      // between the hip joint centres (used by the scene, not the sagittal engine)
 
   // Joint ranges of motion, radians (healthy adult ranges, trimmed toward what walking uses).
@@ -50,7 +50,7 @@ struct Body {
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
   double clearance = 0.02;    // least gap between the swing sole and the terrain away from take-off and landing, m
-  double edge_margin = 0.02;  // a foot keeps this far from the edge of the surface it stands on, m
+  double edge_margin = 0.005;  // a foot keeps this far from the edge of the surface it stands on, m
 
   double leg_length() const { return thigh + shank; }  // hip to ankle, leg straight
   double foot_length() const { return heel_length + toe_length; }

@@ -13,15 +13,18 @@
 //          x = from + (0.5 + 0.5 d / (d + 0.45 (1 − d))) * (to − from) where d is the double-support share of the
 //          step (so the pelvis covers the second half of the step at an even mean speed); the trailing heel rises about its
 //          toe just as far as the leg needs to reach the pelvis with its knee bent 25 degrees (the knee starts to
-//          fold before toe-off; not at all if it reaches so flat-footed).
+//          fold before toe-off; not at all if it reaches so flat-footed), and going down further if needed to keep
+//          the trailing ankle within 80% of its dorsiflexion.
 //        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the same
 //          x with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is lower.
 //   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or on
-//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp).
+//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp), the foot held
+//        flat unless the ankle would leave its range, then tilted just enough to keep it at the range's edge.
 //   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3 (the
 //        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take the
 //        arc of infinite radius); the trailing knee bends evenly from straight to its toe-off flexion while the
-//        trailing heel rises about the toe just as far as the leg then needs to reach the pelvis.
+//        trailing heel rises about the toe as far as the leg then needs to reach the pelvis, and at least
+//        (KF3 pitch) × s², so it meets KF3 exactly.
 //   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from KF3
 //        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics; the
 //        trailing ankle swings along a second swing curve to its place beside the leading foot, raised; its ankle

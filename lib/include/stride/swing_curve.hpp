@@ -7,7 +7,7 @@
 // Going further than the paper (its §6 names the narrow control-point search as a cause of failed plans): the
 // control points are raised in 1 cm steps up to a full leg length and widened up to and past the endpoints' x,
 // and the lowest clear curve is kept. The search is a fixed, finite grid, so it always ends; it stops raising early
-// once no widening at a height keeps the middle of the curve within the leg's reach.
+// once, after heights the leg could follow, no widening keeps the middle of the curve within the leg's reach.
 //
 // The search is generic over how a candidate curve is made and how it maps to the ankle's place at each moment of
 // the phase (step.cpp lays the landing curve in the pelvis's frame, the passing curve in the world frame).
