@@ -6,6 +6,7 @@
 #include <libxml/tree.h>
 #include <libxml/xmlerror.h>
 #include <libxml/xmlschemas.h>
+#include <libxml/xmlversion.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -62,10 +63,32 @@ std::string tidy_message(std::string message) {
                         : "a number (write digits, e.g. 0.25; NaN and INF are not allowed)");
     }
   }
+  // "'x' is not a valid value of the atomic type 'positive'." -> what our types mean.
+  const std::pair<const char*, const char*> types[] = {
+      {"'number'", "a number (write digits, e.g. 0.25; NaN and INF are not allowed)"},
+      {"'positive'", "a number greater than 0 (NaN and INF are not allowed)"},
+      {"'nonNegative'", "a number of at least 0 (NaN and INF are not allowed)"},
+      {"'points'", "a list of at least two \"x h\" pairs of numbers"}};
+  const std::string atomic = "is not a valid value of the atomic type ";
+  if (auto at = message.find(atomic); at != std::string::npos) {
+    for (const auto& [type, meaning] : types) {
+      if (message.compare(at + atomic.size(), std::strlen(type), type) == 0) {
+        message = message.substr(0, at) + "is not " + meaning;
+        break;
+      }
+    }
+  }
   return message;
 }
 
-void collect_error(void* user_data, xmlErrorPtr error) {
+// libxml2 2.12 made the structured error const.
+#if LIBXML_VERSION >= 21200
+using ErrorArgument = const xmlError*;
+#else
+using ErrorArgument = xmlError*;
+#endif
+
+void collect_error(void* user_data, ErrorArgument error) {
   auto* collector = static_cast<ErrorCollector*>(user_data);
   if (error == nullptr || error->level == XML_ERR_WARNING) return;
   if (collector->problems.size() >= 50) {
@@ -279,6 +302,10 @@ void read_planner(ElementReader& r, const xmlNode* node, PlannerSettings& planne
   r.integer("nodeBudget", budget, 1, 1'000'000'000'000LL);
   planner.node_budget = static_cast<std::size_t>(budget);
   r.number("timeBudget", planner.time_budget);
+  if (auto reuse = attribute(node, "reuseFeasibility")) {
+    const std::string_view value = trim(*reuse);
+    planner.reuse_feasibility = value == "true" || value == "1";
+  }
 }
 
 std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node) {

@@ -106,6 +106,14 @@ std::vector<std::string> check_engine_rules(World& world, const WorldLines& line
   if (auto status = validate(world.route); !status) {
     problems.push_back(at(route_line) + "route attribute '" + attribute_for(status.error().field) +
                        "': " + status.error().message);
+  } else if (!world.terrain && lines.route == 0) {
+    // The terrain did not build, so the route's defaults could not be set: nothing more to say about it.
+  } else if (world.route.to <= world.route.from) {
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "route attribute 'to': %g must be ahead of 'from' (%g): walks go forward, +x",
+                  world.route.to, world.route.from);
+    problems.push_back(at(route_line) + text);
   } else if (world.terrain) {
     const double lo = world.terrain->start_x(), hi = world.terrain->end_x();
     char text[200];

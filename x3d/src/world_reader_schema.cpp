@@ -78,50 +78,51 @@ const char* world_schema() {
   </xs:element>
 
   <xs:complexType name="body">
-    <xs:annotation><xs:documentation>The walker (stride::Body). Engine rules: body.hpp, Body::validate.</xs:documentation></xs:annotation>
-    <xs:attribute name="thigh" type="number"><xs:annotation><xs:documentation>hip to knee, m, [0.1, 2], default 0.425</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="shank" type="number"><xs:annotation><xs:documentation>knee to ankle, m, [0.1, 2], default 0.421</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleHeight" type="number"><xs:annotation><xs:documentation>ankle above the sole, m, [0.01, 0.5], default 0.066</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="heelLength" type="number"><xs:annotation><xs:documentation>heel behind the ankle, m, [0, 0.5], default 0.06</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="toeLength" type="number"><xs:annotation><xs:documentation>toe tip ahead of the ankle, m, (0, 0.6], default 0.20</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipWidth" type="number"><xs:annotation><xs:documentation>between the hip joint centres (scene only), m, [0, 1], default 0.18</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipMin" type="number"><xs:annotation><xs:documentation>hip extension limit, deg, at most 0, default -30</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipMax" type="number"><xs:annotation><xs:documentation>hip flexion limit, deg, at least 0, default 100</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="kneeMin" type="number"><xs:annotation><xs:documentation>knee limit, deg, must be 0, default 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="kneeMax" type="number"><xs:annotation><xs:documentation>knee flexion limit, deg, (0, 170], default 130</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit, deg, at most 0, default -40</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit, deg, at least 0, default 30</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe, deg, (0, 80], default 35</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground, m, [0.1, 1.6 leg length], default 0.65</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground at mid-swing, m, [0, leg length / 2], default 0.05</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground, m/s, [0.1, 5], default 1.3</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="clearance" type="number"><xs:annotation><xs:documentation>least gap between swing sole and terrain, m, [0, 0.2], default 0.02</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="edgeMargin" type="number"><xs:annotation><xs:documentation>a foot keeps this far from an edge, m, [0, 0.1], default 0.02</xs:documentation></xs:annotation></xs:attribute>
+    <xs:annotation><xs:documentation>The walker (stride::Body). Defaults and rules: lib/include/stride/body.hpp (Body, Body::validate). An absent attribute keeps the engine default.</xs:documentation></xs:annotation>
+    <xs:attribute name="thigh" type="number"><xs:annotation><xs:documentation>hip to knee, m, [0.1, 2]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="shank" type="number"><xs:annotation><xs:documentation>knee to ankle, m, [0.1, 2]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleHeight" type="number"><xs:annotation><xs:documentation>ankle above the sole, m, [0.01, 0.5]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="heelLength" type="number"><xs:annotation><xs:documentation>heel behind the ankle, m, [0, 0.5]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="toeLength" type="number"><xs:annotation><xs:documentation>toe tip ahead of the ankle, m, (0, 0.6]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipWidth" type="number"><xs:annotation><xs:documentation>between the hip joint centres (scene only), m, [0, 1]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipMin" type="number"><xs:annotation><xs:documentation>hip extension limit, deg, at most 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipMax" type="number"><xs:annotation><xs:documentation>hip flexion limit, deg, at least 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="kneeMin" type="number"><xs:annotation><xs:documentation>knee limit, deg, must be 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="kneeMax" type="number"><xs:annotation><xs:documentation>knee flexion limit, deg, (0, 170]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit, deg, at most 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit, deg, at least 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe, deg, (0, 80]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground, m, [0.1, 1.6 leg length]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground at mid-swing, m, [0, leg length / 2]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground, m/s, [0.1, 5]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="clearance" type="number"><xs:annotation><xs:documentation>least gap between swing sole and terrain, m, [0, 0.2]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="edgeMargin" type="number"><xs:annotation><xs:documentation>a foot keeps this far from an edge, m, [0, 0.1]</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="planner">
-    <xs:annotation><xs:documentation>The footstep planner (stride::PlannerSettings, planner.hpp).</xs:documentation></xs:annotation>
+    <xs:annotation><xs:documentation>The footstep planner (stride::PlannerSettings). Defaults and rules: lib/include/stride/planner.hpp.</xs:documentation></xs:annotation>
     <xs:sequence>
       <xs:element name="weights" minOccurs="0">
         <xs:annotation><xs:documentation>Cost weights of Search::optimal (stride::CostWeights), dimensionless per unit.</xs:documentation></xs:annotation>
         <xs:complexType>
-          <xs:attribute name="perStep" type="number"><xs:annotation><xs:documentation>per step, default 1</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="lengthDeviation" type="number"><xs:annotation><xs:documentation>per m of |step - preferred step|, default 2</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="climb" type="number"><xs:annotation><xs:documentation>per m climbed, default 3</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="drop" type="number"><xs:annotation><xs:documentation>per m dropped, default 1.5</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="perStep" type="number"><xs:annotation><xs:documentation>per step</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="lengthDeviation" type="number"><xs:annotation><xs:documentation>per m of |step - preferred step|</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="climb" type="number"><xs:annotation><xs:documentation>per m climbed</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="drop" type="number"><xs:annotation><xs:documentation>per m dropped</xs:documentation></xs:annotation></xs:attribute>
         </xs:complexType>
       </xs:element>
     </xs:sequence>
     <xs:attribute name="search" type="search"><xs:annotation><xs:documentation>paper (the paper's depth-first look-ahead) or optimal (least cost over the route), default paper</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="lookahead" type="lookahead"><xs:annotation><xs:documentation>steps planned ahead, 1..6 or auto, default 3</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="resolution" type="positive"><xs:annotation><xs:documentation>spacing of candidate footholds, m, default 0.02</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="nodeBudget" type="xs:positiveInteger"><xs:annotation><xs:documentation>search nodes per planning call, default 2000000</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="timeBudget" type="positive"><xs:annotation><xs:documentation>planning time per call, s, default 10</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="lookahead" type="lookahead"><xs:annotation><xs:documentation>steps planned ahead, 1..6 or auto</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="resolution" type="positive"><xs:annotation><xs:documentation>spacing of candidate footholds, m</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="nodeBudget" type="xs:positiveInteger"><xs:annotation><xs:documentation>search nodes per planning call</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="reuseFeasibility" type="xs:boolean"><xs:annotation><xs:documentation>keep each step's feasibility once computed (true) or the paper's plain search (false); same plans, different time</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="timeBudget" type="positive"><xs:annotation><xs:documentation>planning time per call, s</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="motion">
     <xs:annotation><xs:documentation>Sampling of the walk (stride::WalkOptions).</xs:documentation></xs:annotation>
-    <xs:attribute name="fps" type="positive"><xs:annotation><xs:documentation>frames per second, [1, 1000], default 30</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="fps" type="positive"><xs:annotation><xs:documentation>frames per second, [1, 1000]</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="terrain">
@@ -175,9 +176,9 @@ const char* world_schema() {
         </xs:complexType>
       </xs:element>
     </xs:choice>
-    <xs:attribute name="startX" type="number"><xs:annotation><xs:documentation>x where the terrain starts, m, default 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="startHeight" type="number"><xs:annotation><xs:documentation>height where it starts, m, default 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="width" type="positive"><xs:annotation><xs:documentation>width across the walk, for scenes only, m, default 1.2</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="startX" type="number"><xs:annotation><xs:documentation>x where the terrain starts, m</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="startHeight" type="number"><xs:annotation><xs:documentation>height where it starts, m</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="width" type="positive"><xs:annotation><xs:documentation>width across the walk, for scenes only, m</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="route">

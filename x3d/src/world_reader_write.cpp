@@ -113,6 +113,8 @@ std::string write_world(const World& world) {
   planner.number_if("resolution", p.resolution, pd.resolution);
   if (p.node_budget != pd.node_budget) planner.add("nodeBudget", std::to_string(p.node_budget));
   planner.number_if("timeBudget", p.time_budget, pd.time_budget);
+  if (p.reuse_feasibility != pd.reuse_feasibility)
+    planner.add("reuseFeasibility", p.reuse_feasibility ? "true" : "false");
   Attributes weights;
   weights.number_if("perStep", p.weights.per_step, pd.weights.per_step);
   weights.number_if("lengthDeviation", p.weights.length_deviation, pd.weights.length_deviation);

@@ -1,0 +1,5 @@
+<world name="broken">
+  <terrain>
+    <flat length="2/>
+  </terrain>
+</world>

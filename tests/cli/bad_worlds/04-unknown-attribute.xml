@@ -1,0 +1,5 @@
+<world name="unknown attribute">
+  <terrain>
+    <flat length="2" colour="red"/>
+  </terrain>
+</world>

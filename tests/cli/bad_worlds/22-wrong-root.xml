@@ -1,0 +1,5 @@
+<scene name="not a world">
+  <terrain>
+    <flat length="4"/>
+  </terrain>
+</scene>
