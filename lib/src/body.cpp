@@ -31,7 +31,8 @@ std::vector<Error> Body::validate() const {
     if (!std::isfinite(r.min)) fail(min_field.c_str(), "must be a finite number");
     if (!std::isfinite(r.max)) fail(max_field.c_str(), "must be a finite number");
     if (!std::isfinite(r.min) || !std::isfinite(r.max)) return;
-    if (must_start_at_zero && r.min != 0) fail(min_field.c_str(), "must be 0 (a knee does not bend backwards)");
+    if (must_start_at_zero && r.min != 0)
+      fail(min_field.c_str(), "must be 0 (a knee does not bend backwards)");
     if (r.min > 0 || r.max < 0) fail(name, "range must contain 0 (standing straight)");
     if (r.min >= r.max) fail(name, "range must have min < max");
     if (r.max > max_hi || r.min < -max_hi) fail(name, "range is beyond what a human joint does");

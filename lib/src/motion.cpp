@@ -16,8 +16,8 @@ namespace {
 constexpr double start_time = 0.4;  // s to lift the first swing foot from standing to keyframe 1
 constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
 
-// One leg standing flat at `ankle`, the other raised `lift` (0..1 of the way to keyframe 1) above its own place
-// beside it: the start and stop phases.
+// One leg standing flat at `ankle`, the other raised `lift` (0..1 of the way to keyframe 1) above its own
+// place beside it: the start and stop phases.
 Frame standing_frame(const Body& body, glm::dvec2 ankle, Foot raised_foot, double lift, Phase phase) {
   Frame f;
   f.phase = phase;
@@ -26,7 +26,8 @@ Frame standing_frame(const Body& body, glm::dvec2 ankle, Foot raised_foot, doubl
   // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
   const LegAngles raised_leg = solve_leg(body, f.pelvis, raised, 0.0).value();
   (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
-  (raised_foot == Foot::left ? f.left_contact : f.right_contact) = lift > 1e-9 ? Contact::none : Contact::flat;
+  (raised_foot == Foot::left ? f.left_contact : f.right_contact) =
+      lift > 1e-9 ? Contact::none : Contact::flat;
   return f;
 }
 }  // namespace
@@ -37,10 +38,13 @@ MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : las
   motion_.footsteps.push_back({Foot::left, start, 0.0, 0.0, StepCase::flat});
   motion_.footsteps.push_back({Foot::right, start, 0.0, 0.0, StepCase::flat});
   const glm::dvec2 ankle{start.x, start.height + body.ankle_height};
-  emit(0.0, start_time, [&](double s) { return standing_frame(body, ankle, leading_, s, Phase::start); }, false);
+  emit(
+      0.0, start_time, [&](double s) { return standing_frame(body, ankle, leading_, s, Phase::start); },
+      false);
 }
 
-void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double s)>& pose_at, bool include_end) {
+void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double s)>& pose_at,
+                         bool include_end) {
   // Frame k is at k / fps and belongs to the piece with t0 <= k / fps < t1 (<= t1 for the last piece).
   const double fps = motion_.fps;
   for (std::size_t k = motion_.frames.size();; ++k) {
@@ -62,8 +66,8 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
   const StepTiming timing = step_timing(body, step.from, step.to);
   const Foot leading = leading_, trailing = other(leading_);
   auto frame_of = [&](Phase phase, double s) {
-    // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks keeps
-    // the previous frame rather than inventing one.
+    // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks
+    // keeps the previous frame rather than inventing one.
     const Result<StepPose> pose = step_pose(body, step, phase, s);
     if (!pose) return motion_.frames.empty() ? Frame{} : motion_.frames.back();
     Frame f;
@@ -76,13 +80,16 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
     return f;
   };
   double t = time_;
-  emit(t, t + timing.land, [&](double s) { return frame_of(Phase::land, s); }, false);
+  emit(
+      t, t + timing.land, [&](double s) { return frame_of(Phase::land, s); }, false);
   t += timing.land;
   const double length = step.to.x - step.from.x;
   motion_.footsteps.push_back({leading, step.to, t, length, step.kind});
-  emit(t, t + timing.double_support, [&](double s) { return frame_of(Phase::double_support, s); }, false);
+  emit(
+      t, t + timing.double_support, [&](double s) { return frame_of(Phase::double_support, s); }, false);
   t += timing.double_support;
-  emit(t, t + timing.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
+  emit(
+      t, t + timing.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
   motion_.body = body;
   last_ = step.to;
   leading_ = trailing;
@@ -96,8 +103,9 @@ std::size_t MotionBuilder::finish() {
   const Body& body = motion_.body;
   const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
   const Foot lowering = leading_;
-  emit(time_, time_ + stop_time,
-       [&](double s) { return standing_frame(body, ankle, lowering, 1 - s, Phase::stop); }, true);
+  emit(
+      time_, time_ + stop_time,
+      [&](double s) { return standing_frame(body, ankle, lowering, 1 - s, Phase::stop); }, true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {
@@ -116,7 +124,8 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
   }
   if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
   if (footholds.size() < 2) {
-    return Error{ErrorKind::invalid_argument, "a walk needs at least two footholds", "footholds", std::nan(""), -1};
+    return Error{ErrorKind::invalid_argument, "a walk needs at least two footholds", "footholds",
+                 std::nan(""), -1};
   }
   std::vector<Foothold> holds;
   holds.reserve(footholds.size());
@@ -124,13 +133,14 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
     const double x = footholds[i];
     char text[160];
     if (!std::isfinite(x) || (i > 0 && x <= footholds[i - 1])) {
-      std::snprintf(text, sizeof text, "foothold %zu (x = %g) must be finite and ahead of the one before", i, x);
+      std::snprintf(text, sizeof text, "foothold %zu (x = %g) must be finite and ahead of the one before", i,
+                    x);
       return Error{ErrorKind::invalid_argument, text, "footholds", x, static_cast<int>(i)};
     }
     const std::optional<Foothold> hold = foothold_at(terrain, body, x);
     if (!hold) {
-      std::snprintf(text, sizeof text, "foothold %zu at x = %.3f m is not on a level surface wide enough for the foot",
-                    i, x);
+      std::snprintf(text, sizeof text,
+                    "foothold %zu at x = %.3f m is not on a level surface wide enough for the foot", i, x);
       return Error{ErrorKind::infeasible, text, "footholds", x, static_cast<int>(i)};
     }
     holds.push_back(*hold);

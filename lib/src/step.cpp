@@ -8,20 +8,28 @@ namespace stride {
 
 const char* to_string(StepCase c) {
   switch (c) {
-    case StepCase::flat: return "flat";
-    case StepCase::up: return "up";
-    case StepCase::down: return "down";
+    case StepCase::flat:
+      return "flat";
+    case StepCase::up:
+      return "up";
+    case StepCase::down:
+      return "down";
   }
   return "?";
 }
 
 const char* to_string(Phase p) {
   switch (p) {
-    case Phase::start: return "start";
-    case Phase::land: return "land";
-    case Phase::double_support: return "double_support";
-    case Phase::pass: return "pass";
-    case Phase::stop: return "stop";
+    case Phase::start:
+      return "start";
+    case Phase::land:
+      return "land";
+    case Phase::double_support:
+      return "double_support";
+    case Phase::pass:
+      return "pass";
+    case Phase::stop:
+      return "stop";
   }
   return "?";
 }
@@ -37,16 +45,19 @@ namespace {
 
 double double_support_share(StepCase c) {
   switch (c) {
-    case StepCase::flat: return 0.20;
-    case StepCase::up: return 0.25;
-    case StepCase::down: return 0.30;
+    case StepCase::flat:
+      return 0.20;
+    case StepCase::up:
+      return 0.25;
+    case StepCase::down:
+      return 0.30;
   }
   return 0.2;
 }
 
-constexpr double min_step_time = 0.5;      // s: at most 120 steps per minute
-constexpr double climb_slowdown = 1.5;     // extra share of step time per metre of height change
-constexpr int checks_per_phase = 24;       // samples per phase at which a step is checked
+constexpr double min_step_time = 0.5;   // s: at most 120 steps per minute
+constexpr double climb_slowdown = 1.5;  // extra share of step time per metre of height change
+constexpr int checks_per_phase = 24;    // samples per phase at which a step is checked
 // The landing phase takes a little more of the swing than the passing one: the knee has to straighten fully
 // before the foot lands, and must not snap straight in the last frame.
 constexpr double land_share_of_swing = 0.55;
@@ -62,8 +73,8 @@ glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
   return ankle_from_toe(body, toe_point(body, g.trailing_ankle, 0.0), pitch);
 }
 
-// At toe-off the trailing knee is already bent this much (it starts to fold before the toe leaves the ground, and
-// a straight leg could not follow the pelvis forward as the swing starts).
+// At toe-off the trailing knee is already bent this much (it starts to fold before the toe leaves the ground,
+// and a straight leg could not follow the pelvis forward as the swing starts).
 constexpr double knee_at_toe_off = 25 * degrees;
 
 // Hip-to-ankle distance of a leg with the knee bent by `knee`.
@@ -72,9 +83,11 @@ double reach_with_knee(const Body& body, double knee) {
                    2 * body.thigh * body.shank * std::cos(knee));
 }
 
-// The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes within
-// `reach` of the pelvis. The distance from pelvis to ankle shrinks as the heel rises, so bisection finds it.
-Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis, double reach_limit) {
+// The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes
+// within `reach` of the pelvis. The distance from pelvis to ankle shrinks as the heel rises, so bisection
+// finds it.
+Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis,
+                                double reach_limit) {
   auto too_far = [&](double pitch) {
     return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
   };
@@ -118,21 +131,22 @@ glm::dvec2 land_pelvis(const StepGeometry& g, double s) {
   return g.trailing_ankle + radius * glm::dvec2{std::sin(angle), std::cos(angle)};
 }
 
-// Phase 3: the standing leg's angles interpolated, and the pelvis found from them by forward kinematics upward from
-// the flat leading foot.
+// Phase 3: the standing leg's angles interpolated, and the pelvis found from them by forward kinematics
+// upward from the flat leading foot.
 LegAngles pass_leading_angles(const StepGeometry& g, double s) {
-  return {lerp(g.leading_kf3.hip, g.leading_next_kf1.hip, s), lerp(g.leading_kf3.knee, g.leading_next_kf1.knee, s),
+  return {lerp(g.leading_kf3.hip, g.leading_next_kf1.hip, s),
+          lerp(g.leading_kf3.knee, g.leading_next_kf1.knee, s),
           lerp(g.leading_kf3.ankle, g.leading_next_kf1.ankle, s)};
 }
 glm::dvec2 pass_pelvis(const Body& body, const StepGeometry& g, double s) {
   const LegAngles a = pass_leading_angles(g, s);
-  const double shank = -a.ankle;          // foot flat: pitch 0 = shank + ankle
-  const double thigh = shank + a.knee;    // thigh = shank + knee
+  const double shank = -a.ankle;        // foot flat: pitch 0 = shank + ankle
+  const double thigh = shank + a.knee;  // thigh = shank + knee
   return g.leading_ankle - body.shank * down_along(shank) - body.thigh * down_along(thigh);
 }
 
-// Phase 3's swing curve is also laid in the pelvis's frame: the foot's path relative to the hip is what the knee
-// follows, so this keeps the knee's folding and unfolding even.
+// Phase 3's swing curve is also laid in the pelvis's frame: the foot's path relative to the hip is what the
+// knee follows, so this keeps the knee's folding and unfolding even.
 glm::dvec2 pass_ankle(const Body& body, const StepGeometry& g, double s, const CubicBezier& curve) {
   return pass_pelvis(body, g, s) + curve.at(s);
 }
@@ -142,23 +156,23 @@ glm::dvec2 pass_ankle(const Body& body, const StepGeometry& g, double s, const C
 double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
   const Result<LegAngles> leg = solve_leg(body, pass_pelvis(body, g, s), ankle, 0.0);
   if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
-  // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in swing to
-  // clear the ground), most in mid-swing, and never beyond the range.
+  // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in
+  // swing to clear the ground), most in mid-swing, and never beyond the range.
   const double between = lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
   const double toe_up = std::max(0.0, 0.8 * body.ankle.max - between) * std::sin(3.14159265358979323846 * s);
   return (leg->hip - leg->knee) + between + toe_up;
 }
 
-// Phase 1's swing curve is laid in the pelvis's frame (engine axes, origin at the moving pelvis), from the raised
-// foot at KF1 to the landed foot at KF2. The paper's search moves the first control point (raised and widened);
-// the second is fixed by how the foot lands: on the tangent of the leg's reach circle at KF2, on the side that
-// swings the leg back (terminal-swing retraction), as far as makes the foot's horizontal speed zero at contact.
-// So the foot comes down without skidding, and where the leg lands straight its length approaches the straight
-// leg smoothly (no sudden knee snap in the last frames).
+// Phase 1's swing curve is laid in the pelvis's frame (engine axes, origin at the moving pelvis), from the
+// raised foot at KF1 to the landed foot at KF2. The paper's search moves the first control point (raised and
+// widened); the second is fixed by how the foot lands: on the tangent of the leg's reach circle at KF2, on
+// the side that swings the leg back (terminal-swing retraction), as far as makes the foot's horizontal speed
+// zero at contact. So the foot comes down without skidding, and where the leg lands straight its length
+// approaches the straight leg smoothly (no sudden knee snap in the last frames).
 glm::dvec2 land_pelvis(const StepGeometry& g, double s);
 CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen) {
-  // Going down, the pelvis falls along a line while the foot must first clear the upper edge: there the curve is
-  // the paper's, in the world frame (land_ankle then ignores the pelvis).
+  // Going down, the pelvis falls along a line while the foot must first clear the upper edge: there the curve
+  // is the paper's, in the world frame (land_ankle then ignores the pelvis).
   if (g.kind == StepCase::down) return raised_curve(g.raised_beside_trailing, g.leading_ankle, raise, widen);
   const glm::dvec2 start = g.raised_beside_trailing - g.pelvis_kf1, end = g.leading_ankle - g.pelvis_kf2;
   const glm::dvec2 pelvis_velocity = (land_pelvis(g, 1.0) - land_pelvis(g, 1.0 - 1e-6)) / 1e-6;
@@ -172,8 +186,8 @@ glm::dvec2 land_ankle(const StepGeometry& g, double s, const CubicBezier& curve)
   if (g.kind == StepCase::down) return curve.at(s);
   return land_pelvis(g, s) + curve.at(s);
 }
-// Phase 1: the swinging foot is held flat, ready to land, unless that would take the ankle out of its range; then
-// it tilts just enough to keep the ankle at the range's edge.
+// Phase 1: the swinging foot is held flat, ready to land, unless that would take the ankle out of its range;
+// then it tilts just enough to keep the ankle at the range's edge.
 double land_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
   const Result<LegAngles> leg = solve_leg(body, land_pelvis(g, s), ankle, 0.0);
   if (!leg) return 0.0;  // out of reach: the leg check reports it
@@ -205,7 +219,8 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
 }
 
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {
-  const std::optional<double> h = terrain.support_height(x - body.heel_length, x + body.toe_length, body.edge_margin);
+  const std::optional<double> h =
+      terrain.support_height(x - body.heel_length, x + body.toe_length, body.edge_margin);
   if (!h) return std::nullopt;
   return Foothold{x, *h};
 }
@@ -242,7 +257,8 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     }
     case Phase::start:
     case Phase::stop:
-      return Error{ErrorKind::invalid_argument, "step_pose takes the land, double_support or pass phase", "phase", std::nan(""), -1};
+      return Error{ErrorKind::invalid_argument, "step_pose takes the land, double_support or pass phase",
+                   "phase", std::nan(""), -1};
   }
   const Result<LegAngles> trailing = solve_leg(body, p.pelvis, p.trailing.ankle, p.trailing.pitch);
   if (!trailing) return trailing.error();
@@ -263,7 +279,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   for (const Foothold* f : {&from, &to}) {
     const std::optional<Foothold> standing = foothold_at(terrain, body, f->x);
     if (!standing || std::abs(standing->height - f->height) > 1e-9) {
-      std::snprintf(text, sizeof text, "the foot at x = %.3f m is not fully supported on one level surface", f->x);
+      std::snprintf(text, sizeof text, "the foot at x = %.3f m is not fully supported on one level surface",
+                    f->x);
       return infeasible(text, f->x);
     }
   }
@@ -280,23 +297,28 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   g.pelvis_kf1 = g.trailing_ankle + glm::dvec2{0, leg};
   g.pelvis_next_kf1 = g.leading_ankle + glm::dvec2{0, leg};
 
-  // KF2: pelvis halfway, the lower foot's leg straight (flat: the lower of the two, so the other one reaches).
+  // KF2: pelvis halfway, the lower foot's leg straight (flat: the lower of the two, so the other one
+  // reaches).
   const double half = 0.5 * dx;
   if (half >= leg) return infeasible("the step is longer than two legs can span", to.x);
-  const glm::dvec2 lower = g.kind == StepCase::up ? g.trailing_ankle
-                           : g.kind == StepCase::down ? g.leading_ankle
-                           : (g.trailing_ankle.y <= g.leading_ankle.y ? g.trailing_ankle : g.leading_ankle);
+  const glm::dvec2 lower =
+      g.kind == StepCase::up ? g.trailing_ankle
+      : g.kind == StepCase::down
+          ? g.leading_ankle
+          : (g.trailing_ankle.y <= g.leading_ankle.y ? g.trailing_ankle : g.leading_ankle);
   g.pelvis_kf2 = {from.x + half, lower.y + std::sqrt(leg * leg - half * half)};
 
   // KF3.
   const double x3 = from.x + kf3_share(g.double_support_share) * dx;
   const double behind_leading = to.x - x3;
-  const glm::dvec2 on_leading_arc{x3, g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
+  const glm::dvec2 on_leading_arc{x3,
+                                  g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
   if (g.kind == StepCase::up) {
     g.trailing_pitch_kf3 = -body.max_heel_rise;
     const glm::dvec2 heel_up = rolled_ankle(body, g, g.trailing_pitch_kf3);
     const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
-    if (std::abs(ahead) >= reach) return infeasible("the trailing leg cannot reach the pelvis at toe-off", from.x);
+    if (std::abs(ahead) >= reach)
+      return infeasible("the trailing leg cannot reach the pelvis at toe-off", from.x);
     g.pelvis_kf3 = {x3, std::min(heel_up.y + std::sqrt(reach * reach - ahead * ahead), on_leading_arc.y)};
     // Where the leading leg held the pelvis lower, the heel need not rise as far.
     const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach);
@@ -304,10 +326,11 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     g.trailing_pitch_kf3 = *pitch;
   } else {
     g.pelvis_kf3 = on_leading_arc;
-    const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach_with_knee(body, knee_at_toe_off));
+    const Result<double> pitch =
+        heel_rise_needed(body, g, g.pelvis_kf3, reach_with_knee(body, knee_at_toe_off));
     if (!pitch) return pitch.error();
-    // Going down the trailing shank leans far forward over its foot: the heel rises further if the ankle would
-    // otherwise pass 80% of its dorsiflexion.
+    // Going down the trailing shank leans far forward over its foot: the heel rises further if the ankle
+    // would otherwise pass 80% of its dorsiflexion.
     g.trailing_pitch_kf3 = std::min(*pitch, heel_rise_for_ankle(body, g, g.pelvis_kf3));
   }
   const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
@@ -318,12 +341,14 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
       solve_leg(body, g.pelvis_kf3, rolled_ankle(body, g, g.trailing_pitch_kf3), g.trailing_pitch_kf3);
   if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, from.x);
   g.trailing_ankle_kf3 = trailing_kf3->ankle;
-  const Result<LegAngles> trailing_next_kf1 = solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading, 0.0);
-  if (!trailing_next_kf1) return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
+  const Result<LegAngles> trailing_next_kf1 =
+      solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading, 0.0);
+  if (!trailing_next_kf1)
+    return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
   g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
 
-  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve laid
-  // in the pelvis's frame (see land_curve_candidate).
+  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve
+  // laid in the pelvis's frame (see land_curve_candidate).
   SwingProblem land;
   land.candidate = [&](double raise, double widen) { return land_curve_candidate(g, raise, widen); };
   land.ankle_at = [&](double s, const CubicBezier& curve) { return land_ankle(g, s, curve); };
@@ -372,7 +397,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
         problem = "leading leg " + w;
       }
       if (!problem.empty()) {
-        std::snprintf(text, sizeof text, "%s phase at %.0f%%: %s", to_string(phase), 100.0 * s, problem.c_str());
+        std::snprintf(text, sizeof text, "%s phase at %.0f%%: %s", to_string(phase), 100.0 * s,
+                      problem.c_str());
         return infeasible(text, pose ? pose->pelvis.x : from.x);
       }
     }

@@ -35,7 +35,8 @@ double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle
 }
 
 namespace {
-// How far apart the control points are tried at each height, in order: the paper's midpoint first, then apart.
+// How far apart the control points are tried at each height, in order: the paper's midpoint first, then
+// apart.
 constexpr std::array<double, 7> widen_steps{0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5};
 constexpr double raise_step = 0.01;  // m
 }  // namespace
@@ -55,7 +56,8 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
       for (int i = 0; i <= samples && clear; ++i) {
         const double s = static_cast<double>(i) / samples;
         const glm::dvec2 ankle = problem.ankle_at(s, curve);
-        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) < required_clearance(body, s) - 1e-9) {
+        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) <
+            required_clearance(body, s) - 1e-9) {
           clear = false;
           if (std::isnan(hit_x)) hit_x = ankle.x;
         }
@@ -71,14 +73,15 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
       if (clear && reason.empty()) return curve;
       if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
     }
-    // Raising further only takes the curve further from the hip's reach once, after heights the leg could follow,
-    // no widening can be followed any more.
+    // Raising further only takes the curve further from the hip's reach once, after heights the leg could
+    // follow, no widening can be followed any more.
     if (any_followable) ever_followable = true;
     if (ever_followable && !any_followable) break;
   }
   char text[256];
   if (std::isnan(hit_x)) {
-    std::snprintf(text, sizeof text, "the swing leg cannot follow any swing curve (%s)", reach_reason.c_str());
+    std::snprintf(text, sizeof text, "the swing leg cannot follow any swing curve (%s)",
+                  reach_reason.c_str());
   } else {
     std::snprintf(text, sizeof text,
                   "no swing curve clears the terrain at x = %.3f m within the leg's reach (%s)", hit_x,

@@ -49,19 +49,26 @@ TerrainFeature TerrainFeature::profile(std::vector<glm::dvec2> points) {
 
 const char* to_string(TerrainFeature::Kind kind) {
   switch (kind) {
-    case TerrainFeature::Kind::flat: return "flat";
-    case TerrainFeature::Kind::step: return "step";
-    case TerrainFeature::Kind::stairs: return "stairs";
-    case TerrainFeature::Kind::block: return "block";
-    case TerrainFeature::Kind::gap: return "gap";
-    case TerrainFeature::Kind::profile: return "profile";
+    case TerrainFeature::Kind::flat:
+      return "flat";
+    case TerrainFeature::Kind::step:
+      return "step";
+    case TerrainFeature::Kind::stairs:
+      return "stairs";
+    case TerrainFeature::Kind::block:
+      return "block";
+    case TerrainFeature::Kind::gap:
+      return "gap";
+    case TerrainFeature::Kind::profile:
+      return "profile";
   }
   return "?";
 }
 
 namespace {
 
-Error feature_error(std::size_t index, const TerrainFeature& f, const std::string& field, const std::string& what) {
+Error feature_error(std::size_t index, const TerrainFeature& f, const std::string& field,
+                    const std::string& what) {
   Error e;
   e.kind = ErrorKind::invalid_argument;
   e.field = "terrain feature " + std::to_string(index + 1) + " (" + to_string(f.kind) + ")" +
@@ -152,8 +159,8 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
         break;
     }
     if (total_segments > max_terrain_segments) {
-      return feature_error(i, f, "", "makes the terrain longer than " + std::to_string(max_terrain_segments) +
-                                         " segments");
+      return feature_error(
+          i, f, "", "makes the terrain longer than " + std::to_string(max_terrain_segments) + " segments");
     }
     switch (f.kind) {
       case TerrainFeature::Kind::flat:
@@ -195,14 +202,16 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
     }
   }
   if (segments.empty()) {
-    return Error{ErrorKind::invalid_argument, "terrain has no length (only steps)", "terrain", std::nan(""), -1};
+    return Error{ErrorKind::invalid_argument, "terrain has no length (only steps)", "terrain", std::nan(""),
+                 -1};
   }
   return Terrain(std::move(segments));
 }
 
 Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
   if (points.size() < 2) {
-    return Error{ErrorKind::invalid_argument, "terrain needs at least two points", "terrain", std::nan(""), -1};
+    return Error{ErrorKind::invalid_argument, "terrain needs at least two points", "terrain", std::nan(""),
+                 -1};
   }
   if (points.size() > max_terrain_segments) {
     return Error{ErrorKind::invalid_argument, "terrain has too many points", "terrain", std::nan(""), -1};
@@ -252,7 +261,9 @@ double Terrain::clearance(glm::dvec2 p) const { return p.y - height_at(p.x); }
 
 double Terrain::lowest_clearance(glm::dvec2 a, glm::dvec2 b) const {
   if (b.x < a.x) std::swap(a, b);
-  auto line_z = [&](double x) { return b.x == a.x ? std::min(a.y, b.y) : a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y); };
+  auto line_z = [&](double x) {
+    return b.x == a.x ? std::min(a.y, b.y) : a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y);
+  };
   double lowest = std::min(a.y - height_at(a.x), b.y - height_at(b.x));
   // The difference is linear between terrain vertices, so its minimum is at a vertex or an end.
   for (std::size_t i = segment_index(a.x); i < segments_.size() && segments_[i].x0 <= b.x; ++i) {
@@ -283,8 +294,8 @@ std::optional<double> Terrain::support_height(double heel_x, double toe_x, doubl
   const double from = heel_x - edge_margin, to = toe_x + edge_margin;
   if (from < start_x() || to > end_x()) return std::nullopt;
   std::size_t i = segment_index(from);
-  // segment_index gives the first segment with x1 >= from; if from sits exactly on its end, the surface is the
-  // next one.
+  // segment_index gives the first segment with x1 >= from; if from sits exactly on its end, the surface is
+  // the next one.
   if (segments_[i].x1 == from && i + 1 < segments_.size()) ++i;
   const TerrainSegment& first = segments_[i];
   if (!first.solid || !first.level()) return std::nullopt;

@@ -20,8 +20,8 @@ void BM_LegIk(benchmark::State& state) {
 BENCHMARK(BM_LegIk);
 
 Terrain stairs_up() {
-  return Terrain::from_features(
-             std::vector{TerrainFeature::flat(2), TerrainFeature::stairs(12, 0.17, 0.30), TerrainFeature::flat(2)})
+  return Terrain::from_features(std::vector{TerrainFeature::flat(2), TerrainFeature::stairs(12, 0.17, 0.30),
+                                            TerrainFeature::flat(2)})
       .value();
 }
 

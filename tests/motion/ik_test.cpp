@@ -47,9 +47,9 @@ TEST(LegIk, StraightLegAtFullReach) {
 TEST(LegIk, UnreachableTargetsAreRejectedNeverNaN) {
   const Body body;
   const glm::dvec2 hip{0, 1};
-  for (const glm::dvec2 ankle : {glm::dvec2{0, 1 - body.leg_length() - 1e-6}, glm::dvec2{2, 0}, glm::dvec2{0, 1},
-                                 glm::dvec2{0.001, 1}, glm::dvec2{std::nan(""), 0},
-                                 glm::dvec2{INFINITY, 0}}) {
+  for (const glm::dvec2 ankle :
+       {glm::dvec2{0, 1 - body.leg_length() - 1e-6}, glm::dvec2{2, 0}, glm::dvec2{0, 1}, glm::dvec2{0.001, 1},
+        glm::dvec2{std::nan(""), 0}, glm::dvec2{INFINITY, 0}}) {
     const Result<LegAngles> a = solve_leg(body, hip, ankle, 0.0);
     ASSERT_FALSE(a.ok()) << ankle.x << " " << ankle.y;
     EXPECT_EQ(a.error().kind, ErrorKind::unreachable);

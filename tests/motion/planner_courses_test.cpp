@@ -140,7 +140,8 @@ TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasur
       }
       // Joint angle jumps are a known engine gap (issue 2 open), counted and reported as a skip below.
       EXPECT_TRUE(testing::hard_failures(failures).empty())
-          << who << " walk fails check_walk:\n" << testing::join(testing::hard_failures(failures));
+          << who << " walk fails check_walk:\n"
+          << testing::join(testing::hard_failures(failures));
     };
 
     walked.clear();

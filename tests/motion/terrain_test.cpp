@@ -25,8 +25,9 @@ TEST(Terrain, FeaturesLaidEndToEnd) {
 }
 
 TEST(Terrain, SupportNeedsOneLevelSolidSurfaceWithMargin) {
-  const Terrain t = Terrain::from_features(std::vector{F::flat(1), F::step(0.1), F::flat(1), F::gap(0.3), F::flat(1)})
-                        .value();
+  const Terrain t =
+      Terrain::from_features(std::vector{F::flat(1), F::step(0.1), F::flat(1), F::gap(0.3), F::flat(1)})
+          .value();
   EXPECT_EQ(t.support_height(0.2, 0.46, 0.02), 0.0);
   EXPECT_FALSE(t.support_height(0.8, 1.06, 0.02)) << "across the riser";
   EXPECT_FALSE(t.support_height(0.72, 0.99, 0.02)) << "inside the margin of the edge";
@@ -45,7 +46,8 @@ TEST(Terrain, LowestClearanceSeesEveryVertex) {
 
 TEST(Terrain, ProfilePointsAreRelativeAndMayJump) {
   const Terrain t =
-      Terrain::from_features(std::vector{F::flat(1), F::profile({{0, 0}, {1, 0}, {1, 0.2}, {2, 0.2}})}).value();
+      Terrain::from_features(std::vector{F::flat(1), F::profile({{0, 0}, {1, 0}, {1, 0.2}, {2, 0.2}})})
+          .value();
   EXPECT_DOUBLE_EQ(t.height_at(1.5), 0);
   EXPECT_DOUBLE_EQ(t.height_at(2.5), 0.2);
   EXPECT_EQ(t.support_height(2.2, 2.5, 0.02), 0.2);

@@ -1,8 +1,9 @@
 #pragma once
 // Per-frame checks of a synthesised walk, shared by the engine and planner tests:
-//   no sole point below the terrain by more than 1 mm; a foot in flat contact keeps heel and toe where they were
-//   set down (0.5 mm), one on its toe keeps the toe; no joint outside its range; no joint angle changes by more than
-//   10 degrees from one frame to the next (at 30 fps). Returns a list of failures, empty when the walk is sound.
+//   no sole point below the terrain by more than 1 mm; a foot in flat contact keeps heel and toe where they
+//   were set down (0.5 mm), one on its toe keeps the toe; no joint outside its range; no joint angle changes
+//   by more than 10 degrees from one frame to the next (at 30 fps). Returns a list of failures, empty when
+//   the walk is sound.
 
 #include <cmath>
 #include <cstdio>
@@ -14,9 +15,9 @@
 namespace stride::testing {
 
 struct WalkCheckLimits {
-  double sink = 0.001;              // m
-  double slide = 0.0005;            // m
-  double jump = 10 * degrees;       // rad between consecutive frames
+  double sink = 0.001;         // m
+  double slide = 0.0005;       // m
+  double jump = 10 * degrees;  // rad between consecutive frames
 };
 
 inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion& motion,
@@ -41,9 +42,11 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
       const LegPoints p = frame_leg(body, f, foot);
       const double sink = std::min(terrain.clearance(p.heel), terrain.clearance(p.toe));
       const double sole = terrain.lowest_clearance(p.heel, p.toe);
-      if (std::min(sink, sole) < -limits.sink) fail(k, "sole below the terrain by (m)", -std::min(sink, sole));
+      if (std::min(sink, sole) < -limits.sink)
+        fail(k, "sole below the terrain by (m)", -std::min(sink, sole));
       const LegAngles& a = f.leg(foot);
-      if (!within_limits(body, a)) fail(k, (std::string(to_string(foot)) + " " + limit_violation(body, a)).c_str(), 0);
+      if (!within_limits(body, a))
+        fail(k, (std::string(to_string(foot)) + " " + limit_violation(body, a)).c_str(), 0);
       Anchor& anchor = anchors[foot == Foot::left ? 0 : 1];
       const Contact c = f.contact(foot);
       if (c == Contact::none) {
@@ -52,29 +55,36 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
                  (anchor.contact == Contact::toe && c == Contact::flat)) {
         // A new contact (or a change between flat and toe): from here on this is where the foot must stay.
         if (anchor.contact == Contact::flat && c == Contact::toe) {
-          if (glm::length(p.toe - anchor.toe) > limits.slide) fail(k, "toe moved at heel rise (m)", glm::length(p.toe - anchor.toe));
+          if (glm::length(p.toe - anchor.toe) > limits.slide)
+            fail(k, "toe moved at heel rise (m)", glm::length(p.toe - anchor.toe));
         }
         anchor = {c, p.heel, p.toe};
       } else {
-        const double moved = c == Contact::flat ? std::max(glm::length(p.heel - anchor.heel), glm::length(p.toe - anchor.toe))
-                                                : glm::length(p.toe - anchor.toe);
-        if (moved > limits.slide) fail(k, (std::string(to_string(foot)) + " stance foot slid (m)").c_str(), moved);
+        const double moved =
+            c == Contact::flat ? std::max(glm::length(p.heel - anchor.heel), glm::length(p.toe - anchor.toe))
+                               : glm::length(p.toe - anchor.toe);
+        if (moved > limits.slide)
+          fail(k, (std::string(to_string(foot)) + " stance foot slid (m)").c_str(), moved);
       }
       if (k > 0) {
         const LegAngles& b = motion.frames[k - 1].leg(foot);
-        const double jump = std::max({std::abs(a.hip - b.hip), std::abs(a.knee - b.knee), std::abs(a.ankle - b.ankle)});
-        if (jump > limits.jump) fail(k, (std::string(to_string(foot)) + " joint angle jump (deg)").c_str(), jump / degrees);
+        const double jump =
+            std::max({std::abs(a.hip - b.hip), std::abs(a.knee - b.knee), std::abs(a.ankle - b.ankle)});
+        if (jump > limits.jump)
+          fail(k, (std::string(to_string(foot)) + " joint angle jump (deg)").c_str(), jump / degrees);
       }
     }
   }
   return failures;
 }
 
-// The engine does not yet keep every joint within 10 degrees per frame on stairs and short steps (issue 2 is open
-// for it). Tests that walk such courses call this: sinking, sliding and joint limits fail the test as always; when
-// the only failures are angle jumps the test is reported SKIPPED with the count, so the gap stays visible in every
-// run and nothing passes silently.
-inline bool is_jump(const std::string& failure) { return failure.find("joint angle jump") != std::string::npos; }
+// The engine does not yet keep every joint within 10 degrees per frame on stairs and short steps (issue 2 is
+// open for it). Tests that walk such courses call this: sinking, sliding and joint limits fail the test as
+// always; when the only failures are angle jumps the test is reported SKIPPED with the count, so the gap
+// stays visible in every run and nothing passes silently.
+inline bool is_jump(const std::string& failure) {
+  return failure.find("joint angle jump") != std::string::npos;
+}
 inline std::vector<std::string> hard_failures(const std::vector<std::string>& failures) {
   std::vector<std::string> hard;
   for (const std::string& f : failures) {

@@ -10,15 +10,16 @@ namespace {
 
 using F = TerrainFeature;
 
-// A course and footholds for it, made together: the footholds are the ones a careful walker would choose, so every
-// step must synthesise and every frame pass the checks.
+// A course and footholds for it, made together: the footholds are the ones a careful walker would choose, so
+// every step must synthesise and every frame pass the checks.
 struct Course {
   std::vector<F> features;
   std::vector<double> footholds;
   std::string description;
 };
 
-// Ankle x that puts a foot on the tread starting at x0 (tread 0.30 fits the default foot with its edge margins).
+// Ankle x that puts a foot on the tread starting at x0 (tread 0.30 fits the default foot with its edge
+// margins).
 double on_tread(double x0, const Body& body) { return x0 + body.edge_margin + body.heel_length; }
 
 // Footholds spaced at most `step` along a flat piece from `from` (already a foothold) up to `last`.
@@ -60,8 +61,10 @@ Course random_course(unsigned seed) {
       const double rise = (kind == 0 ? 1 : -1) * uniform(0.08, 0.18);
       const double tread = uniform(0.30, 0.40);
       c.features.push_back(F::stairs(count, rise, tread));
-      c.description += " stairs(" + std::to_string(count) + "," + std::to_string(rise) + "," + std::to_string(tread) + ")";
-      for (int i = 0; i < count; ++i) c.footholds.push_back(on_tread(x + tread * i, body) + uniform(0, tread - 0.30));
+      c.description +=
+          " stairs(" + std::to_string(count) + "," + std::to_string(rise) + "," + std::to_string(tread) + ")";
+      for (int i = 0; i < count; ++i)
+        c.footholds.push_back(on_tread(x + tread * i, body) + uniform(0, tread - 0.30));
       x += tread * count;
     } else if (kind == 2) {  // a single step up or down onto a landing
       const double rise = uniform(-0.2, 0.2);
@@ -98,8 +101,8 @@ Course random_course(unsigned seed) {
   return c;
 }
 
-// Counts of the known engine gaps met by a test (issue 2): steps the engine cannot yet synthesise, and walks whose
-// only per-frame failures are joint angle jumps over 10 degrees.
+// Counts of the known engine gaps met by a test (issue 2): steps the engine cannot yet synthesise, and walks
+// whose only per-frame failures are joint angle jumps over 10 degrees.
 struct Gaps {
   int infeasible = 0, jumpy = 0;
   std::string first;
@@ -174,7 +177,8 @@ TEST(Walk, CadenceAndDoubleSupportAreBelievable) {
     ++walking;
     both += f.phase == Phase::double_support;
   }
-  EXPECT_NEAR(static_cast<double>(both) / walking, 0.20, 0.05) << "double support about 20% of the gait cycle";
+  EXPECT_NEAR(static_cast<double>(both) / static_cast<double>(walking), 0.20, 0.05)
+      << "double support about 20% of the gait cycle";
 }
 
 // Paper §5.2: the pelvis path is arc, line, arc on flat ground and up stairs, and line, line, arc going down.
@@ -192,7 +196,8 @@ PelvisShape pelvis_shape(const Terrain& terrain, Foothold from, Foothold to) {
   const StepGeometry g = synthesise_step(terrain, body, from, to).value();
   PelvisShape shape{0, 0, 0, 0, 0};
   auto sweep = [&](Phase phase, glm::dvec2 centre, double& spread, double& sagitta) {
-    const glm::dvec2 a = step_pose(body, g, phase, 0).value().pelvis, b = step_pose(body, g, phase, 1).value().pelvis;
+    const glm::dvec2 a = step_pose(body, g, phase, 0).value().pelvis,
+                     b = step_pose(body, g, phase, 1).value().pelvis;
     double lo = 1e9, hi = -1e9;
     for (int i = 0; i <= 50; ++i) {
       const glm::dvec2 p = step_pose(body, g, phase, i / 50.0).value().pelvis;
@@ -221,7 +226,8 @@ TEST(PelvisPath, ArcLineArcOnFlatGround) {
 }
 
 TEST(PelvisPath, ArcLineArcUpStairs) {
-  const Terrain terrain = Terrain::from_features(std::vector{F::flat(2), F::stairs(3, 0.17, 0.30), F::flat(2)}).value();
+  const Terrain terrain =
+      Terrain::from_features(std::vector{F::flat(2), F::stairs(3, 0.17, 0.30), F::flat(2)}).value();
   const PelvisShape s = pelvis_shape(terrain, {2.08, 0.17}, {2.38, 0.34});
   EXPECT_LT(s.land_radius_spread, 1e-9);
   EXPECT_GT(s.land_sagitta, 0.001);
@@ -233,7 +239,9 @@ TEST(PelvisPath, LineLineArcDownStairs) {
   const Terrain terrain =
       Terrain::from_features(std::vector{F::flat(2), F::stairs(3, -0.17, 0.30), F::flat(2)}).value();
   const Result<StepGeometry> step = synthesise_step(terrain, Body{}, {2.08, -0.17}, {2.38, -0.34});
-  if (!step.ok()) GTEST_SKIP() << "known engine gap (issue 2 open): " << step.error().message;
+  if (!step.ok()) {
+    GTEST_SKIP() << "known engine gap (issue 2 open): " << step.error().message;
+  }
   const PelvisShape s = pelvis_shape(terrain, {2.08, -0.17}, {2.38, -0.34});
   EXPECT_LT(s.land_sagitta, 1e-9) << "phase 1 a straight line going down";
   EXPECT_LT(s.support_sagitta, 1e-9);
@@ -243,10 +251,13 @@ TEST(PelvisPath, LineLineArcDownStairs) {
 
 TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
   const Body body;
-  const Terrain terrain = Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.15), F::flat(2)}).value();
+  const Terrain terrain =
+      Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.15), F::flat(2)}).value();
   const Foothold from{2 - 0.05 - body.toe_length, 0}, to{2.15 + 0.05 + body.heel_length, 0};
   const Result<StepGeometry> g = synthesise_step(terrain, body, from, to);
-  if (!g.ok()) GTEST_SKIP() << "known engine gap (issue 2 open): " << g.error().message;
+  if (!g.ok()) {
+    GTEST_SKIP() << "known engine gap (issue 2 open): " << g.error().message;
+  }
   // Both curves had to rise above the straight chord to clear the block.
   EXPECT_GT(g->land_curve.p1.y, 0.5 * (g->land_curve.p0.y + g->land_curve.p3.y) + 0.05);
   EXPECT_GT(g->pass_curve.p1.y, 0.5 * (g->pass_curve.p0.y + g->pass_curve.p3.y) + 0.05);
@@ -255,8 +266,11 @@ TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
     for (int i = 0; i <= 100; ++i) {
       const StepPose p = step_pose(body, *g, phase, i / 100.0).value();
       const FootState& swing = phase == Phase::land ? p.leading : p.trailing;
-      const glm::dvec2 heel = heel_point(body, swing.ankle, swing.pitch), toe = toe_point(body, swing.ankle, swing.pitch);
-      if (toe.x >= 2.0 && heel.x <= 2.15) EXPECT_GE(terrain.lowest_clearance(heel, toe), body.clearance - 1e-3);
+      const glm::dvec2 heel = heel_point(body, swing.ankle, swing.pitch),
+                       toe = toe_point(body, swing.ankle, swing.pitch);
+      if (toe.x >= 2.0 && heel.x <= 2.15) {
+        EXPECT_GE(terrain.lowest_clearance(heel, toe), body.clearance - 1e-3);
+      }
     }
   }
   const std::vector<double> holds{0.8, from.x, to.x, 3.0};
@@ -267,7 +281,8 @@ TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
 
 TEST(SwingCurve, BlockTallerThanTheLegCanStepOverIsInfeasibleWithAReason) {
   const Body body;
-  const Terrain terrain = Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.6), F::flat(2)}).value();
+  const Terrain terrain =
+      Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.6), F::flat(2)}).value();
   const Result<StepGeometry> g = synthesise_step(terrain, body, {1.74, 0}, {2.26, 0});
   ASSERT_FALSE(g.ok());
   EXPECT_EQ(g.error().kind, ErrorKind::infeasible);
@@ -318,7 +333,8 @@ TEST(Walk, FramesAreEvenlySpacedAndEndAtTheDuration) {
   const Terrain terrain = Terrain::from_features(std::vector{F::flat(5)}).value();
   const std::vector<double> holds{0.5, 1.1, 1.7};
   const Motion m = walk(terrain, Body{}, holds).value();
-  for (std::size_t k = 1; k + 1 < m.frames.size(); ++k) EXPECT_NEAR(m.frames[k].time, k / m.fps, 1e-12);
+  for (std::size_t k = 1; k + 1 < m.frames.size(); ++k)
+    EXPECT_NEAR(m.frames[k].time, static_cast<double>(k) / m.fps, 1e-12);
   EXPECT_NEAR(m.frames.back().time, m.duration, 1.0 / m.fps + 1e-12);
   EXPECT_EQ(m.frames.back().phase, Phase::stop);
   EXPECT_EQ(m.frames.back().left_contact, Contact::flat);

@@ -2,16 +2,18 @@
 // Body: the walker's dimensions, joint limits and gait preferences. Immutable model data; validate() once.
 //
 // Default dimensions are an average adult taken from the H-Anim default joint centres (ISO/IEC 19774, metres,
-// Y up): hip 0.912, knee 0.487, ankle 0.066 above the ground, so thigh 0.425, shank 0.421 and ankle height 0.066.
-// Foot length 0.24 m (a smaller adult foot: Winter's anthropometric tables give about 0.15 of stature) split 0.05
-// behind the ankle and 0.19 ahead of it, so a standard 0.26 m stair tread holds it with a 5 mm edge margin. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers:
-// 1.25 m/s preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
+// Y up): hip 0.912, knee 0.487, ankle 0.066 above the ground, so thigh 0.425, shank 0.421 and ankle height
+// 0.066. Foot length 0.24 m (a smaller adult foot: Winter's anthropometric tables give about 0.15 of stature)
+// split 0.05 behind the ankle and 0.19 ahead of it, so a standard 0.26 m stair tread holds it with a 5 mm
+// edge margin. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers: 1.25 m/s
+// preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
 //   hip   thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
 //         the pelvis stays upright, so this is also the hip joint angle.
-//   knee  flexion, positive when the shank folds back behind the thigh line; never negative (no hyperextension).
-//   ankle dorsiflexion, positive when the toe comes up toward the shank; negative is plantarflexion.
+//   knee  flexion, positive when the shank folds back behind the thigh line; never negative (no
+//   hyperextension). ankle dorsiflexion, positive when the toe comes up toward the shank; negative is
+//   plantarflexion.
 // So the absolute angles are: thigh = hip, shank = hip - knee, foot pitch = hip - knee + ankle.
 
 #include <string>
@@ -43,24 +45,26 @@ struct Body {
   JointRange hip{-30 * degrees, 100 * degrees};
   JointRange knee{0.0, 130 * degrees};
   JointRange ankle{-40 * degrees, 30 * degrees};
-  double max_heel_rise = 35 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
+  double max_heel_rise =
+      35 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
 
   // Gait preferences.
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
-  double clearance = 0.02;    // least gap between the swing sole and the terrain away from take-off and landing, m
+  double clearance =
+      0.02;  // least gap between the swing sole and the terrain away from take-off and landing, m
   double edge_margin = 0.005;  // a foot keeps this far from the edge of the surface it stands on, m
 
   double leg_length() const { return thigh + shank; }  // hip to ankle, leg straight
   double foot_length() const { return heel_length + toe_length; }
 
   // Rules (each broken rule is one Error, naming the field):
-  //   every field finite; thigh, shank in [0.1, 2] m; ankle_height in [0.01, 0.5] m; heel_length in [0, 0.5] m;
-  //   toe_length in (0, 0.6] m; hip_width in [0, 1] m; each joint range min < max, hip containing 0, knee with
-  //   min = 0 and max in (0, 170 deg], ankle containing 0; max_heel_rise in (0, 80 deg];
-  //   step_length in [0.1, 1.6 * leg_length]; lift_height in [0, leg_length / 2]; speed in [0.1, 5] m/s;
-  //   clearance in [0, 0.2] m; edge_margin in [0, 0.1] m.
+  //   every field finite; thigh, shank in [0.1, 2] m; ankle_height in [0.01, 0.5] m; heel_length in [0, 0.5]
+  //   m; toe_length in (0, 0.6] m; hip_width in [0, 1] m; each joint range min < max, hip containing 0, knee
+  //   with min = 0 and max in (0, 170 deg], ankle containing 0; max_heel_rise in (0, 80 deg]; step_length in
+  //   [0.1, 1.6 * leg_length]; lift_height in [0, leg_length / 2]; speed in [0.1, 5] m/s; clearance in [0,
+  //   0.2] m; edge_margin in [0, 0.1] m.
   std::vector<Error> validate() const;
 };
 

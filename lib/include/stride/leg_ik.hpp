@@ -1,12 +1,12 @@
 #pragma once
 // Planar two-link leg inverse and forward kinematics (paper §4.2), engine frame (x forward, z up, m, rad).
 //
-// The paper gives cos θknee = (dx² + dz² − L1² − L2²) / (2 L1 L2), β = atan2(L2 sin θknee, L1 + L2 cos θknee),
-// θhip = −α − β with α = atan2(zb − zf, xf). The horizontal term of α must be the pelvis-to-ankle offset, not xf
-// alone (a typo); here α is the direction from hip to ankle. With this library's signs (body.hpp: flexion
-// positive) the same relations read: hip = γ + β where γ is the angle of the hip→ankle line from the downward
-// vertical, knee = acos(...), ankle = foot pitch − (hip − knee). The knee always bends forward (knee ahead of the
-// hip–ankle line), as a human knee does.
+// The paper gives cos θknee = (dx² + dz² − L1² − L2²) / (2 L1 L2), β = atan2(L2 sin θknee, L1 + L2 cos
+// θknee), θhip = −α − β with α = atan2(zb − zf, xf). The horizontal term of α must be the pelvis-to-ankle
+// offset, not xf alone (a typo); here α is the direction from hip to ankle. With this library's signs
+// (body.hpp: flexion positive) the same relations read: hip = γ + β where γ is the angle of the hip→ankle
+// line from the downward vertical, knee = acos(...), ankle = foot pitch − (hip − knee). The knee always bends
+// forward (knee ahead of the hip–ankle line), as a human knee does.
 
 #include <glm/vec2.hpp>
 

@@ -1,10 +1,10 @@
 #pragma once
 // Motion: a walk sampled at a fixed frame rate, and walk(), which synthesises one from a list of footholds.
 //
-// The walk starts standing with both feet side by side at the first foothold, the left foot the first to stand
-// and the right the first to swing. A short start phase lifts the right foot to keyframe 1; each later foothold
-// is one step (step.hpp), feet alternating; after the last step a stop phase sets the trailing foot down beside the
-// leading one, and the walk ends standing.
+// The walk starts standing with both feet side by side at the first foothold, the left foot the first to
+// stand and the right the first to swing. A short start phase lifts the right foot to keyframe 1; each later
+// foothold is one step (step.hpp), feet alternating; after the last step a stop phase sets the trailing foot
+// down beside the leading one, and the walk ends standing.
 
 #include <functional>
 #include <span>
@@ -35,18 +35,19 @@ struct Frame {
 
 struct Footstep {
   Foot foot = Foot::left;
-  Foothold hold;            // ankle x and surface height, engine frame, m
-  double time = 0;          // s when the foot is set down (0 for the two feet standing at the start)
-  double length = 0;        // x from the previous foothold (the other foot), m; 0 for the standing feet
+  Foothold hold;      // ankle x and surface height, engine frame, m
+  double time = 0;    // s when the foot is set down (0 for the two feet standing at the start)
+  double length = 0;  // x from the previous foothold (the other foot), m; 0 for the standing feet
   StepCase kind = StepCase::flat;
 };
 
 struct Motion {
-  Body body;     // the body the walk was made for (at its end, when inputs changed it)
+  Body body;  // the body the walk was made for (at its end, when inputs changed it)
   double fps = 30;
-  double duration = 0;  // s
-  std::vector<Frame> frames;        // at times k / fps, k = 0 .. floor(duration * fps), plus one at `duration`
-  std::vector<Footstep> footsteps;  // in time order: the two standing feet, then one per step, then the closing one
+  double duration = 0;        // s
+  std::vector<Frame> frames;  // at times k / fps, k = 0 .. floor(duration * fps), plus one at `duration`
+  std::vector<Footstep>
+      footsteps;  // in time order: the two standing feet, then one per step, then the closing one
 };
 
 // The points of one leg in a frame (forward kinematics from the pelvis), engine frame, m.
@@ -56,9 +57,9 @@ struct WalkOptions {
   double fps = 30;  // frames per second, in [1, 1000]
 };
 
-// Assembles a Motion one piece at a time: the start, steps, the stop. walk() uses it for a whole walk; the live
-// walker uses it step by step, reading the new frames after each step. Each step may use its own body (the user's
-// speed or lift changed between steps).
+// Assembles a Motion one piece at a time: the start, steps, the stop. walk() uses it for a whole walk; the
+// live walker uses it step by step, reading the new frames after each step. Each step may use its own body
+// (the user's speed or lift changed between steps).
 class MotionBuilder {
  public:
   MotionBuilder(const Body& body, Foothold start, double fps);
@@ -81,9 +82,9 @@ class MotionBuilder {
   bool finished_ = false;
 };
 
-// Synthesises the walk over the given foothold x positions (ankle x, engine frame, m; at least two, increasing).
-// Fails with the step index and x when a foothold is not supported, or a step is infeasible; invalid fps, body or
-// footholds give ErrorKind::invalid_argument.
+// Synthesises the walk over the given foothold x positions (ankle x, engine frame, m; at least two,
+// increasing). Fails with the step index and x when a foothold is not supported, or a step is infeasible;
+// invalid fps, body or footholds give ErrorKind::invalid_argument.
 Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const double> footholds,
                     const WalkOptions& options = {});
 

@@ -1,6 +1,6 @@
 #pragma once
-// Errors are values in the engine: every fallible function returns Result<T>, which holds either the value or an
-// Error saying what failed and where. Exceptions never cross the library boundary.
+// Errors are values in the engine: every fallible function returns Result<T>, which holds either the value or
+// an Error saying what failed and where. Exceptions never cross the library boundary.
 
 #include <cmath>
 #include <string>
@@ -18,16 +18,16 @@ enum class ErrorKind {
 
 struct Error {
   ErrorKind kind = ErrorKind::invalid_argument;
-  std::string message;     // what is wrong, in words a user can act on
-  std::string field;       // which field or feature ("terrain feature 3 (stairs): rise"), empty if none
+  std::string message;      // what is wrong, in words a user can act on
+  std::string field;        // which field or feature ("terrain feature 3 (stairs): rise"), empty if none
   double x = std::nan("");  // where along the walk, engine frame, m; NaN when it has no place
-  int step = -1;           // which step of the walk (0-based), -1 when not about one step
+  int step = -1;            // which step of the walk (0-based), -1 when not about one step
 };
 
 template <class T>
 class [[nodiscard]] Result {
  public:
-  Result(T value) : data_(std::move(value)) {}  // NOLINT: implicit on purpose, like std::expected
+  Result(T value) : data_(std::move(value)) {}      // NOLINT: implicit on purpose, like std::expected
   Result(Error error) : data_(std::move(error)) {}  // NOLINT
 
   bool ok() const { return std::holds_alternative<T>(data_); }

@@ -4,34 +4,43 @@
 // A step goes from keyframe 1 to the next keyframe 1. Two feet take part: the trailing foot stands at `from`
 // when the step begins; the leading foot swings and lands at `to`. (In the next step their roles swap.)
 //
-//   KF1  trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading foot
+//   KF1  trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading
+//   foot
 //        flat, beside it (same x) and raised by lift_height above the trailing foot's surface.
-//   KF2  the leading foot has just landed flat at `to`; both feet flat. Pelvis x halfway between the ankles, its
+//   KF2  the leading foot has just landed flat at `to`; both feet flat. Pelvis x halfway between the ankles,
+//   its
 //        height by Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading).
 //   KF3  the trailing toe is about to leave the ground.
 //        flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
-//          x = from + (0.5 + 0.5 d / (d + 0.45 (1 − d))) * (to − from) where d is the double-support share of the
-//          step (so the pelvis covers the second half of the step at an even mean speed); the trailing heel rises about its
-//          toe just as far as the leg needs to reach the pelvis with its knee bent 25 degrees (the knee starts to
-//          fold before toe-off; not at all if it reaches so flat-footed), and going down further if needed to keep
-//          the trailing ankle within 80% of its dorsiflexion.
-//        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the same
-//          x with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is lower.
-//   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or on
-//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp), the foot held
-//        flat unless the ankle would leave its range, then tilted just enough to keep it at the range's edge.
-//   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3 (the
-//        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take the
-//        arc of infinite radius); the trailing knee bends evenly from straight to its toe-off flexion while the
-//        trailing heel rises about the toe as far as the leg then needs to reach the pelvis, and at least
-//        (KF3 pitch) × s², so it meets KF3 exactly.
-//   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from KF3
-//        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics; the
-//        trailing ankle swings along a second swing curve to its place beside the leading foot, raised; its ankle
-//        joint angle goes from its KF3 value to its value at the next KF1 (foot flat), dorsiflexing toward 80% of
-//        its range in mid-swing to lift the toe, and the foot's pitch follows from it, so the foot trails the
-//        shank after toe-off as a real one does and the ankle stays within its range. Along both swing curves the foot eases out of take-off and
-//        into landing and is fastest at keyframe 1 (ease_in / ease_out in swing_curve.hpp).
+//          x = from + (0.5 + 0.5 d / (d + 0.45 (1 − d))) * (to − from) where d is the double-support share of
+//          the step (so the pelvis covers the second half of the step at an even mean speed); the trailing
+//          heel rises about its toe just as far as the leg needs to reach the pelvis with its knee bent 25
+//          degrees (the knee starts to fold before toe-off; not at all if it reaches so flat-footed), and
+//          going down further if needed to keep the trailing ankle within 80% of its dorsiflexion.
+//        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the
+//        same
+//          x with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is
+//          lower.
+//   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or
+//   on
+//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp), the foot
+//        held flat unless the ankle would leave its range, then tilted just enough to keep it at the range's
+//        edge.
+//   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3
+//   (the
+//        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take
+//        the arc of infinite radius); the trailing knee bends evenly from straight to its toe-off flexion
+//        while the trailing heel rises about the toe as far as the leg then needs to reach the pelvis, and at
+//        least (KF3 pitch) × s², so it meets KF3 exactly.
+//   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from
+//   KF3
+//        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics;
+//        the trailing ankle swings along a second swing curve to its place beside the leading foot, raised;
+//        its ankle joint angle goes from its KF3 value to its value at the next KF1 (foot flat), dorsiflexing
+//        toward 80% of its range in mid-swing to lift the toe, and the foot's pitch follows from it, so the
+//        foot trails the shank after toe-off as a real one does and the ankle stays within its range. Along
+//        both swing curves the foot eases out of take-off and into landing and is fastest at keyframe 1
+//        (ease_in / ease_out in swing_curve.hpp).
 //
 // Cases: up when the leading sole is more than 1 cm above the trailing one, down when more than 1 cm below,
 // flat otherwise.
@@ -49,8 +58,18 @@
 namespace stride {
 
 enum class StepCase { flat, up, down };
-enum class Phase { start, land, double_support, pass, stop };  // start/stop: standing; land/pass: paper's 1 and 3
-enum class Contact { none, flat, toe };  // how a foot touches the ground: not, with the whole sole, on its toe
+enum class Phase {
+  start,
+  land,
+  double_support,
+  pass,
+  stop
+};  // start/stop: standing; land/pass: paper's 1 and 3
+enum class Contact {
+  none,
+  flat,
+  toe
+};  // how a foot touches the ground: not, with the whole sole, on its toe
 
 const char* to_string(StepCase c);
 const char* to_string(Phase p);
@@ -66,10 +85,11 @@ inline constexpr double level_tolerance = 0.01;
 StepCase classify_step(Foothold from, Foothold to);
 
 // Seconds each phase of a step lasts. Rules (the paper leaves timing open; DESIGN.md's reference numbers):
-//   step time = max(|to.x − from.x| / speed, 0.5 s) × (1 + 1.5 /m × |height change|): at most 120 steps/min, and
-//   slower on stairs; double support = 20% of the step on flat ground (20% of a gait cycle in all, stance:swing
-//   60:40), 25% up, 30% down (stance:swing 65:35 going down stairs); land (phase 1) takes 55% of the rest and
-//   pass (phase 3) 45%, so keyframe 1 is near mid-swing and the knee has time to straighten before landing.
+//   step time = max(|to.x − from.x| / speed, 0.5 s) × (1 + 1.5 /m × |height change|): at most 120 steps/min,
+//   and slower on stairs; double support = 20% of the step on flat ground (20% of a gait cycle in all,
+//   stance:swing 60:40), 25% up, 30% down (stance:swing 65:35 going down stairs); land (phase 1) takes 55% of
+//   the rest and pass (phase 3) 45%, so keyframe 1 is near mid-swing and the knee has time to straighten
+//   before landing.
 struct StepTiming {
   double land = 0, double_support = 0, pass = 0;  // s
   double total() const { return land + double_support + pass; }
@@ -80,7 +100,7 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to);
 struct StepGeometry {
   Foothold from, to;
   StepCase kind = StepCase::flat;
-  double double_support_share = 0.2;  // d above
+  double double_support_share = 0.2;                               // d above
   glm::dvec2 pelvis_kf1, pelvis_kf2, pelvis_kf3, pelvis_next_kf1;  // hip joint centre, engine frame, m
   glm::dvec2 trailing_ankle, leading_ankle;  // flat-footed ankle positions at `from` and `to`
   glm::dvec2 raised_beside_trailing;         // leading ankle at KF1
@@ -89,8 +109,8 @@ struct StepGeometry {
   double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
   double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised, flat), rad
   LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
-  CubicBezier land_curve;                    // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
-  CubicBezier pass_curve;                    // phase 3: trailing ankle from its KF3 place to beside `to`
+  CubicBezier land_curve;  // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
+  CubicBezier pass_curve;  // phase 3: trailing ankle from its KF3 place to beside `to`
 };
 
 // The state of one foot at a moment of a step.
@@ -106,18 +126,18 @@ struct StepPose {
   LegAngles trailing_leg, leading_leg;
 };
 
-// Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a foot
-// is not fully supported on a level surface, a keyframe is out of reach or breaks a joint limit, or no swing curve
-// clears the terrain within the leg's reach. Checks every phase at 24 points (and the keyframes), so a feasible step
-// stays within the joint limits between them to within the sampling.
+// Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a
+// foot is not fully supported on a level surface, a keyframe is out of reach or breaks a joint limit, or no
+// swing curve clears the terrain within the leg's reach. Checks every phase at 24 points (and the keyframes),
+// so a feasible step stays within the joint limits between them to within the sampling.
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
 
 // The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
 // Pure: the same geometry, phase and s give the same pose.
 Result<StepPose> step_pose(const Body& body, const StepGeometry& step, Phase phase, double s);
 
-// The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the body's edge
-// margin), or nothing.
+// The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the
+// body's edge margin), or nothing.
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x);
 
 }  // namespace stride

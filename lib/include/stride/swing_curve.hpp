@@ -1,16 +1,18 @@
 #pragma once
-// Swing curves (paper §4.5): the swing ankle follows a cubic Bezier from its start to its end position. To clear
-// the terrain the control points start at the midpoint of the endpoints, are raised, and when raising alone does
-// not clear they are moved apart toward the endpoints (widened); when the curve leaves the leg's reach the step
-// is infeasible.
+// Swing curves (paper §4.5): the swing ankle follows a cubic Bezier from its start to its end position. To
+// clear the terrain the control points start at the midpoint of the endpoints, are raised, and when raising
+// alone does not clear they are moved apart toward the endpoints (widened); when the curve leaves the leg's
+// reach the step is infeasible.
 //
 // Going further than the paper (its §6 names the narrow control-point search as a cause of failed plans): the
-// control points are raised in 1 cm steps up to a full leg length and widened up to and past the endpoints' x,
-// and the lowest clear curve is kept. The search is a fixed, finite grid, so it always ends; it stops raising early
-// once, after heights the leg could follow, no widening keeps the middle of the curve within the leg's reach.
+// control points are raised in 1 cm steps up to a full leg length and widened up to and past the endpoints'
+// x, and the lowest clear curve is kept. The search is a fixed, finite grid, so it always ends; it stops
+// raising early once, after heights the leg could follow, no widening keeps the middle of the curve within
+// the leg's reach.
 //
-// The search is generic over how a candidate curve is made and how it maps to the ankle's place at each moment of
-// the phase (step.cpp lays the landing curve in the pelvis's frame, the passing curve in the world frame).
+// The search is generic over how a candidate curve is made and how it maps to the ankle's place at each
+// moment of the phase (step.cpp lays the landing curve in the pelvis's frame, the passing curve in the world
+// frame).
 
 #include <functional>
 #include <glm/vec2.hpp>
@@ -23,7 +25,7 @@
 namespace stride {
 
 struct CubicBezier {
-  glm::dvec2 p0, p1, p2, p3;  // m
+  glm::dvec2 p0, p1, p2, p3;      // m
   glm::dvec2 at(double t) const;  // t in [0, 1]
 };
 
@@ -51,8 +53,9 @@ double required_clearance(const Body& body, double s);
 // Least clearance of the foot's sole over the terrain for an ankle position and foot pitch, m.
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double foot_pitch);
 
-// Finds the lowest curve of the grid whose sole clears the terrain (required_clearance) at every sample and that
-// the leg can follow. Fails with ErrorKind::infeasible naming the x where the curve hit and what stopped it.
+// Finds the lowest curve of the grid whose sole clears the terrain (required_clearance) at every sample and
+// that the leg can follow. Fails with ErrorKind::infeasible naming the x where the curve hit and what stopped
+// it.
 Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem);
 
 }  // namespace stride

@@ -1,10 +1,11 @@
 #pragma once
 // Terrain: the walk's height profile along x (engine frame: x forward, z up, metres).
 //
-// The profile is a chain of straight segments, ordered by x and touching end to start. A vertical jump (a riser,
-// the side of a block) is two segments meeting at the same x with different heights. A gap is a segment that gives
-// no support; it is modelled as a pit `gap_depth` below the ground before it, so a foot may swing over it but never
-// stand in it. Outside [start_x(), end_x()] there is no support and the height is that of the nearest end.
+// The profile is a chain of straight segments, ordered by x and touching end to start. A vertical jump (a
+// riser, the side of a block) is two segments meeting at the same x with different heights. A gap is a
+// segment that gives no support; it is modelled as a pit `gap_depth` below the ground before it, so a foot
+// may swing over it but never stand in it. Outside [start_x(), end_x()] there is no support and the height is
+// that of the nearest end.
 
 #include <glm/vec2.hpp>
 #include <optional>
@@ -23,18 +24,18 @@ inline constexpr double gap_depth = 1.0;
 //   flat    length L                         level ground
 //   step    rise R                           a vertical jump of R (negative: down), no length
 //   stairs  count N, rise R, tread T         N risers of R each followed by a tread of T (negative R: down)
-//   block   length L, height H               an obstacle L long and H high standing on the ground, then ground again
-//   gap     length L                         L of no support at the current height
-//   profile points (x h pairs)               explicit points relative to where the feature starts; x must not
+//   block   length L, height H               an obstacle L long and H high standing on the ground, then
+//   ground again gap     length L                         L of no support at the current height profile
+//   points (x h pairs)               explicit points relative to where the feature starts; x must not
 //                                            decrease; two points at the same x make a vertical jump
 struct TerrainFeature {
   enum class Kind { flat, step, stairs, block, gap, profile };
   Kind kind = Kind::flat;
-  double length = 0;  // m (flat, block, gap)
-  double rise = 0;    // m (step, stairs)
-  double tread = 0;   // m (stairs)
-  double height = 0;  // m (block)
-  int count = 0;      // (stairs)
+  double length = 0;               // m (flat, block, gap)
+  double rise = 0;                 // m (step, stairs)
+  double tread = 0;                // m (stairs)
+  double height = 0;               // m (block)
+  int count = 0;                   // (stairs)
   std::vector<glm::dvec2> points;  // (profile) x forward, z up, relative to the feature's start, m
 
   static TerrainFeature flat(double length);
@@ -56,16 +57,17 @@ struct TerrainSegment {
   bool level() const { return z0 == z1; }
 };
 
-// Limits that keep every query linear and every input bounded (a hostile file cannot make us allocate without end).
+// Limits that keep every query linear and every input bounded (a hostile file cannot make us allocate without
+// end).
 inline constexpr std::size_t max_terrain_features = 100000;
 inline constexpr std::size_t max_terrain_segments = 1000000;
 inline constexpr double max_terrain_extent = 100000.0;  // m, in x and in |z|
 
 class Terrain {
  public:
-  // Builds the profile from features laid end to end from (start_x, start_height). Fails, naming the feature and
-  // field, on a non-finite value, a negative or zero length where one is needed, a stairs count below 1, a block
-  // height <= 0, profile points whose x decreases, an empty list, or more than the limits above.
+  // Builds the profile from features laid end to end from (start_x, start_height). Fails, naming the feature
+  // and field, on a non-finite value, a negative or zero length where one is needed, a stairs count below 1,
+  // a block height <= 0, profile points whose x decreases, an empty list, or more than the limits above.
   static Result<Terrain> from_features(std::span<const TerrainFeature> features, double start_x = 0.0,
                                        double start_height = 0.0);
   // Builds the profile from explicit absolute points (x must not decrease; equal x makes a vertical jump).
@@ -80,15 +82,16 @@ class Terrain {
   // In a gap this is the gap's floor.
   double height_at(double x) const;
 
-  // If the sole from heel_x to toe_x (heel_x <= toe_x), widened by edge_margin on each side, rests wholly on one
-  // level, solid surface, returns that surface's height; otherwise nothing.
+  // If the sole from heel_x to toe_x (heel_x <= toe_x), widened by edge_margin on each side, rests wholly on
+  // one level, solid surface, returns that surface's height; otherwise nothing.
   std::optional<double> support_height(double heel_x, double toe_x, double edge_margin) const;
 
   // Vertical distance from point p (x, z) down to the terrain, m: negative when p is below the surface.
   double clearance(glm::dvec2 p) const;
 
-  // The least vertical distance between the straight segment a-b and the terrain below it, m (negative when the
-  // segment dips into the terrain). Exact for the piecewise linear profile: it checks every vertex in between.
+  // The least vertical distance between the straight segment a-b and the terrain below it, m (negative when
+  // the segment dips into the terrain). Exact for the piecewise linear profile: it checks every vertex in
+  // between.
   double lowest_clearance(glm::dvec2 a, glm::dvec2 b) const;
 
   // The level solid surfaces in order along x, adjacent level segments of the same height merged into one:
