@@ -84,7 +84,8 @@ std::optional<TimedWalk> walk_world(const x3d::World& world, int& exit_code) {
   // Overrides may have changed settings the reader checked: check again (no lines: they came from options).
   x3d::World checked = world;
   if (auto status = x3d::check_world(checked); !status) {
-    std::cerr << "stride: " << status.error().message << '\n';
+    std::cerr << "stride: with the options given, the world is not valid:\n"
+              << status.error().message << '\n';
     exit_code = exit_usage;
     return std::nullopt;
   }

@@ -1,6 +1,7 @@
 // stride stairs -o FILE: generates a staircase world; writes it as a world file (.xml) or walks it and writes
 // the scene straight away (any scene extension).
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -61,7 +62,8 @@ x3d::World staircase(const StairsCommandOptions& o) {
   }
   world.features.push_back(TerrainFeature::flat(o.lead));
   world.route.from = 0.3;
-  if (auto terrain = Terrain::from_features(world.features)) world.route.to = terrain->end_x() - 0.5;
+  if (auto terrain = Terrain::from_features(world.features))
+    world.route.to = std::round((terrain->end_x() - 0.5) * 1000) / 1000;
   apply_overrides(o.overrides, world);
   return world;
 }
