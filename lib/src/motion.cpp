@@ -16,15 +16,17 @@ namespace {
 constexpr double start_time = 0.4;  // s to lift the first swing foot from standing to keyframe 1
 constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
 
-// One leg standing flat at `ankle`, the other raised `lift` (0..1 of the way to keyframe 1) above its own
-// place beside it: the start and stop phases.
-Frame standing_frame(const Body& body, glm::dvec2 ankle, Foot raised_foot, double lift, Phase phase) {
+// One leg standing flat at `ankle`, the other `lift` (0..1) of the way from its place beside it up to
+// `raised` (its keyframe-1 place): the start and stop phases.
+Frame standing_frame(const Body& body, glm::dvec2 ankle, glm::dvec2 raised_at_kf1, Foot raised_foot,
+                     double lift, Phase phase) {
   Frame f;
   f.phase = phase;
   f.pelvis = ankle + glm::dvec2{0, body.leg_length()};
-  const glm::dvec2 raised = ankle + glm::dvec2{0, lift * body.lift_height};
+  const glm::dvec2 raised = ankle + lift * (raised_at_kf1 - ankle);
   // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
-  const LegAngles raised_leg = solve_leg(body, f.pelvis, raised, 0.0).value();
+  const LegAngles raised_leg =
+      solve_leg(body, f.pelvis, raised, flat_as_the_ankle_allows(body, f.pelvis, raised)).value();
   (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
   (raised_foot == Foot::left ? f.left_contact : f.right_contact) =
       lift > 1e-9 ? Contact::none : Contact::flat;
@@ -37,10 +39,7 @@ MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : las
   motion_.fps = fps;
   motion_.footsteps.push_back({Foot::left, start, 0.0, 0.0, StepCase::flat});
   motion_.footsteps.push_back({Foot::right, start, 0.0, 0.0, StepCase::flat});
-  const glm::dvec2 ankle{start.x, start.height + body.ankle_height};
-  emit(
-      0.0, start_time, [&](double s) { return standing_frame(body, ankle, leading_, s, Phase::start); },
-      false);
+  // The start phase is made with the first step: how high the first swing foot lifts depends on the terrain.
 }
 
 void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double s)>& pose_at,
@@ -62,6 +61,12 @@ void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double 
 std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) {
   const std::size_t first = motion_.frames.size();
   if (finished_) return first;
+  if (steps_ == 0) {
+    const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
+    emit(
+        0.0, start_time,
+        [&](double s) { return standing_frame(body, ankle, raised, leading_, s, Phase::start); }, false);
+  }
   ++steps_;
   const StepTiming timing = step_timing(body, step.from, step.to);
   const Foot leading = leading_, trailing = other(leading_);
@@ -92,6 +97,7 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
       t, t + timing.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
   motion_.body = body;
   last_ = step.to;
+  last_raised_ = step.raised_beside_leading;
   leading_ = trailing;
   return first;
 }
@@ -102,14 +108,15 @@ std::size_t MotionBuilder::finish() {
   finished_ = true;
   const Body& body = motion_.body;
   const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
+  const glm::dvec2 raised = steps_ > 0 ? last_raised_ : ankle;
   const Foot lowering = leading_;
   emit(
       time_, time_ + stop_time,
-      [&](double s) { return standing_frame(body, ankle, lowering, 1 - s, Phase::stop); }, true);
+      [&](double s) { return standing_frame(body, ankle, raised, lowering, 1 - s, Phase::stop); }, true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {
-    Frame f = standing_frame(body, ankle, lowering, 0.0, Phase::stop);
+    Frame f = standing_frame(body, ankle, raised, lowering, 0.0, Phase::stop);
     f.time = time_;
     f.step = steps_ + 1;
     motion_.frames.push_back(f);

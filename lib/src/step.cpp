@@ -218,6 +218,21 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
   return t;
 }
 
+double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle) {
+  const Result<LegAngles> leg = solve_leg(body, hip, ankle, 0.0);
+  if (!leg) return 0.0;  // out of reach: the caller's leg check reports it
+  const double shank = leg->hip - leg->knee;
+  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
+}
+
+double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance) {
+  // The highest terrain under the foot and up to half a foot length ahead of its toe (a horizontal segment at
+  // height 0 clears the terrain by minus that height).
+  const double ahead = stance.x + body.toe_length + 0.5 * body.foot_length();
+  const double highest = -terrain.lowest_clearance({stance.x - body.heel_length, 0.0}, {ahead, 0.0});
+  return body.lift_height + std::max(0.0, highest - stance.height);
+}
+
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {
   const std::optional<double> h =
       terrain.support_height(x - body.heel_length, x + body.toe_length, body.edge_margin);
@@ -231,7 +246,10 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
   switch (phase) {
     case Phase::land: {
       p.pelvis = land_pelvis(g, s);
-      p.trailing = {g.trailing_ankle, 0.0, Contact::flat};
+      // The trailing heel stays down unless the ankle would bend past 80% of its dorsiflexion (going down,
+      // the pelvis sinks far ahead of the trailing foot): then it rises about the toe just enough.
+      const double heel = heel_rise_for_ankle(body, g, p.pelvis);
+      p.trailing = {rolled_ankle(body, g, heel), heel, heel < 0 ? Contact::toe : Contact::flat};
       const glm::dvec2 ankle = land_ankle(g, s, g.land_curve);
       p.leading = {ankle, s < 1 ? land_pitch(body, g, s, ankle) : 0.0, s < 1 ? Contact::none : Contact::flat};
       break;
@@ -242,8 +260,10 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
       const double reach = reach_with_knee(body, lerp(0.0, knee_at_toe_off, s));
       const Result<double> needed = heel_rise_needed(body, g, p.pelvis, reach);
       if (!needed) return needed.error();
-      // The heel rises at least toward its KF3 pitch (late: s squared), more if the leg needs it.
-      const double pitch = std::min(*needed, g.trailing_pitch_kf3 * s * s);
+      // The heel rises at least toward its KF3 pitch (late: s squared), more if the leg or the ankle needs
+      // it.
+      const double pitch =
+          std::min({*needed, heel_rise_for_ankle(body, g, p.pelvis), g.trailing_pitch_kf3 * s * s});
       p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
@@ -292,8 +312,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   g.double_support_share = double_support_share(g.kind);
   g.trailing_ankle = {from.x, from.height + body.ankle_height};
   g.leading_ankle = {to.x, to.height + body.ankle_height};
-  g.raised_beside_trailing = g.trailing_ankle + glm::dvec2{0, body.lift_height};
-  g.raised_beside_leading = g.leading_ankle + glm::dvec2{0, body.lift_height};
+  g.raised_beside_trailing = g.trailing_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, from)};
+  g.raised_beside_leading = g.leading_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, to)};
   g.pelvis_kf1 = g.trailing_ankle + glm::dvec2{0, leg};
   g.pelvis_next_kf1 = g.leading_ankle + glm::dvec2{0, leg};
 
@@ -342,15 +362,32 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, from.x);
   g.trailing_ankle_kf3 = trailing_kf3->ankle;
   const Result<LegAngles> trailing_next_kf1 =
-      solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading, 0.0);
-  if (!trailing_next_kf1)
+      solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading,
+                flat_as_the_ankle_allows(body, g.pelvis_next_kf1, g.raised_beside_leading));
+  if (!trailing_next_kf1) {
     return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
+  }
   g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
+
+  // The surfaces the swinging feet leave from and land on (where the clearance may ramp down to touching).
+  const std::vector<TerrainSegment> surfaces = terrain.level_surfaces();
+  auto surface_around = [&](double x) {
+    for (const TerrainSegment& s : surfaces) {
+      if (s.x0 <= x && x <= s.x1) return std::pair{s.x0, s.x1};
+    }
+    return std::pair{x, x};
+  };
+  const auto [from_x0, from_x1] = surface_around(from.x);
+  const auto [to_x0, to_x1] = surface_around(to.x);
 
   // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve
   // laid in the pelvis's frame (see land_curve_candidate).
   SwingProblem land;
   land.candidate = [&](double raise, double widen) { return land_curve_candidate(g, raise, widen); };
+  land.leave_from = from_x0;
+  land.leave_to = from_x1;
+  land.land_from = to_x0;
+  land.land_to = to_x1;
   land.ankle_at = [&](double s, const CubicBezier& curve) { return land_ankle(g, s, curve); };
   land.foot_pitch = [&](double s, glm::dvec2 ankle) { return land_pitch(body, g, s, ankle); };
   land.leg_can_follow = [&](double s, glm::dvec2 ankle) {
@@ -371,6 +408,10 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen);
   };
   pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_ankle(body, g, s, curve); };
+  pass.leave_from = from_x0;
+  pass.leave_to = from_x1;
+  pass.land_from = to_x0;
+  pass.land_to = to_x1;
   pass.foot_pitch = [&](double s, glm::dvec2 ankle) { return pass_pitch(body, g, s, ankle); };
   pass.leg_can_follow = [&](double s, glm::dvec2 ankle) {
     return leg_problem(body, pass_pelvis(body, g, s), ankle, pass_pitch(body, g, s, ankle));

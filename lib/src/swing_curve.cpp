@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "stride/leg_ik.hpp"
 
@@ -35,6 +36,33 @@ double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle
 }
 
 namespace {
+glm::dvec2 at_x(glm::dvec2 a, glm::dvec2 b, double x) {
+  return b.x == a.x ? a : a + (x - a.x) / (b.x - a.x) * (b - a);
+}
+}  // namespace
+
+double clearance_shortfall(const Terrain& terrain, const Body& body, const SwingProblem& problem, double s,
+                           glm::dvec2 heel, glm::dvec2 toe) {
+  if (toe.x < heel.x) std::swap(heel, toe);
+  const double ramped = required_clearance(body, s);
+  // Cut the sole at the edges of the two support surfaces and hold each piece to its own requirement.
+  std::array<double, 6> cuts{heel.x, problem.leave_from, problem.leave_to, problem.land_from, problem.land_to,
+                             toe.x};
+  std::sort(cuts.begin(), cuts.end());
+  double worst = -1e9;
+  for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+    const double x0 = std::max(cuts[i], heel.x), x1 = std::min(cuts[i + 1], toe.x);
+    if (x1 < x0) continue;
+    const double mid = 0.5 * (x0 + x1);
+    const bool over_support = (mid >= problem.leave_from && mid <= problem.leave_to) ||
+                              (mid >= problem.land_from && mid <= problem.land_to);
+    const double need = over_support ? ramped : body.clearance;
+    worst = std::max(worst, need - terrain.lowest_clearance(at_x(heel, toe, x0), at_x(heel, toe, x1)));
+  }
+  return worst;
+}
+
+namespace {
 // How far apart the control points are tried at each height, in order: the paper's midpoint first, then
 // apart.
 constexpr std::array<double, 7> widen_steps{0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5};
@@ -52,12 +80,27 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
     for (double widen : widen_steps) {
       const CubicBezier curve = problem.candidate(raise, widen);
       // Collision first: it is the cheap test and the one the search is steered by.
+      // Each sample's sole, and the paths of heel and toe from the sample before (so a corner passed between
+      // two samples is still seen).
       bool clear = true;
+      glm::dvec2 last_heel{0}, last_toe{0};
+      const double step = 1.0 / samples;
       for (int i = 0; i <= samples && clear; ++i) {
         const double s = static_cast<double>(i) / samples;
         const glm::dvec2 ankle = problem.ankle_at(s, curve);
-        if (sole_clearance(terrain, body, ankle, problem.foot_pitch(s, ankle)) <
-            required_clearance(body, s) - 1e-9) {
+        const double pitch = problem.foot_pitch(s, ankle);
+        const glm::dvec2 heel = heel_point(body, ankle, pitch), toe = toe_point(body, ankle, pitch);
+        double shortfall = clearance_shortfall(terrain, body, problem, s, heel, toe);
+        if (i > 0) {
+          // Along a path the ramped requirement is the smaller of its two ends'.
+          const double s_path = std::min(s, 1 - s) < std::min(s - step, 1 - s + step) ? s : s - step;
+          shortfall =
+              std::max({shortfall, clearance_shortfall(terrain, body, problem, s_path, last_heel, heel),
+                        clearance_shortfall(terrain, body, problem, s_path, last_toe, toe)});
+        }
+        last_heel = heel;
+        last_toe = toe;
+        if (shortfall > 1e-9) {
           clear = false;
           if (std::isnan(hit_x)) hit_x = ankle.x;
         }

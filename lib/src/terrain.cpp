@@ -291,7 +291,9 @@ std::optional<double> Terrain::support_height(double heel_x, double toe_x, doubl
   if (!std::isfinite(heel_x) || !std::isfinite(toe_x) || !std::isfinite(edge_margin) || toe_x < heel_x) {
     return std::nullopt;
   }
-  const double from = heel_x - edge_margin, to = toe_x + edge_margin;
+  // A micrometre of tolerance, so that a foot that fits a tread exactly is not refused by rounding.
+  constexpr double tolerance = 1e-6;
+  const double from = heel_x - edge_margin + tolerance, to = toe_x + edge_margin - tolerance;
   if (from < start_x() || to > end_x()) return std::nullopt;
   std::size_t i = segment_index(from);
   // segment_index gives the first segment with x1 >= from; if from sits exactly on its end, the surface is

@@ -77,6 +77,8 @@ class MotionBuilder {
   Motion motion_;
   Foot leading_ = Foot::right;
   Foothold last_;
+  glm::dvec2 last_raised_{
+      0};  // where the last step left its swing foot (keyframe 1 beside the last foothold)
   double time_ = 0;
   int steps_ = 0;
   bool finished_ = false;

@@ -7,8 +7,8 @@
 //   KF1  trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading
 //   foot
 //        flat, beside it (same x) and raised by lift_height above the trailing foot's surface.
-//   KF2  the leading foot has just landed flat at `to`; both feet flat. Pelvis x halfway between the ankles,
-//   its
+//   KF2  the leading foot has just landed flat at `to`; both feet flat (the trailing heel may be up going
+//   down). Pelvis x halfway between the ankles, its
 //        height by Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading).
 //   KF3  the trailing toe is about to leave the ground.
 //        flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
@@ -107,7 +107,7 @@ struct StepGeometry {
   glm::dvec2 raised_beside_leading;          // trailing ankle at the next KF1
   double trailing_pitch_kf3 = 0;             // trailing foot pitch at KF3 (<= 0: heel up), rad
   double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
-  double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised, flat), rad
+  double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised), rad
   LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
   CubicBezier land_curve;  // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
   CubicBezier pass_curve;  // phase 3: trailing ankle from its KF3 place to beside `to`
@@ -135,6 +135,16 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
 // The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
 // Pure: the same geometry, phase and s give the same pose.
 Result<StepPose> step_pose(const Body& body, const StepGeometry& step, Phase phase, double s);
+
+// The pitch of a swinging foot with its ankle at `ankle` and the hip at `hip`: flat (0) when the ankle joint
+// can hold it so, otherwise tilted just enough to keep the ankle at the edge of its range. Used wherever a
+// raised foot is "flat" (keyframe 1, the landing swing, the start and stop), so all of them agree.
+double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle);
+
+// How high the swing sole is above the stance foot's surface at keyframe 1 (beside the stance foot): the
+// body's lift_height above the higher of that surface and the terrain from the heel to half a foot length
+// ahead of the toe, m.
+double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance);
 
 // The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the
 // body's edge margin), or nothing.

@@ -44,14 +44,23 @@ struct SwingProblem {
   std::function<double(double s, glm::dvec2 ankle)> foot_pitch;
   std::function<std::string(double s, glm::dvec2 ankle)> leg_can_follow;
   int samples = 48;  // points checked along the phase (the ends included)
+  // The x ranges of the surfaces the foot leaves from and lands on. Over them the required clearance ramps
+  // from 0 at the ends of the phase (the foot must be able to touch them); over any other terrain (a riser, a
+  // block, a stair edge) the full clearance applies all the way.
+  double leave_from = 0, leave_to = 0, land_from = 0, land_to = 0;
 };
 
-// The least the sole must clear the terrain at phase progress s: the body's clearance, ramped linearly from 0
-// over the first and last 30% of the phase, where the foot leaves or meets the ground.
+// The least the sole must clear the take-off and landing surfaces at phase progress s: the body's clearance,
+// ramped linearly from 0 over the first and last 30% of the phase, where the foot leaves or meets the ground.
 double required_clearance(const Body& body, double s);
 
 // Least clearance of the foot's sole over the terrain for an ankle position and foot pitch, m.
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double foot_pitch);
+
+// How far the sole (heel to toe) is short of its required clearance at phase progress s (<= 0 when clear):
+// the full clearance over terrain outside the take-off and landing surfaces, the ramped one over them.
+double clearance_shortfall(const Terrain& terrain, const Body& body, const SwingProblem& problem, double s,
+                           glm::dvec2 heel, glm::dvec2 toe);
 
 // Finds the lowest curve of the grid whose sole clears the terrain (required_clearance) at every sample and
 // that the leg can follow. Fails with ErrorKind::infeasible naming the x where the curve hit and what stopped
