@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <regex>
 #include <sstream>
 
@@ -104,21 +105,32 @@ double route_to(const fs::path& world) {
 // short.
 constexpr double goal_tolerance = 0.05;
 
-// xmllint with the X3D 3.3 schema: the same check the exporter's tests make.
-void expect_valid_x3d(const fs::path& file) {
+// xmllint with the X3D 3.3 schema: the same check the exporter's tests make. Returns false (and says why)
+// when the schema or xmllint is missing, so the caller can skip only if no check at all could run.
+bool check_x3d_schema(const fs::path& file) {
   const fs::path schema = shared_dir / "x3d-schema/x3d-3.3.xsd";
-  if (!fs::exists(schema)) GTEST_SKIP() << "no X3D schema at " << schema << " (../shared/x3d-schema)";
-  if (!have_program("xmllint")) GTEST_SKIP() << "xmllint not installed (Debian package libxml2-utils)";
+  if (!fs::exists(schema)) {
+    std::cout << "note: no X3D schema at " << schema << " (../shared/x3d-schema): schema check not run\n";
+    return false;
+  }
+  if (!have_program("xmllint")) {
+    std::cout << "note: xmllint not installed (Debian package libxml2-utils): schema check not run\n";
+    return false;
+  }
   const fs::path log = file.string() + ".xmllint.txt";
   const std::string command = "xmllint --noout --nonet --schema " + quote(schema.string()) + " " +
                               quote(file.string()) + " > " + quote(log.string()) + " 2>&1";
   EXPECT_EQ(std::system(command.c_str()), 0) << read_all(log);
   fs::remove(log);
+  return true;
 }
 
-// tovrmlx3d exits 0 even on errors: its stderr must have no Warning or Error.
-void expect_tovrmlx3d_clean(const fs::path& file) {
-  if (!have_program("tovrmlx3d")) GTEST_SKIP() << "tovrmlx3d not installed (Debian package view3dscene)";
+// tovrmlx3d exits 0 even on errors: its stderr must have no Warning or Error. False when it is not installed.
+bool check_tovrmlx3d(const fs::path& file) {
+  if (!have_program("tovrmlx3d")) {
+    std::cout << "note: tovrmlx3d not installed (Debian package view3dscene): check not run\n";
+    return false;
+  }
   const fs::path err = file.string() + ".tovrmlx3d.txt";
   const std::string command =
       "tovrmlx3d " + quote(file.string()) + " --encoding=xml > /dev/null 2> " + quote(err.string());
@@ -127,6 +139,7 @@ void expect_tovrmlx3d_clean(const fs::path& file) {
   EXPECT_EQ(messages.find("Warning"), std::string::npos) << file << ":\n" << messages;
   EXPECT_EQ(messages.find("Error"), std::string::npos) << file << ":\n" << messages;
   fs::remove(err);
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -221,9 +234,10 @@ TEST_P(ShippedWorld, WritesValidX3dAndVrml) {
   Outcome b = stride("walk " + quote(world.string()) + " -o " + quote(wrl.string()) + " --markers", dir);
   ASSERT_EQ(b.code, 0) << b.err;
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{wrl.filename().string(), x3d.filename().string()}));
-  expect_valid_x3d(x3d);
-  expect_tovrmlx3d_clean(x3d);
-  expect_tovrmlx3d_clean(wrl);
+  const bool schema = check_x3d_schema(x3d);
+  const bool x3d_read = check_tovrmlx3d(x3d);
+  const bool wrl_read = check_tovrmlx3d(wrl);
+  if (!schema && !x3d_read && !wrl_read) GTEST_SKIP() << "neither the X3D schema nor tovrmlx3d is available";
 }
 
 INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
@@ -477,7 +491,7 @@ TEST(Stairs, WritesASceneStraightAway) {
   Outcome run = stride("stairs --up --count 4 -o " + quote((dir / "s.wrl").string()), dir);
   ASSERT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(files_in(dir), std::vector<std::string>{"s.wrl"});
-  expect_tovrmlx3d_clean(dir / "s.wrl");
+  if (!check_tovrmlx3d(dir / "s.wrl")) GTEST_SKIP() << "tovrmlx3d not installed (Debian package view3dscene)";
 }
 
 // ---------------------------------------------------------------------------------------------------------------
