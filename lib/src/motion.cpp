@@ -65,7 +65,7 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
     const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
     emit(
         0.0, start_time,
-        [&](double s) { return standing_frame(body, ankle, raised, leading_, s, Phase::start); }, false);
+        [&](double s) { return standing_frame(body, ankle, raised, leading_, s * s, Phase::start); }, false);
   }
   ++steps_;
   const StepTiming timing = step_timing(body, step.from, step.to);
@@ -112,7 +112,8 @@ std::size_t MotionBuilder::finish() {
   const Foot lowering = leading_;
   emit(
       time_, time_ + stop_time,
-      [&](double s) { return standing_frame(body, ankle, raised, lowering, 1 - s, Phase::stop); }, true);
+      [&](double s) { return standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop); },
+      true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {

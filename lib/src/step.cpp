@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace stride {
 
@@ -153,8 +154,8 @@ glm::dvec2 pass_ankle(const Body& body, const StepGeometry& g, double s, const C
 
 // Phase 3: the swinging foot's pitch from its ankle joint angle, interpolated between the keyframes, and the
 // shank's direction for the ankle's place on the curve.
-double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
-  const Result<LegAngles> leg = solve_leg(body, pass_pelvis(body, g, s), ankle, 0.0);
+double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 pelvis, glm::dvec2 ankle) {
+  const Result<LegAngles> leg = solve_leg(body, pelvis, ankle, 0.0);
   if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
   // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in
   // swing to clear the ground), most in mid-swing, and never beyond the range.
@@ -203,6 +204,45 @@ std::string leg_problem(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, d
   const Result<LegAngles> a = solve_leg(body, pelvis, ankle, pitch);
   if (!a) return a.error().message;
   return limit_violation(body, *a);
+}
+
+// The first point of a phase (checked at checks_per_phase + 1 evenly spaced points) where a leg is out of
+// reach or out of its joint range. With stance_only, only the trailing (standing) leg of the landing phase is
+// checked, which needs no swing curve.
+std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Phase phase, bool stance_only) {
+  for (int i = 0; i <= checks_per_phase; ++i) {
+    const double s = static_cast<double>(i) / checks_per_phase;
+    std::string problem;
+    double x = g.from.x;
+    if (stance_only) {
+      const glm::dvec2 pelvis = land_pelvis(g, s);
+      const double heel = heel_rise_for_ankle(body, g, pelvis);
+      const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, heel), heel);
+      x = pelvis.x;
+      if (!leg) {
+        problem = "trailing leg " + leg.error().message;
+      } else if (auto v = limit_violation(body, *leg); !v.empty()) {
+        problem = "trailing leg " + v;
+      }
+    } else {
+      const Result<StepPose> pose = step_pose(body, g, phase, s);
+      if (!pose) {
+        problem = pose.error().message;
+      } else if (auto v = limit_violation(body, pose->trailing_leg); !v.empty()) {
+        problem = "trailing leg " + v;
+      } else if (auto w = limit_violation(body, pose->leading_leg); !w.empty()) {
+        problem = "leading leg " + w;
+      }
+      if (pose) x = pose->pelvis.x;
+    }
+    if (!problem.empty()) {
+      char text[256];
+      std::snprintf(text, sizeof text, "%s phase at %.0f%%: %s", to_string(phase), 100.0 * s,
+                    problem.c_str());
+      return infeasible(text, x);
+    }
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -271,7 +311,7 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     case Phase::pass: {
       p.pelvis = pass_pelvis(body, g, s);
       const glm::dvec2 ankle = pass_ankle(body, g, s, g.pass_curve);
-      p.trailing = {ankle, pass_pitch(body, g, s, ankle), s > 0 ? Contact::none : Contact::toe};
+      p.trailing = {ankle, pass_pitch(body, g, s, p.pelvis, ankle), s > 0 ? Contact::none : Contact::toe};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
     }
@@ -369,6 +409,11 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   }
   g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
 
+  // What the swing curves do not change is checked first, so a step that fails there costs no curve search:
+  // double support whole, and the standing leg of the landing phase.
+  if (std::optional<Error> e = phase_violation(body, g, Phase::double_support, false)) return *e;
+  if (std::optional<Error> e = phase_violation(body, g, Phase::land, true)) return *e;
+
   // The surfaces the swinging feet leave from and land on (where the clearance may ramp down to touching).
   const std::vector<TerrainSegment> surfaces = terrain.level_surfaces();
   auto surface_around = [&](double x) {
@@ -388,10 +433,29 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   land.leave_to = from_x1;
   land.land_from = to_x0;
   land.land_to = to_x1;
-  land.ankle_at = [&](double s, const CubicBezier& curve) { return land_ankle(g, s, curve); };
-  land.foot_pitch = [&](double s, glm::dvec2 ankle) { return land_pitch(body, g, s, ankle); };
+  // The pelvis at the search's sample points, computed once for all the candidate curves.
+  const int samples = land.samples;
+  auto sample_pelvis = [samples](auto&& pelvis_at) {
+    std::vector<glm::dvec2> at(static_cast<std::size_t>(samples) + 1);
+    for (int i = 0; i <= samples; ++i)
+      at[static_cast<std::size_t>(i)] = pelvis_at(static_cast<double>(i) / samples);
+    return [at, samples, pelvis_at](double s) {
+      const double k = s * samples;
+      const long i = std::lround(k);
+      return std::abs(k - static_cast<double>(i)) < 1e-9 ? at[static_cast<std::size_t>(i)] : pelvis_at(s);
+    };
+  };
+  const auto land_pelvis_at = sample_pelvis([&](double s) { return land_pelvis(g, s); });
+  const auto pass_pelvis_at = sample_pelvis([&](double s) { return pass_pelvis(body, g, s); });
+  land.ankle_at = [&](double s, const CubicBezier& curve) {
+    return g.kind == StepCase::down ? curve.at(s) : land_pelvis_at(s) + curve.at(s);
+  };
+  land.foot_pitch = [&](double s, glm::dvec2 ankle) {
+    return flat_as_the_ankle_allows(body, land_pelvis_at(s), ankle);
+  };
   land.leg_can_follow = [&](double s, glm::dvec2 ankle) {
-    return leg_problem(body, land_pelvis(g, s), ankle, land_pitch(body, g, s, ankle));
+    const glm::dvec2 pelvis = land_pelvis_at(s);
+    return leg_problem(body, pelvis, ankle, flat_as_the_ankle_allows(body, pelvis, ankle));
   };
   Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
   if (!land_curve) {
@@ -407,14 +471,17 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   pass.candidate = [&](double raise, double widen) {
     return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen);
   };
-  pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_ankle(body, g, s, curve); };
+  pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_pelvis_at(s) + curve.at(s); };
   pass.leave_from = from_x0;
   pass.leave_to = from_x1;
   pass.land_from = to_x0;
   pass.land_to = to_x1;
-  pass.foot_pitch = [&](double s, glm::dvec2 ankle) { return pass_pitch(body, g, s, ankle); };
+  pass.foot_pitch = [&](double s, glm::dvec2 ankle) {
+    return pass_pitch(body, g, s, pass_pelvis_at(s), ankle);
+  };
   pass.leg_can_follow = [&](double s, glm::dvec2 ankle) {
-    return leg_problem(body, pass_pelvis(body, g, s), ankle, pass_pitch(body, g, s, ankle));
+    const glm::dvec2 pelvis = pass_pelvis_at(s);
+    return leg_problem(body, pelvis, ankle, pass_pitch(body, g, s, pelvis, ankle));
   };
   Result<CubicBezier> pass_curve = find_swing_curve(terrain, body, pass);
   if (!pass_curve) {
@@ -425,24 +492,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   g.pass_curve = *pass_curve;
 
   // Every phase at evenly spaced points: both legs reachable and within their joint ranges.
-  for (Phase phase : {Phase::land, Phase::double_support, Phase::pass}) {
-    for (int i = 0; i <= checks_per_phase; ++i) {
-      const double s = static_cast<double>(i) / checks_per_phase;
-      const Result<StepPose> pose = step_pose(body, g, phase, s);
-      std::string problem;
-      if (!pose) {
-        problem = pose.error().message;
-      } else if (auto v = limit_violation(body, pose->trailing_leg); !v.empty()) {
-        problem = "trailing leg " + v;
-      } else if (auto w = limit_violation(body, pose->leading_leg); !w.empty()) {
-        problem = "leading leg " + w;
-      }
-      if (!problem.empty()) {
-        std::snprintf(text, sizeof text, "%s phase at %.0f%%: %s", to_string(phase), 100.0 * s,
-                      problem.c_str());
-        return infeasible(text, pose ? pose->pelvis.x : from.x);
-      }
-    }
+  for (Phase phase : {Phase::land, Phase::pass}) {
+    if (std::optional<Error> e = phase_violation(body, g, phase, false)) return *e;
   }
   return g;
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "stride/leg_ik.hpp"
@@ -69,57 +70,94 @@ constexpr std::array<double, 7> widen_steps{0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5
 constexpr double raise_step = 0.01;  // m
 }  // namespace
 
-Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem) {
+namespace {
+
+// What trying one height of the search found.
+struct LevelResult {
+  std::optional<CubicBezier> curve;  // the first clear curve the leg can follow, in widening order
+  bool any_followable = false;       // the middle of some curve at this height is within the leg's reach
+};
+
+bool clears(const Terrain& terrain, const Body& body, const SwingProblem& problem, const CubicBezier& curve,
+            double& hit_x) {
+  // Each sample's sole, and the paths of heel and toe from the sample before (so a corner passed between two
+  // samples is still seen).
   const int samples = std::max(problem.samples, 2);
+  const double step = 1.0 / samples;
+  glm::dvec2 last_heel{0}, last_toe{0};
+  for (int i = 0; i <= samples; ++i) {
+    const double s = static_cast<double>(i) / samples;
+    const glm::dvec2 ankle = problem.ankle_at(s, curve);
+    const double pitch = problem.foot_pitch(s, ankle);
+    const glm::dvec2 heel = heel_point(body, ankle, pitch), toe = toe_point(body, ankle, pitch);
+    double shortfall = clearance_shortfall(terrain, body, problem, s, heel, toe);
+    if (i > 0) {
+      // Along a path the ramped requirement is the smaller of its two ends'.
+      const double s_path = std::min(s, 1 - s) < std::min(s - step, 1 - s + step) ? s : s - step;
+      shortfall = std::max({shortfall, clearance_shortfall(terrain, body, problem, s_path, last_heel, heel),
+                            clearance_shortfall(terrain, body, problem, s_path, last_toe, toe)});
+    }
+    last_heel = heel;
+    last_toe = toe;
+    if (shortfall > 1e-9) {
+      if (std::isnan(hit_x)) hit_x = ankle.x;
+      return false;
+    }
+  }
+  return true;
+}
+
+LevelResult try_height(const Terrain& terrain, const Body& body, const SwingProblem& problem, double raise,
+                       double& hit_x, std::string& reach_reason) {
+  const int samples = std::max(problem.samples, 2);
+  LevelResult result;
+  for (double widen : widen_steps) {
+    const CubicBezier curve = problem.candidate(raise, widen);
+    // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
+    // search cheap, and a clear curve that passes it is then checked in full.
+    std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
+    if (reason.empty()) result.any_followable = true;
+    const bool clear = clears(terrain, body, problem, curve, hit_x);
+    for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
+      const double s = static_cast<double>(i) / samples;
+      reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
+    }
+    if (clear && reason.empty()) {
+      result.curve = curve;
+      return result;
+    }
+    if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
+  }
+  return result;
+}
+
+constexpr double coarse_raise_step =
+    0.04;  // m: heights tried first; the 1 cm ones below the first that clears
+
+}  // namespace
+
+Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem) {
   const double max_raise = body.leg_length();
   double hit_x = std::nan("");
   std::string reach_reason;
   bool ever_followable = false;
-  for (double raise = 0; raise <= max_raise + 1e-12; raise += raise_step) {
-    bool any_followable = false;
-    for (double widen : widen_steps) {
-      const CubicBezier curve = problem.candidate(raise, widen);
-      // Collision first: it is the cheap test and the one the search is steered by.
-      // Each sample's sole, and the paths of heel and toe from the sample before (so a corner passed between
-      // two samples is still seen).
-      bool clear = true;
-      glm::dvec2 last_heel{0}, last_toe{0};
-      const double step = 1.0 / samples;
-      for (int i = 0; i <= samples && clear; ++i) {
-        const double s = static_cast<double>(i) / samples;
-        const glm::dvec2 ankle = problem.ankle_at(s, curve);
-        const double pitch = problem.foot_pitch(s, ankle);
-        const glm::dvec2 heel = heel_point(body, ankle, pitch), toe = toe_point(body, ankle, pitch);
-        double shortfall = clearance_shortfall(terrain, body, problem, s, heel, toe);
-        if (i > 0) {
-          // Along a path the ramped requirement is the smaller of its two ends'.
-          const double s_path = std::min(s, 1 - s) < std::min(s - step, 1 - s + step) ? s : s - step;
-          shortfall =
-              std::max({shortfall, clearance_shortfall(terrain, body, problem, s_path, last_heel, heel),
-                        clearance_shortfall(terrain, body, problem, s_path, last_toe, toe)});
-        }
-        last_heel = heel;
-        last_toe = toe;
-        if (shortfall > 1e-9) {
-          clear = false;
-          if (std::isnan(hit_x)) hit_x = ankle.x;
+  // Coarse heights first; at the first that clears, the finer heights just below it are tried lowest first,
+  // so the curve kept is the lowest of the 1 cm grid as long as clearing does not come and go within 4 cm.
+  for (double coarse = 0; coarse <= max_raise + 1e-12; coarse += coarse_raise_step) {
+    const LevelResult level = try_height(terrain, body, problem, coarse, hit_x, reach_reason);
+    if (level.curve) {
+      for (double raise = std::max(0.0, coarse - coarse_raise_step + raise_step); raise < coarse - 1e-12;
+           raise += raise_step) {
+        if (LevelResult finer = try_height(terrain, body, problem, raise, hit_x, reach_reason); finer.curve) {
+          return *finer.curve;
         }
       }
-      // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
-      // search cheap, and a curve that passes it is then checked in full.
-      std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
-      if (reason.empty()) any_followable = true;
-      for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
-        const double s = static_cast<double>(i) / samples;
-        reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
-      }
-      if (clear && reason.empty()) return curve;
-      if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
+      return *level.curve;
     }
     // Raising further only takes the curve further from the hip's reach once, after heights the leg could
     // follow, no widening can be followed any more.
-    if (any_followable) ever_followable = true;
-    if (ever_followable && !any_followable) break;
+    if (level.any_followable) ever_followable = true;
+    if (ever_followable && !level.any_followable) break;
   }
   char text[256];
   if (std::isnan(hit_x)) {
