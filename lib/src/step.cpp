@@ -171,15 +171,17 @@ double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 
 // zero at contact. So the foot comes down without skidding, and where the leg lands straight its length
 // approaches the straight leg smoothly (no sudden knee snap in the last frames).
 glm::dvec2 land_pelvis(const StepGeometry& g, double s);
-CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen) {
+CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen, double level) {
   // Going down, the pelvis falls along a line while the foot must first clear the upper edge: there the curve
   // is the paper's, in the world frame (land_ankle then ignores the pelvis).
-  if (g.kind == StepCase::down) return raised_curve(g.raised_beside_trailing, g.leading_ankle, raise, widen);
+  if (g.kind == StepCase::down) {
+    return raised_curve(g.raised_beside_trailing, g.leading_ankle, raise, widen, level);
+  }
   const glm::dvec2 start = g.raised_beside_trailing - g.pelvis_kf1, end = g.leading_ankle - g.pelvis_kf2;
   const glm::dvec2 pelvis_velocity = (land_pelvis(g, 1.0) - land_pelvis(g, 1.0 - 1e-6)) / 1e-6;
   const glm::dvec2 forward_tangent = glm::dvec2{-end.y, end.x} / glm::length(end);
   const double retraction = forward_tangent.x > 0.1 ? pelvis_velocity.x / (3 * forward_tangent.x) : 0.0;
-  CubicBezier c = raised_curve(start, end, raise, widen);
+  CubicBezier c = raised_curve(start, end, raise, widen, level);
   c.p2 = end + retraction * forward_tangent;
   return c;
 }
@@ -428,7 +430,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve
   // laid in the pelvis's frame (see land_curve_candidate).
   SwingProblem land;
-  land.candidate = [&](double raise, double widen) { return land_curve_candidate(g, raise, widen); };
+  land.candidate = [&](double raise, double widen, double level) {
+    return land_curve_candidate(g, raise, widen, level);
+  };
   land.leave_from = from_x0;
   land.leave_to = from_x1;
   land.land_from = to_x0;
@@ -468,8 +472,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   // Phase 3 swing: the trailing ankle from toe-off to beside the leading foot (raised).
   SwingProblem pass;
   const glm::dvec2 toe_off = rolled_ankle(body, g, g.trailing_pitch_kf3);
-  pass.candidate = [&](double raise, double widen) {
-    return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen);
+  pass.candidate = [&](double raise, double widen, double level) {
+    return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen,
+                        level);
   };
   pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_pelvis_at(s) + curve.at(s); };
   pass.leave_from = from_x0;

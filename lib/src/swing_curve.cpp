@@ -16,8 +16,9 @@ glm::dvec2 CubicBezier::at(double t) const {
   return u * u * u * p0 + 3 * u * u * t * p1 + 3 * u * t * t * p2 + t * t * t * p3;
 }
 
-CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen) {
-  const glm::dvec2 mid = 0.5 * (start + end);
+CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen, double level) {
+  glm::dvec2 mid = 0.5 * (start + end);
+  mid.y += level * (std::max(start.y, end.y) - mid.y);
   const double half = 0.5 * (end.x - start.x);
   CubicBezier c;
   c.p0 = start;
@@ -111,22 +112,26 @@ LevelResult try_height(const Terrain& terrain, const Body& body, const SwingProb
                        double& hit_x, std::string& reach_reason) {
   const int samples = std::max(problem.samples, 2);
   LevelResult result;
-  for (double widen : widen_steps) {
-    const CubicBezier curve = problem.candidate(raise, widen);
-    // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
-    // search cheap, and a clear curve that passes it is then checked in full.
-    std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
-    if (reason.empty()) result.any_followable = true;
-    const bool clear = clears(terrain, body, problem, curve, hit_x);
-    for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
-      const double s = static_cast<double>(i) / samples;
-      reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
+  for (double level : {0.0, 1.0}) {
+    for (double widen : widen_steps) {
+      const CubicBezier curve = problem.candidate(raise, widen, level);
+      // The base makes no difference when the endpoints are level: the second family is tried only otherwise.
+      if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) return result;
+      // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
+      // search cheap, and a clear curve that passes it is then checked in full.
+      std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
+      if (reason.empty()) result.any_followable = true;
+      const bool clear = clears(terrain, body, problem, curve, hit_x);
+      for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
+        const double s = static_cast<double>(i) / samples;
+        reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
+      }
+      if (clear && reason.empty()) {
+        result.curve = curve;
+        return result;
+      }
+      if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
     }
-    if (clear && reason.empty()) {
-      result.curve = curve;
-      return result;
-    }
-    if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
   }
   return result;
 }

@@ -46,7 +46,7 @@ struct Body {
   JointRange knee{0.0, 130 * degrees};
   JointRange ankle{-40 * degrees, 30 * degrees};
   double max_heel_rise =
-      35 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
+      50 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
 
   // Gait preferences.
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m

@@ -30,16 +30,18 @@ struct CubicBezier {
 };
 
 // The paper's control points: both at the endpoints' midpoint raised by `raise`, then moved apart by `widen`
-// (0: at the midpoint; 1: above the endpoints; up to 1.5: beyond them).
-CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen);
+// (0: at the midpoint; 1: above the endpoints; up to 1.5: beyond them). `level` lifts the base they are
+// raised from between the midpoint's height (0, the paper) and the higher endpoint's height (1): a foot
+// stepping down can then leave level and drop at the end, one stepping up rise first and move across after.
+CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen, double level = 0.0);
 
 // What the search needs to know about one swing, as functions of the phase's progress s in [0, 1]:
-//   candidate(raise, widen)  the curve to try for a point of the search grid;
+//   candidate(raise, widen, level)  the curve to try for a point of the search grid (raised_curve's terms);
 //   ankle_at(s, curve)        where the ankle is (engine frame) at s on that curve;
 //   foot_pitch(s, ankle)      the foot's pitch there, rad;
 //   leg_can_follow(s, ankle)  empty when the leg reaches the ankle within its joint limits, else the reason.
 struct SwingProblem {
-  std::function<CubicBezier(double raise, double widen)> candidate;
+  std::function<CubicBezier(double raise, double widen, double level)> candidate;
   std::function<glm::dvec2(double s, const CubicBezier& curve)> ankle_at;
   std::function<double(double s, glm::dvec2 ankle)> foot_pitch;
   std::function<std::string(double s, glm::dvec2 ankle)> leg_can_follow;
