@@ -296,12 +296,12 @@ TEST(Trap, FailsWithoutLookaheadNamingTheLedge) {
   Outcome run = stride("walk " + quote(world.string()) + " --lookahead 1 -o " + quote(out.string()), dir);
   EXPECT_EQ(run.code, 3) << run.err;
   EXPECT_FALSE(fs::exists(out));
-  // The ledge is x 1.5 to 2.0 (worlds/trap.xml): the message names an x on it.
+  // The ledge is x 2.0 to 2.36 (worlds/trap.xml): the message names an x on it.
   std::smatch m;
   ASSERT_TRUE(std::regex_search(run.err, m, std::regex("x = (-?[0-9.]+)"))) << run.err;
   const double x = std::stod(m[1]);
-  EXPECT_GE(x, 1.5) << run.err;
-  EXPECT_LE(x, 2.0) << run.err;
+  EXPECT_GE(x, 2.0) << run.err;
+  EXPECT_LE(x, 2.36) << run.err;
   EXPECT_TRUE(files_in(dir).empty());
 }
 
