@@ -29,7 +29,9 @@ bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
   if (reaches_goal(cache_->x(k), goal_, res) || remaining == 0) return true;
   const bool memo = settings_->reuse_feasibility;
   if (memo) {
-    if (auto it = alive_.find(k); it != alive_.end() && it->second >= remaining) return true;
+    // The top level must find its first step, so only deeper levels may answer from what is known alive.
+    if (auto it = alive_.find(k); first == nullptr && it != alive_.end() && it->second >= remaining)
+      return true;
     if (auto it = dead_.find(k); it != dead_.end() && it->second <= remaining) return false;
   }
   if (!budget_->spend()) return false;
