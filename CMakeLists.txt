@@ -27,6 +27,16 @@ if(STRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# libFuzzer (tests/fuzz, tools/fuzz.sh): every target gets coverage instrumentation and ASan + UBSan; only the
+# fuzz executables link libFuzzer's main (-fsanitize=fuzzer, in tests/fuzz/CMakeLists.txt).
+if(STRIDE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "STRIDE_FUZZ needs clang++ (cmake -DCMAKE_CXX_COMPILER=clang++ -DSTRIDE_FUZZ=ON)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 find_package(glm REQUIRED)
