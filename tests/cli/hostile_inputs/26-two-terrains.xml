@@ -1,0 +1,9 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<world>
+  <terrain>
+    <flat length="4"/>
+  </terrain>
+  <terrain>
+    <flat length="4"/>
+  </terrain>
+</world>

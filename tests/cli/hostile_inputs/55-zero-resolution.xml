@@ -1,0 +1,7 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<world>
+  <planner resolution="0"/>
+  <terrain>
+    <flat length="4"/>
+  </terrain>
+</world>
