@@ -137,6 +137,11 @@ int write_scene(const std::string& path, const x3d::World& world, const Motion& 
   exporter.pelvis_path = options.pelvis_path;
   exporter.loop = !options.once;
   exporter.title = options.title.empty() ? world.name : options.title;
+  // Bad scene options (e.g. a --title with a control character) are bad usage, not an I/O failure.
+  if (auto status = x3d::validate(exporter); !status) {
+    std::cerr << "stride: scene option " << status.error().field << ": " << status.error().message << '\n';
+    return exit_usage;
+  }
   const Terrain& terrain = *world.terrain;
   if (auto status = x3d::write_scene_file(path, terrain, motion, *format, exporter); !status) {
     std::cerr << "stride: " << status.error().message << '\n';

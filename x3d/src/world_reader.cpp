@@ -451,6 +451,21 @@ Result<World> read_world_string(const std::string& text, const std::string& name
   if (doc->intSubset != nullptr || doc->extSubset != nullptr) {
     return world_error({where(file, 1) + "DOCTYPE declarations are not allowed in world files"});
   }
+  // More terrain features than the engine takes (max_terrain_features) are refused before the schema, whose
+  // maxOccurs would only say "This element is not expected" (and take seconds over a million of them).
+  if (const xmlNode* top = xmlDocGetRootElement(doc.get())) {
+    for (const xmlNode* node = top->children; node != nullptr; node = node->next) {
+      if (node->type != XML_ELEMENT_NODE || element_name(node) != "terrain") continue;
+      std::size_t features = 0;
+      for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
+        features += child->type == XML_ELEMENT_NODE;
+      }
+      if (features > max_terrain_features) {
+        return world_error({where(file, line_of(node)) + "terrain has " + std::to_string(features) +
+                            " features; at most " + std::to_string(max_terrain_features) + " are allowed"});
+      }
+    }
+  }
   std::unique_ptr<xmlSchemaValidCtxt, ValidDeleter> validator(xmlSchemaNewValidCtxt(schema));
   if (!validator) return world_error({where(file, 0) + "out of memory"});
   xmlSchemaSetValidStructuredErrors(validator.get(), collect_error, &collector);
