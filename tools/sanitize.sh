@@ -5,10 +5,11 @@
 #   tools/sanitize.sh            every test but the excluded heavy ones (below)
 #   tools/sanitize.sh -R Hostile extra arguments go to ctest
 #   STRIDE_SANITIZE_ALL=1 tools/sanitize.sh   include the heavy tests too (hours on two cores)
-# Excluded by default: PlannerCourses.OptimalFindsAWayWhereverOneExists... (500 random courses against an
-# exhaustive search; ~95 s in the release build, over 25 minutes under ASan in Debug on two cores: it would
-# take CI past its 90-minute limit). The same engine code runs under the sanitizers in every other planner
-# test, and in the fuzz_plan replay (tests/fuzz).
+# Excluded by default, to keep CI within its 90 minutes on two cores (the same engine code runs under the
+# sanitizers in every other planner and walk test, and in the fuzz_plan replay, tests/fuzz):
+#   PlannerCourses.OptimalFindsAWayWhereverOneExists...  500 random courses against an exhaustive search;
+#       ~95 s in the release build, over 25 minutes (timed out) under ASan in Debug
+#   Walk.TwoHundredSeededRandomCourses                   ~5 minutes under ASan in Debug
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${STRIDE_ASAN_DIR:-build-asan}
@@ -25,7 +26,7 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-halt_on_error=1:abort_on_error=1:print_sta
 export STRIDE_TEST_TIMEOUT_SCALE=${STRIDE_TEST_TIMEOUT_SCALE:-4}
 
 exclude=()
-[ "${STRIDE_SANITIZE_ALL:-0}" = 1 ] || exclude=(-E 'PlannerCourses\.OptimalFindsAWayWhereverOneExists')
+[ "${STRIDE_SANITIZE_ALL:-0}" = 1 ] || exclude=(-E 'PlannerCourses\.OptimalFindsAWayWhereverOneExists|Walk\.TwoHundredSeededRandomCourses')
 start=$(date +%s)
 status=0
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 1800 "${exclude[@]}" "$@" || status=$?

@@ -685,6 +685,7 @@ TEST(Determinism, SameArgumentsSameWalk) {
   for (Search search : {Search::paper, Search::optimal}) {
     PlannerSettings s;
     s.search = search;
+    s.time_budget = 3600;  // a time budget makes the plan depend on the machine's speed; nodes do not
     const std::vector<WalkInput> inputs = {WalkInput{1.5, 1.0, {}, {}, {}}};
     auto a = walk_route(t, Body{}, s, Route{0.3, 5.4}, inputs);
     auto b = walk_route(t, Body{}, s, Route{0.3, 5.4}, inputs);
