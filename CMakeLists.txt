@@ -22,6 +22,11 @@ add_library(stride_warnings INTERFACE)
 target_compile_options(stride_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 if(STRIDE_WERROR)
   target_compile_options(stride_warnings INTERFACE -Werror)
+  # GCC 12 at -O3 reports a false -Wrestrict inside libstdc++'s std::string (GCC bug 105329); keep it a
+  # warning so a Release build with warnings as errors still builds.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(stride_warnings INTERFACE -Wno-error=restrict)
+  endif()
 endif()
 if(STRIDE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
