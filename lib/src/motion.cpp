@@ -34,6 +34,22 @@ Frame standing_frame(const Body& body, glm::dvec2 ankle, glm::dvec2 raised_at_kf
 }
 }  // namespace
 
+namespace {
+Status check_fps(double fps) {
+  if (!std::isfinite(fps) || fps < 1 || fps > 1000) {
+    char text[96];
+    std::snprintf(text, sizeof text, "fps must be in [1, 1000] (got %g)", fps);
+    return Error{ErrorKind::invalid_argument, text, "fps", std::nan(""), -1};
+  }
+  return Ok{};
+}
+}  // namespace
+
+Result<MotionBuilder> MotionBuilder::create(const Body& body, Foothold start, double fps) {
+  if (Status s = check_fps(fps); !s) return s.error();
+  return MotionBuilder(body, start, fps);
+}
+
 MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : last_(start) {
   motion_.body = body;
   motion_.fps = fps;
@@ -127,9 +143,7 @@ std::size_t MotionBuilder::finish() {
 
 Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const double> footholds,
                     const WalkOptions& options) {
-  if (!std::isfinite(options.fps) || options.fps < 1 || options.fps > 1000) {
-    return Error{ErrorKind::invalid_argument, "fps must be in [1, 1000]", "fps", std::nan(""), -1};
-  }
+  if (Status s = check_fps(options.fps); !s) return s.error();
   if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
   if (footholds.size() < 2) {
     return Error{ErrorKind::invalid_argument, "a walk needs at least two footholds", "footholds",
@@ -153,7 +167,7 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
     }
     holds.push_back(*hold);
   }
-  MotionBuilder builder(body, holds.front(), options.fps);
+  MotionBuilder builder = MotionBuilder::create(body, holds.front(), options.fps).value();  // fps checked
   for (std::size_t i = 1; i < holds.size(); ++i) {
     Result<StepGeometry> step = synthesise_step(terrain, body, holds[i - 1], holds[i]);
     if (!step) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 
 #include "planner_internal.hpp"
 
@@ -26,6 +27,10 @@ Error invalid(const std::string& message, const std::string& field) {
 }  // namespace
 
 Status validate(const PlannerSettings& s) {
+  if (s.search != Search::paper && s.search != Search::optimal) {
+    return invalid("search must be paper or optimal (got " + std::to_string(static_cast<int>(s.search)) + ")",
+                   "search");
+  }
   if (s.lookahead < 0 || s.lookahead > 6)
     return invalid("lookahead must be in 0..6 (0: automatic)", "lookahead");
   if (!std::isfinite(s.resolution) || s.resolution < 0.005 || s.resolution > 0.2) {
@@ -196,8 +201,15 @@ bool Budget::spend() {
     why_ = text;
     return false;
   }
-  // The clock is read every 16 nodes: a node costs at most one step synthesis, so this stays within a few ms.
-  if ((nodes_ & 15) == 0 && elapsed() > seconds_) {
+  // The clock is read at every node (a steady_clock read is tens of ns, a node at least a microsecond), and
+  // the searches also call in_time() after every step synthesis (planner.hpp: Budgets).
+  return in_time();
+}
+
+bool Budget::in_time() {
+  if (!why_.empty()) return false;
+  if (elapsed() > seconds_) {
+    char text[96];
     std::snprintf(text, sizeof text, "time budget of %g s", seconds_);
     why_ = text;
     return false;

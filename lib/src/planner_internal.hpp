@@ -17,8 +17,11 @@ class Budget {
  public:
   Budget(std::size_t nodes, double seconds)
       : node_limit_(nodes), seconds_(seconds), start_(std::chrono::steady_clock::now()) {}
-  // Counts one node; false once the budget is spent (and from then on).
+  // Counts one node and reads the clock; false once the budget is spent (and from then on).
   bool spend();
+  // Reads the clock only; false once the budget is spent. Called after every step synthesis, so that a node
+  // that synthesises tens of candidate steps does not overrun the time budget by more than one of them.
+  bool in_time();
   bool exhausted() const { return !why_.empty(); }
   const std::string& why() const { return why_; }  // "node budget of 100 nodes", empty while not exhausted
   std::size_t nodes() const { return nodes_; }

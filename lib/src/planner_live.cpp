@@ -10,8 +10,8 @@ namespace stride {
 
 struct LiveWalker::State {
   State(const Terrain& terrain, const Body& body, const PlannerSettings& settings, const Route& route,
-        Foothold start, double fps)
-      : planner(terrain, body, settings, route), builder(body, start, fps) {}
+        MotionBuilder start)
+      : planner(terrain, body, settings, route), builder(std::move(start)) {}
   detail::RoutePlanner planner;
   MotionBuilder builder;
   Plan plan;
@@ -30,16 +30,16 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
   if (Status s = validate(settings); !s) return s.error();
   if (Status s = validate(route); !s) return s.error();
   if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
-  if (!std::isfinite(options.fps) || options.fps < 1 || options.fps > 1000) {
-    return Error{ErrorKind::invalid_argument, "fps must be in [1, 1000]", "fps", std::nan(""), -1};
-  }
   const std::optional<Foothold> start = foothold_at(terrain, body, route.from);
+  Result<MotionBuilder> builder =
+      MotionBuilder::create(body, start.value_or(Foothold{route.from, 0}), options.fps);
+  if (!builder) return builder.error();
   if (!start) {
     char text[160];
     std::snprintf(text, sizeof text, "no foot can stand at the route's start x = %.3f m", route.from);
     return Error{ErrorKind::invalid_argument, text, "route.from", route.from, -1};
   }
-  auto state = std::make_unique<State>(terrain, body, settings, route, *start, options.fps);
+  auto state = std::make_unique<State>(terrain, body, settings, route, std::move(builder).value());
   state->plan.footholds.push_back(*start);
   return LiveWalker(std::move(state));
 }

@@ -40,7 +40,10 @@ bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
   for (std::int64_t l : order) {
     const std::int64_t c = k + l;
     if (!cache_->foothold(c)) continue;
-    if (!cache_->feasible(k, c)) continue;
+    const std::size_t syntheses = cache_->syntheses();
+    const bool feasible = cache_->feasible(k, c);
+    if (cache_->syntheses() != syntheses && !budget_->in_time()) return false;
+    if (!feasible) continue;
     if (search(c, remaining - 1, nullptr)) {
       if (first) *first = c;
       if (memo) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -79,6 +80,31 @@ Error feature_error(std::size_t index, const TerrainFeature& f, const std::strin
 
 bool finite_in_range(double v) { return std::isfinite(v) && std::abs(v) <= max_terrain_extent; }
 
+// What is wrong with a coordinate or height that is not finite_in_range: "is not a finite number (nan)" or
+// "is out of range (1e+308; at most 100000 m either way)".
+std::string range_problem(double v) {
+  char text[120];
+  if (!std::isfinite(v)) {
+    std::snprintf(text, sizeof text, "is not a finite number (%g)", v);
+  } else {
+    std::snprintf(text, sizeof text, "is out of range (%g; at most %g m either way)", v, max_terrain_extent);
+  }
+  return text;
+}
+
+bool valid_kind(TerrainFeature::Kind kind) {
+  switch (kind) {
+    case TerrainFeature::Kind::flat:
+    case TerrainFeature::Kind::step:
+    case TerrainFeature::Kind::stairs:
+    case TerrainFeature::Kind::block:
+    case TerrainFeature::Kind::gap:
+    case TerrainFeature::Kind::profile:
+      return true;
+  }
+  return false;
+}
+
 // Appends the segments of a run of absolute points (x not decreasing) to `out`.
 void append_polyline(std::vector<TerrainSegment>& out, const std::vector<glm::dvec2>& points, bool solid,
                      int feature) {
@@ -102,8 +128,11 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
                      std::to_string(max_terrain_features) + " are allowed",
                  "terrain", std::nan(""), -1};
   }
-  if (!finite_in_range(start_x) || !finite_in_range(start_height)) {
-    return Error{ErrorKind::invalid_argument, "terrain start must be finite", "terrain", std::nan(""), -1};
+  for (const auto& [v, name] : {std::pair{start_x, "start_x"}, std::pair{start_height, "start_height"}}) {
+    if (!finite_in_range(v)) {
+      return Error{ErrorKind::invalid_argument, std::string("terrain ") + name + " " + range_problem(v), name,
+                   std::nan(""), -1};
+    }
   }
   std::vector<TerrainSegment> segments;
   double x = start_x, z = start_height;
@@ -111,6 +140,15 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
   for (std::size_t i = 0; i < features.size(); ++i) {
     const TerrainFeature& f = features[i];
     const int index = static_cast<int>(i);
+    if (!valid_kind(f.kind)) {
+      // An enum value cast from an out-of-range int: name the feature by its number and the value.
+      Error e;
+      e.field = "terrain feature " + std::to_string(i + 1) + ": kind";
+      e.message = "terrain feature " + std::to_string(i + 1) + " has an invalid kind (" +
+                  std::to_string(static_cast<int>(f.kind)) +
+                  "; not flat, step, stairs, block, gap or profile)";
+      return e;
+    }
     auto need_positive = [&](double v, const char* field) -> std::optional<Error> {
       if (!std::isfinite(v)) return feature_error(i, f, field, "must be a finite number");
       if (v <= 0) return feature_error(i, f, field, "must be greater than 0 (got " + std::to_string(v) + ")");
@@ -125,7 +163,7 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
         total_segments += 1;
         break;
       case TerrainFeature::Kind::step:
-        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", "must be a finite number");
+        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", range_problem(f.rise));
         if (f.rise == 0) return feature_error(i, f, "rise", "must not be 0");
         break;
       case TerrainFeature::Kind::stairs:
@@ -133,7 +171,7 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
         if (static_cast<std::size_t>(f.count) > max_terrain_segments) {
           return feature_error(i, f, "count", "is too large");
         }
-        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", "must be a finite number");
+        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", range_problem(f.rise));
         if (f.rise == 0) return feature_error(i, f, "rise", "must not be 0");
         if ((bad = need_positive(f.tread, "tread"))) return *bad;
         total_segments += static_cast<std::size_t>(f.count);
@@ -146,8 +184,10 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
       case TerrainFeature::Kind::profile:
         if (f.points.size() < 2) return feature_error(i, f, "points", "needs at least two x h pairs");
         for (std::size_t k = 0; k < f.points.size(); ++k) {
-          if (!finite_in_range(f.points[k].x) || !finite_in_range(f.points[k].y)) {
-            return feature_error(i, f, "points", "pair " + std::to_string(k + 1) + " is not finite");
+          for (double v : {f.points[k].x, f.points[k].y}) {
+            if (!finite_in_range(v)) {
+              return feature_error(i, f, "points", "pair " + std::to_string(k + 1) + " " + range_problem(v));
+            }
           }
           if (k > 0 && f.points[k].x < f.points[k - 1].x) {
             return feature_error(i, f, "points", "x decreases at pair " + std::to_string(k + 1));
@@ -217,9 +257,12 @@ Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
     return Error{ErrorKind::invalid_argument, "terrain has too many points", "terrain", std::nan(""), -1};
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
-    if (!finite_in_range(points[k].x) || !finite_in_range(points[k].y)) {
-      return Error{ErrorKind::invalid_argument, "terrain point " + std::to_string(k + 1) + " is not finite",
-                   "terrain", std::nan(""), -1};
+    for (double v : {points[k].x, points[k].y}) {
+      if (!finite_in_range(v)) {
+        return Error{ErrorKind::invalid_argument,
+                     "terrain point " + std::to_string(k + 1) + " " + range_problem(v), "terrain",
+                     std::nan(""), -1};
+      }
     }
     if (k > 0 && points[k].x < points[k - 1].x) {
       return Error{ErrorKind::invalid_argument, "terrain point " + std::to_string(k + 1) + ": x decreases",
@@ -250,6 +293,7 @@ double height_on(const TerrainSegment& s, double x) {
 }  // namespace
 
 double Terrain::height_at(double x) const {
+  if (std::isnan(x)) return x;
   std::size_t i = segment_index(x);
   double h = height_on(segments_[i], x);
   // At a shared vertex the next segment may be higher (a riser): take the higher side.
@@ -257,9 +301,15 @@ double Terrain::height_at(double x) const {
   return h;
 }
 
-double Terrain::clearance(glm::dvec2 p) const { return p.y - height_at(p.x); }
+double Terrain::clearance(glm::dvec2 p) const {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return std::numeric_limits<double>::quiet_NaN();
+  return p.y - height_at(p.x);
+}
 
 double Terrain::lowest_clearance(glm::dvec2 a, glm::dvec2 b) const {
+  for (double v : {a.x, a.y, b.x, b.y}) {
+    if (!std::isfinite(v)) return std::numeric_limits<double>::quiet_NaN();
+  }
   if (b.x < a.x) std::swap(a, b);
   auto line_z = [&](double x) {
     return b.x == a.x ? std::min(a.y, b.y) : a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y);

@@ -6,8 +6,10 @@
 // 100000 are handled in linear time, and the same input always gives the same walk.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <span>
@@ -33,11 +35,6 @@ double time_scale() {
 double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
-
-// A behaviour the headers leave open and that this contract says is wrong, found while writing these tests
-// and reported (issue 6). Reported as a skip while it stands, as the engine tests do with their known gaps;
-// the test passes once it is fixed.
-#define KNOWN_GAP(message) GTEST_SKIP() << "known gap (issue 6): " << message
 
 Terrain flat_terrain(double length = 6.0) {
   const TerrainFeature features[] = {TerrainFeature::flat(length)};
@@ -110,13 +107,19 @@ TEST(TerrainContract, ProfileWhoseXDecreasesIsRefused) {
   EXPECT_NE(t.error().message.find("decreases"), std::string::npos) << t.error().message;
 }
 
-TEST(TerrainContract, InvalidKindIsRefused) {
-  TerrainFeature bad = TerrainFeature::flat(1.0);
-  bad.kind = static_cast<TerrainFeature::Kind>(42);
-  const TerrainFeature features[] = {TerrainFeature::flat(1.0), bad};
-  auto t = Terrain::from_features(features);
-  if (t.ok()) KNOWN_GAP("Terrain::from_features accepts a feature of kind 42 and ignores it");
-  EXPECT_EQ(t.error().kind, ErrorKind::invalid_argument);
+TEST(TerrainContract, InvalidKindIsRefusedNamingTheFeature) {
+  for (int kind : {42, -1, 6}) {
+    TerrainFeature bad = TerrainFeature::flat(1.0);
+    bad.kind = static_cast<TerrainFeature::Kind>(kind);
+    const TerrainFeature features[] = {TerrainFeature::flat(1.0), bad, TerrainFeature::flat(1.0)};
+    auto t = Terrain::from_features(features);
+    ASSERT_FALSE(t.ok()) << "kind " << kind << " was accepted";
+    EXPECT_EQ(t.error().kind, ErrorKind::invalid_argument);
+    EXPECT_NE(t.error().field.find("terrain feature 2"), std::string::npos) << t.error().field;
+    EXPECT_NE(t.error().message.find("terrain feature 2"), std::string::npos) << t.error().message;
+    EXPECT_NE(t.error().message.find("kind"), std::string::npos) << t.error().message;
+    EXPECT_NE(t.error().message.find(std::to_string(kind)), std::string::npos) << t.error().message;
+  }
 }
 
 TEST(TerrainContract, NonFiniteOrHugeStartIsRefused) {
@@ -125,6 +128,39 @@ TEST(TerrainContract, NonFiniteOrHugeStartIsRefused) {
     EXPECT_FALSE(Terrain::from_features(features, v, 0.0).ok()) << "start_x " << v;
     EXPECT_FALSE(Terrain::from_features(features, 0.0, v).ok()) << "start_height " << v;
   }
+}
+
+// A finite value beyond the limits (1e308, max_terrain_extent) is out of range, not "not finite"; NaN and
+// infinities are not finite. Each message names the field.
+TEST(TerrainContract, HugeFiniteValuesAreOutOfRangeNotNonFinite) {
+  const TerrainFeature flat[] = {TerrainFeature::flat(1.0)};
+  auto says = [](const Result<Terrain>& t, const std::string& field, const std::string& what) {
+    EXPECT_FALSE(t.ok()) << field;
+    if (t.ok()) return;
+    EXPECT_NE(t.error().message.find(field), std::string::npos) << t.error().message;
+    EXPECT_NE(t.error().message.find(what), std::string::npos) << t.error().message;
+    EXPECT_EQ(t.error().message.find(what == "out of range" ? "finite" : "out of range"), std::string::npos)
+        << t.error().message;
+  };
+  for (double v : {1e308, -1e308, 2 * max_terrain_extent}) {
+    says(Terrain::from_features(flat, v, 0.0), "start_x", "out of range");
+    says(Terrain::from_features(flat, 0.0, v), "start_height", "out of range");
+    const TerrainFeature step[] = {TerrainFeature::flat(1.0), TerrainFeature::step(v)};
+    says(Terrain::from_features(step), "rise", "out of range");
+    const TerrainFeature stairs[] = {TerrainFeature::stairs(2, v, 0.3)};
+    says(Terrain::from_features(stairs), "rise", "out of range");
+    const TerrainFeature profile[] = {TerrainFeature::profile({{0, 0}, {1, v}})};
+    says(Terrain::from_features(profile), "pair 2", "out of range");
+    const glm::dvec2 points[] = {{0, 0}, {v, 0}};
+    says(Terrain::from_points(points), "point 2", "out of range");
+  }
+  for (double v : {nan_value, inf_value, -inf_value}) {
+    says(Terrain::from_features(flat, v, 0.0), "start_x", "not a finite number");
+    const TerrainFeature step[] = {TerrainFeature::flat(1.0), TerrainFeature::step(v)};
+    says(Terrain::from_features(step), "rise", "not a finite number");
+  }
+  // Within the limits: accepted.
+  EXPECT_TRUE(Terrain::from_features(flat, -max_terrain_extent + 10, max_terrain_extent).ok());
 }
 
 TEST(TerrainContract, BeyondTheExtentIsRefused) {
@@ -194,16 +230,35 @@ TEST(TerrainContract, FromPointsNeedsTwoFinitePointsGoingForward) {
   }
 }
 
-// Queries are not documented for NaN; they must at least not crash, and support must not be found at NaN.
-TEST(TerrainContract, QueriesAtNanDoNotCrashAndFindNoSupport) {
-  const Terrain t = flat_terrain();
-  (void)t.height_at(nan_value);
-  (void)t.height_at(inf_value);
-  (void)t.clearance({nan_value, 0});
-  (void)t.lowest_clearance({nan_value, 0}, {1, inf_value});
+// Queries (terrain.hpp): NaN x has NaN height, beyond the ends the end's height; clearances of a non-finite
+// point are NaN; no support is found at a non-finite or reversed sole.
+TEST(TerrainContract, QueriesAtNonFiniteValuesAreDocumented) {
+  const TerrainFeature features[] = {TerrainFeature::flat(2.0), TerrainFeature::step(0.2),
+                                     TerrainFeature::flat(2.0)};
+  const Terrain t = *Terrain::from_features(features);
+  EXPECT_TRUE(std::isnan(t.height_at(nan_value)));
+  EXPECT_EQ(t.height_at(inf_value), 0.2);
+  EXPECT_EQ(t.height_at(-inf_value), 0.0);
+  EXPECT_EQ(t.height_at(1e308), 0.2);
+  EXPECT_EQ(t.height_at(-1e308), 0.0);
+  for (double v : {nan_value, inf_value, -inf_value}) {
+    EXPECT_TRUE(std::isnan(t.clearance({v, 0.5}))) << v;
+    EXPECT_TRUE(std::isnan(t.clearance({1.0, v}))) << v;
+    EXPECT_TRUE(std::isnan(t.lowest_clearance({v, 0.5}, {1, 0.5}))) << v;
+    EXPECT_TRUE(std::isnan(t.lowest_clearance({0, 0.5}, {v, 0.5}))) << v;
+    EXPECT_TRUE(std::isnan(t.lowest_clearance({0, v}, {1, 0.5}))) << v;
+    EXPECT_TRUE(std::isnan(t.lowest_clearance({0, 0.5}, {1, v}))) << v;
+  }
+  EXPECT_DOUBLE_EQ(t.clearance({1.0, 0.5}), 0.5);
+  EXPECT_DOUBLE_EQ(t.lowest_clearance({1.0, 0.5}, {3.0, 0.5}), 0.3);
   EXPECT_FALSE(t.support_height(nan_value, 0.2, 0.0).has_value());
   EXPECT_FALSE(t.support_height(0.1, nan_value, 0.0).has_value());
+  EXPECT_FALSE(t.support_height(0.1, 0.3, nan_value).has_value());
   EXPECT_FALSE(t.support_height(-inf_value, inf_value, 0.0).has_value());
+  EXPECT_FALSE(t.support_height(0.3, 0.1, 0.0).has_value());
+  EXPECT_FALSE(t.support_height(-0.1, 0.2, 0.0).has_value());  // beyond the start
+  EXPECT_EQ(t.support_height(0.1, 0.3, 0.0), 0.0);
+  EXPECT_STREQ(to_string(static_cast<TerrainFeature::Kind>(42)), "?");
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -289,6 +344,25 @@ TEST(LegIkContract, NonFiniteInputsAreUnreachableNeverNan) {
   }
 }
 
+// leg_ik.hpp: forward kinematics and the foot points check nothing (NaN in, NaN out, never a crash);
+// within_limits() never accepts a NaN angle and limit_violation() names it.
+TEST(LegIkContract, ForwardKinematicsPassNanThroughAndLimitsRefuseIt) {
+  const Body body;
+  const LegPoints p = leg_points(body, {0, 0.9}, LegAngles{nan_value, 0.1, 0});
+  EXPECT_TRUE(std::isnan(p.knee.x) && std::isnan(p.ankle.x) && std::isnan(p.toe.x));
+  EXPECT_TRUE(std::isnan(heel_point(body, {nan_value, 0}, 0).x));
+  EXPECT_TRUE(std::isnan(toe_point(body, {0, 0}, nan_value).y));
+  EXPECT_TRUE(std::isnan(ankle_from_toe(body, {0, nan_value}, 0).y));
+  EXPECT_TRUE(std::isnan(foot_pitch(LegAngles{0, nan_value, 0})));
+  for (const LegAngles& a :
+       {LegAngles{nan_value, 0.2, 0}, LegAngles{0, nan_value, 0}, LegAngles{0, 0.2, nan_value}}) {
+    EXPECT_FALSE(within_limits(body, a));
+    EXPECT_NE(limit_violation(body, a).find("nan"), std::string::npos) << limit_violation(body, a);
+  }
+  EXPECT_TRUE(within_limits(body, LegAngles{0, 0.2, 0}));
+  EXPECT_EQ(limit_violation(body, LegAngles{0, 0.2, 0}), "");
+}
+
 TEST(LegIkContract, OutOfReachIsUnreachable) {
   Body body;
   auto far = solve_leg(body, {0, 0.9}, {0, 0.9 - body.leg_length() - 0.01}, 0);
@@ -363,16 +437,51 @@ TEST(StepContract, FootholdAtNonFiniteOrOutsideIsNothing) {
 // walk() (motion.hpp): invalid fps, body or footholds are invalid_argument; unsupported footholds fail with
 // the step index and x.
 
+const double bad_fps[] = {0.0, -0.0, -30.0, 0.5, 1000.5, nan_value, inf_value, -inf_value, 1e308, -1e308};
+
 TEST(WalkContract, BadFpsIsInvalidArgument) {
   const Terrain t = flat_terrain();
   const double xs[] = {1.0, 1.6, 2.2};
-  for (double fps : {0.0, -30.0, 0.5, 1000.5, nan_value, inf_value, -inf_value, 1e308}) {
+  for (double fps : bad_fps) {
     auto m = walk(t, Body{}, xs, WalkOptions{fps});
     ASSERT_FALSE(m.ok()) << fps;
     EXPECT_EQ(m.error().kind, ErrorKind::invalid_argument) << fps;
+    EXPECT_EQ(m.error().field, "fps") << fps;
+    auto live = LiveWalker::start(t, Body{}, {}, Route{0.5, 3}, WalkOptions{fps});
+    ASSERT_FALSE(live.ok()) << fps;
+    EXPECT_EQ(live.error().field, "fps") << fps;
   }
   EXPECT_TRUE(walk(t, Body{}, xs, WalkOptions{1}).ok());
   EXPECT_TRUE(walk(t, Body{}, xs, WalkOptions{1000}).ok());
+}
+
+// MotionBuilder emits frames at k / fps until the piece ends: with fps 0, negative or NaN it would never end.
+TEST(MotionBuilderContract, BadFpsIsInvalidArgumentNamingFps) {
+  for (double fps : bad_fps) {
+    auto b = MotionBuilder::create(Body{}, Foothold{1.0, 0.0}, fps);
+    ASSERT_FALSE(b.ok()) << fps;
+    EXPECT_EQ(b.error().kind, ErrorKind::invalid_argument) << fps;
+    EXPECT_EQ(b.error().field, "fps") << fps;
+  }
+  const Terrain t = flat_terrain();
+  for (double fps : {1.0, 30.0, 1000.0}) {
+    auto b = MotionBuilder::create(Body{}, Foothold{1.0, 0.0}, fps);
+    ASSERT_TRUE(b.ok()) << fps << ": " << b.error().message;
+    auto step = synthesise_step(t, Body{}, {1.0, 0.0}, {1.6, 0.0});
+    ASSERT_TRUE(step.ok()) << step.error().message;
+    b->add_step(Body{}, *step);
+    b->finish();
+    EXPECT_GE(b->motion().frames.size(), 2u) << fps;
+    EXPECT_EQ(b->motion().fps, fps);
+    // After finish(): add_step and finish add nothing and return the frame count.
+    const std::size_t frames = b->motion().frames.size(), footsteps = b->motion().footsteps.size();
+    EXPECT_EQ(b->add_step(Body{}, *step), frames);
+    EXPECT_EQ(b->finish(), frames);
+    EXPECT_EQ(b->motion().frames.size(), frames);
+    EXPECT_EQ(b->motion().footsteps.size(), footsteps);
+  }
+  EXPECT_STREQ(to_string(Foot::left), "left");
+  EXPECT_STREQ(to_string(static_cast<Foot>(5)), "right");
 }
 
 TEST(WalkContract, BadFootholdListsAreInvalidArgument) {
@@ -470,12 +579,19 @@ TEST(PlannerContract, HugeWeightsPlanWithoutOverflowTrouble) {
 }
 
 TEST(PlannerContract, InvalidSearchEnumIsRefused) {
-  PlannerSettings s;
-  s.search = static_cast<Search>(7);
   const Terrain t = flat_terrain();
-  if (validate(s).ok())
-    KNOWN_GAP("validate(PlannerSettings) accepts search = 7 (plan_route then runs optimal)");
-  EXPECT_EQ(plan_route(t, Body{}, s, Route{0.5, 3}).error().kind, ErrorKind::invalid_argument);
+  for (int search : {7, -1, 2}) {
+    PlannerSettings s;
+    s.search = static_cast<Search>(search);
+    const Status status = validate(s);
+    ASSERT_FALSE(status.ok()) << "search = " << search << " was accepted";
+    EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
+    EXPECT_EQ(status.error().field, "search");
+    EXPECT_NE(status.error().message.find(std::to_string(search)), std::string::npos)
+        << status.error().message;
+    EXPECT_EQ(plan_route(t, Body{}, s, Route{0.5, 3}).error().kind, ErrorKind::invalid_argument);
+    EXPECT_EQ(LiveWalker::start(t, Body{}, s, Route{0.5, 3}).error().field, "search");
+  }
 }
 
 TEST(PlannerContract, RouteRules) {
@@ -589,10 +705,65 @@ TEST(PlannerBudget, TimeBudgetEndsTheSearch) {
   EXPECT_EQ(plan.error().kind, ErrorKind::no_plan);
   EXPECT_NE(plan.error().message.find("time budget"), std::string::npos) << plan.error().message;
   ASSERT_LT(seconds, 120 * time_scale()) << plan.error().message;
-  // planner.cpp reads the clock every 16 nodes, and a node of the paper search checks every candidate step
-  // from its foothold (tens of step syntheses), so the budget can be overshot by hundreds of syntheses.
-  if (seconds > 0.3 + 1.0 * time_scale()) {
-    KNOWN_GAP("a time budget of 0.3 s took " << seconds << " s to end (the clock is read every 16 nodes)");
+  EXPECT_LT(seconds, 0.3 + 1.0 * time_scale()) << plan.error().message;
+}
+
+// The longest single synthesise_step over the steps a search from `from` towards the wall of walled_terrain
+// tries: the planner's unit of work between two readings of its clock. The smallest of three rounds, so a
+// round in which the process was descheduled does not count.
+double longest_step_synthesis(const Terrain& t, double from, double to) {
+  const Body body;
+  const StepRange range = step_range(body);
+  double least_longest = inf_value;
+  for (int round = 0; round < 3; ++round) {
+    double longest = 0;
+    for (double a = from; a <= to; a += 0.1) {
+      for (double length = range.min; length <= range.max; length += 0.06) {
+        const auto ha = foothold_at(t, body, a), hb = foothold_at(t, body, a + length);
+        if (!ha || !hb) continue;
+        const auto start = std::chrono::steady_clock::now();
+        (void)synthesise_step(t, body, *ha, *hb);
+        longest = std::max(longest, seconds_since(start));
+      }
+    }
+    least_longest = std::min(least_longest, longest);
+  }
+  return least_longest;
+}
+
+// planner.hpp, Budgets: the clock is read at every node and after every step synthesis, so a time budget is
+// overrun by about one step synthesis at most, however many candidates a node has. Measured with a 1 ms
+// budget on a search that needs far longer (six steps ahead to a wall, nothing reused); the bound is two of
+// the longest syntheses measured here (so it does not depend on the machine's speed) plus 2 ms for the rest
+// of the call (scaled in slow builds). The median of five runs, so one descheduled run does not fail it.
+TEST(PlannerBudget, OneMillisecondBudgetIsOverrunByAtMostAboutOneStepSynthesis) {
+  const Terrain t = walled_terrain(1.0);
+  const double longest = longest_step_synthesis(t, 0.3, 1.0);
+  for (Search search : {Search::paper, Search::optimal}) {
+    PlannerSettings s;
+    s.search = search;
+    s.lookahead = 6;
+    s.reuse_feasibility = false;
+    s.node_budget = std::numeric_limits<std::size_t>::max();
+    s.time_budget = 1e-3;
+    std::vector<double> overruns;
+    for (int run = 0; run < 5; ++run) {
+      const auto start = std::chrono::steady_clock::now();
+      auto plan = plan_route(t, Body{}, s, Route{0.3, 3.5});
+      const double seconds = seconds_since(start);
+      ASSERT_FALSE(plan.ok()) << to_string(search);
+      EXPECT_EQ(plan.error().kind, ErrorKind::no_plan);
+      EXPECT_NE(plan.error().message.find("time budget"), std::string::npos) << plan.error().message;
+      overruns.push_back(seconds - s.time_budget);
+    }
+    std::sort(overruns.begin(), overruns.end());
+    const double median = overruns[2], bound = 2 * longest + 2e-3 * time_scale();
+    std::printf(
+        "%s: 1 ms budget overrun by %.3f ms (median of 5; worst %.3f ms); longest step synthesis "
+        "%.3f ms; bound %.3f ms\n",
+        to_string(search), median * 1e3, overruns.back() * 1e3, longest * 1e3, bound * 1e3);
+    EXPECT_LE(median, bound) << to_string(search) << ": a 1 ms budget took " << (median + 1e-3) * 1e3
+                             << " ms; the longest step synthesis is " << longest * 1e3 << " ms";
   }
 }
 

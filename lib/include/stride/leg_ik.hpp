@@ -34,21 +34,25 @@ inline constexpr double reach_tolerance = 1e-9;  // m
 // see within_limits().
 Result<LegAngles> solve_leg(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, double foot_pitch);
 
-// Forward kinematics: from the hip position and the angles to every point of the leg.
+// Forward kinematics: from the hip position and the angles to every point of the leg. Checks nothing: any
+// angle is turned (limits are within_limits()'s business); a non-finite input gives non-finite points.
 LegPoints leg_points(const Body& body, glm::dvec2 hip, const LegAngles& angles);
 
-// The foot's heel and toe points (on the sole) for an ankle position and foot pitch.
+// The foot's heel and toe points (on the sole) for an ankle position and foot pitch. Like leg_points, they
+// check nothing: a non-finite input gives a non-finite point.
 glm::dvec2 heel_point(const Body& body, glm::dvec2 ankle, double foot_pitch);
 glm::dvec2 toe_point(const Body& body, glm::dvec2 ankle, double foot_pitch);
-// The ankle position for a toe tip position and foot pitch (the foot rolling about its toe).
+// The ankle position for a toe tip position and foot pitch (the foot rolling about its toe); no checks
+// either.
 glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double foot_pitch);
 
-// Foot pitch (absolute, rad) of a leg: hip − knee + ankle.
+// Foot pitch (absolute, rad) of a leg: hip − knee + ankle (NaN in, NaN out).
 inline double foot_pitch(const LegAngles& a) { return a.hip - a.knee + a.ankle; }
 
-// True when every angle lies in the body's ranges (with a tolerance of 1e-9 rad).
+// True when every angle lies in the body's ranges (with a tolerance of 1e-9 rad); a NaN angle never does.
 bool within_limits(const Body& body, const LegAngles& angles);
-// Names the first joint outside its range ("knee 131.2 deg > 130 deg"), empty when none.
+// Names the first joint outside its range ("knee 131.2 deg > 130 deg"), empty when none; a NaN angle is
+// named as above its maximum ("hip nan deg > ...").
 std::string limit_violation(const Body& body, const LegAngles& angles);
 
 }  // namespace stride

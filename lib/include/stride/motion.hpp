@@ -19,7 +19,7 @@
 namespace stride {
 
 enum class Foot { left, right };
-const char* to_string(Foot f);
+const char* to_string(Foot f);  // "left" or "right" (any value other than left reads "right")
 inline Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
 
 struct Frame {
@@ -50,7 +50,8 @@ struct Motion {
       footsteps;  // in time order: the two standing feet, then one per step, then the closing one
 };
 
-// The points of one leg in a frame (forward kinematics from the pelvis), engine frame, m.
+// The points of one leg in a frame (forward kinematics from the pelvis), engine frame, m. Checks nothing,
+// as leg_points: a frame with non-finite values gives non-finite points.
 LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot);
 
 struct WalkOptions {
@@ -62,10 +63,14 @@ struct WalkOptions {
 // (the user's speed or lift changed between steps).
 class MotionBuilder {
  public:
-  MotionBuilder(const Body& body, Foothold start, double fps);
-  // Appends a step; its frames are in motion().frames from the returned index on.
+  // A builder standing at `start`. Fails with ErrorKind::invalid_argument, field "fps", unless fps is in
+  // [1, 1000] (WalkOptions); the body is not checked here (walk() and LiveWalker::start validate it).
+  static Result<MotionBuilder> create(const Body& body, Foothold start, double fps);
+  // Appends a step; its frames are in motion().frames from the returned index on. The step and body are not
+  // checked (they come from synthesise_step and a validated body); after finish() it adds nothing and
+  // returns motion().frames.size().
   std::size_t add_step(const Body& body, const StepGeometry& step);
-  // Appends the stop phase; after it no more steps can be added.
+  // Appends the stop phase; after it no more steps can be added. A second call adds nothing.
   std::size_t finish();
   const Motion& motion() const { return motion_; }
   Foot next_swing_foot() const { return leading_; }
@@ -73,6 +78,7 @@ class MotionBuilder {
   Foothold last_foothold() const { return last_; }
 
  private:
+  MotionBuilder(const Body& body, Foothold start, double fps);
   void emit(double t0, double t1, const std::function<Frame(double s)>& pose_at, bool include_end);
   Motion motion_;
   Foot leading_ = Foot::right;

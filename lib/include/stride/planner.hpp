@@ -47,7 +47,14 @@
 //     stops after node_budget search nodes or time_budget seconds and fails with ErrorKind::no_plan saying
 //     which ran out. Paper planner: a node is one visit of a foothold in the depth-first search. Optimal: one
 //     foothold taken off the open list. The optimal search only considers footholds from route.from to one
-//     longest step beyond the goal, so it ends even with an unlimited budget.
+//     longest step beyond the goal, so it ends even with an unlimited budget. The clock is read at every
+//     node and after every step synthesis (a paper-planner node may synthesise tens of candidate steps), so
+//     a time budget is overrun by at most about one synthesise_step call: measured (api_contract_test,
+//     PlannerBudget.OneMillisecondBudget..., release build, loaded 2-core machine) a 1 ms budget ends after
+//     8.4 ms with either search, the longest single step synthesis on that terrain (a step at a 1 m wall)
+//     taking 15.7 ms (a flat step takes about 0.16 ms, README). Before, with the clock read every 16 nodes,
+//     it ended after 3 s (paper) and 0.3 s (optimal). The search a time budget ends depends on the machine's
+//     speed; for reproducible plans use a node budget and a generous time budget.
 //   Stuck.  When no plan exists the planners fail with ErrorKind::no_plan, Error::x the x where the walk
 //   cannot
 //     go on: for the paper planner the foothold it stands on (it committed to it), for the optimal one the
@@ -118,8 +125,9 @@ struct Plan {
   PlanStats stats;
 };
 
-// Rules: settings: lookahead in 0..6; resolution in [0.005, 0.2] m; every weight finite and >= 0; node_budget
-// >= 1; time_budget finite, > 0 and <= 3600 s. route: both ends finite and within max_terrain_extent.
+// Rules: settings: search one of Search's values; lookahead in 0..6; resolution in [0.005, 0.2] m; every
+// weight finite and >= 0; node_budget >= 1; time_budget finite, > 0 and <= 3600 s. route: both ends finite
+// and within max_terrain_extent. A broken rule is ErrorKind::invalid_argument naming the field.
 Status validate(const PlannerSettings& settings);
 Status validate(const Route& route);
 

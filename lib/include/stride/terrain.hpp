@@ -38,6 +38,7 @@ struct TerrainFeature {
   int count = 0;                   // (stairs)
   std::vector<glm::dvec2> points;  // (profile) x forward, z up, relative to the feature's start, m
 
+  // Shorthands that fill in one kind's fields. They check nothing: Terrain::from_features does.
   static TerrainFeature flat(double length);
   static TerrainFeature step(double rise);
   static TerrainFeature stairs(int count, double rise, double tread);
@@ -46,6 +47,7 @@ struct TerrainFeature {
   static TerrainFeature profile(std::vector<glm::dvec2> points);
 };
 
+// The kind's name ("flat", "stairs"); "?" for a value that is not one of the kinds.
 const char* to_string(TerrainFeature::Kind kind);
 
 // One straight piece of the profile, engine frame, m.
@@ -65,33 +67,40 @@ inline constexpr double max_terrain_extent = 100000.0;  // m, in x and in |z|
 
 class Terrain {
  public:
-  // Builds the profile from features laid end to end from (start_x, start_height). Fails, naming the feature
-  // and field, on a non-finite value, a negative or zero length where one is needed, a stairs count below 1,
-  // a block height <= 0, profile points whose x decreases, an empty list, or more than the limits above.
+  // Builds the profile from features laid end to end from (start_x, start_height). Fails with
+  // ErrorKind::invalid_argument, naming the feature (1-based) and field, on a kind that is none of Kind's
+  // values, a value that is not finite ("not a finite number") or beyond max_terrain_extent ("out of
+  // range"), a negative or zero length where one is needed, a stairs count below 1, a block height <= 0,
+  // profile points whose x decreases, an empty list, or more than the limits above; a start_x or
+  // start_height that is not finite or out of range is named as such.
   static Result<Terrain> from_features(std::span<const TerrainFeature> features, double start_x = 0.0,
                                        double start_height = 0.0);
   // Builds the profile from explicit absolute points (x must not decrease; equal x makes a vertical jump).
-  // Needs at least two points spanning a positive length.
+  // Fails with ErrorKind::invalid_argument on fewer than two points, more than max_terrain_segments, a
+  // coordinate not finite or beyond max_terrain_extent (naming the point, 1-based), x decreasing, or no span.
   static Result<Terrain> from_points(std::span<const glm::dvec2> points);
 
+  // The ends of the profile and its segments (a Terrain always has at least one segment).
   double start_x() const { return segments_.front().x0; }
   double end_x() const { return segments_.back().x1; }
   std::span<const TerrainSegment> segments() const { return segments_; }
 
   // Height of the terrain surface at x, m. At a vertical jump the higher side counts (what a foot would hit).
-  // In a gap this is the gap's floor.
+  // In a gap this is the gap's floor. Beyond either end (also +-infinity): that end's height; NaN x: NaN.
   double height_at(double x) const;
 
   // If the sole from heel_x to toe_x (heel_x <= toe_x), widened by edge_margin on each side, rests wholly on
-  // one level, solid surface, returns that surface's height; otherwise nothing.
+  // one level, solid surface, returns that surface's height; otherwise nothing (also when an argument is not
+  // finite, toe_x < heel_x, or the sole reaches beyond the terrain's ends).
   std::optional<double> support_height(double heel_x, double toe_x, double edge_margin) const;
 
-  // Vertical distance from point p (x, z) down to the terrain, m: negative when p is below the surface.
+  // Vertical distance from point p (x, z) down to the terrain, m: negative when p is below the surface. NaN
+  // when a coordinate of p is not finite.
   double clearance(glm::dvec2 p) const;
 
   // The least vertical distance between the straight segment a-b and the terrain below it, m (negative when
   // the segment dips into the terrain). Exact for the piecewise linear profile: it checks every vertex in
-  // between.
+  // between. NaN when a coordinate is not finite.
   double lowest_clearance(glm::dvec2 a, glm::dvec2 b) const;
 
   // The level solid surfaces in order along x, adjacent level segments of the same height merged into one:
