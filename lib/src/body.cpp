@@ -42,6 +42,7 @@ std::vector<Error> Body::validate() const {
   joint("ankle", ankle, false, 90 * degrees);
   if (std::isfinite(knee.max) && knee.max <= 0) fail("knee_max", "must be greater than 0");
   range("max_heel_rise", max_heel_rise, 0.0, 80 * degrees, true);
+  range("max_joint_speed", max_joint_speed, 30 * degrees, 2000 * degrees);
   const double leg = thigh + shank;
   range("step_length", step_length, 0.1, std::isfinite(leg) ? 1.6 * leg : 0.1);
   range("lift_height", lift_height, 0.0, std::isfinite(leg) ? leg / 2 : 0.0);

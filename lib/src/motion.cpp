@@ -58,14 +58,37 @@ MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : las
   // The start phase is made with the first step: how high the first swing foot lifts depends on the terrain.
 }
 
-void MotionBuilder::emit(double t0, double t1, const std::function<Frame(double s)>& pose_at,
+namespace {
+// The largest turn of any joint of either leg between two frames, rad.
+double largest_turn(const Frame& a, const Frame& b) {
+  double turn = 0;
+  for (auto [p, q] : {std::pair{a.left, b.left}, std::pair{a.right, b.right}}) {
+    turn = std::max({turn, std::abs(p.hip - q.hip), std::abs(p.knee - q.knee), std::abs(p.ankle - q.ankle)});
+  }
+  return turn;
+}
+// The clock of a start or stop: its preferred duration, longer where lifting or lowering the foot would turn
+// a joint faster than the body allows.
+PhaseClock lift_clock(const Body& body, const std::function<Frame(double s)>& pose_at, double preferred) {
+  std::vector<double> turns;
+  Frame last = pose_at(0.0);
+  for (int i = 1; i <= pieces_per_phase; ++i) {
+    const Frame next = pose_at(piece_edge(i));
+    turns.push_back(largest_turn(last, next));
+    last = next;
+  }
+  return phase_clock(body, turns, preferred);
+}
+}  // namespace
+
+void MotionBuilder::emit(double t0, const PhaseClock& clock, const std::function<Frame(double s)>& pose_at,
                          bool include_end) {
   // Frame k is at k / fps and belongs to the piece with t0 <= k / fps < t1 (<= t1 for the last piece).
-  const double fps = motion_.fps;
+  const double fps = motion_.fps, t1 = t0 + clock.duration();
   for (std::size_t k = motion_.frames.size();; ++k) {
     const double t = static_cast<double>(k) / fps;
     if (t > t1 + 1e-12 || (!include_end && t >= t1 - 1e-12)) break;
-    Frame f = pose_at(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+    Frame f = pose_at(clock.progress_at(t - t0));
     f.time = t;
     f.step = steps_ + (finished_ ? 1 : 0);
     motion_.frames.push_back(f);
@@ -79,12 +102,13 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
   if (finished_) return first;
   if (steps_ == 0) {
     const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
-    emit(
-        0.0, start_time,
-        [&](double s) { return standing_frame(body, ankle, raised, leading_, s * s, Phase::start); }, false);
+    const std::function<Frame(double)> lifting = [&](double s) {
+      return standing_frame(body, ankle, raised, leading_, s * s, Phase::start);
+    };
+    emit(0.0, lift_clock(body, lifting, start_time), lifting, false);
   }
   ++steps_;
-  const StepTiming timing = step_timing(body, step.from, step.to);
+  const StepClocks clocks = step_clocks(body, step);
   const Foot leading = leading_, trailing = other(leading_);
   auto frame_of = [&](Phase phase, double s) {
     // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks
@@ -100,17 +124,14 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
     (trailing == Foot::left ? f.left_contact : f.right_contact) = pose->trailing.contact;
     return f;
   };
-  double t = time_;
   emit(
-      t, t + timing.land, [&](double s) { return frame_of(Phase::land, s); }, false);
-  t += timing.land;
+      time_, clocks.land, [&](double s) { return frame_of(Phase::land, s); }, false);
   const double length = step.to.x - step.from.x;
-  motion_.footsteps.push_back({leading, step.to, t, length, step.kind});
+  motion_.footsteps.push_back({leading, step.to, time_, length, step.kind});
   emit(
-      t, t + timing.double_support, [&](double s) { return frame_of(Phase::double_support, s); }, false);
-  t += timing.double_support;
+      time_, clocks.double_support, [&](double s) { return frame_of(Phase::double_support, s); }, false);
   emit(
-      t, t + timing.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
+      time_, clocks.pass, [&](double s) { return frame_of(Phase::pass, s); }, false);
   motion_.body = body;
   last_ = step.to;
   last_raised_ = step.raised_beside_leading;
@@ -126,10 +147,10 @@ std::size_t MotionBuilder::finish() {
   const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
   const glm::dvec2 raised = steps_ > 0 ? last_raised_ : ankle;
   const Foot lowering = leading_;
-  emit(
-      time_, time_ + stop_time,
-      [&](double s) { return standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop); },
-      true);
+  const std::function<Frame(double)> lowering_foot = [&](double s) {
+    return standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop);
+  };
+  emit(time_, lift_clock(body, lowering_foot, stop_time), lowering_foot, true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {

@@ -58,7 +58,6 @@ double double_support_share(StepCase c) {
 
 constexpr double min_step_time = 0.5;   // s: at most 120 steps per minute
 constexpr double climb_slowdown = 1.5;  // extra share of step time per metre of height change
-constexpr int checks_per_phase = 24;    // samples per phase at which a step is checked
 // The landing phase takes a little more of the swing than the passing one: the knee has to straighten fully
 // before the foot lands, and must not snap straight in the last frame.
 constexpr double land_share_of_swing = 0.55;
@@ -105,22 +104,39 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
   return reach;
 }
 
-// The least heel rise that keeps the trailing ankle's dorsiflexion within 80% of its range with the pelvis at
-// `pelvis` (raising the heel plantarflexes the ankle).
-double heel_rise_for_ankle(const Body& body, const StepGeometry& g, glm::dvec2 pelvis) {
+// The least heel rise that keeps the trailing ankle's dorsiflexion within `share` of its range with the
+// pelvis at `pelvis` (raising the heel plantarflexes the ankle), for a keyframe. How far the ankle bends need
+// not fall steadily as the heel rises (near a straight leg the knee folds fast as the ankle nears the hip),
+// so the rises are scanned in 2 degree steps and the first that is not too bent is refined by bisection.
+// Between keyframes the heel moves by interpolation, never by this search: its answer can jump as the pelvis
+// moves.
+double heel_rise_for_ankle(const Body& body, const StepGeometry& g, glm::dvec2 pelvis, double share) {
   auto too_bent = [&](double pitch) {
     const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, pitch), pitch);
-    return leg && leg->ankle > 0.8 * body.ankle.max;
+    return leg && leg->ankle > share * body.ankle.max;
   };
   if (!too_bent(0.0)) return 0.0;
-  double ok = -body.max_heel_rise, bent = 0.0;
+  constexpr double scan_step = 2 * degrees;
+  double bent = 0.0, ok = 0.0;
+  do {
+    bent = ok;
+    ok = std::max(ok - scan_step, -body.max_heel_rise);
+  } while (too_bent(ok) && ok > -body.max_heel_rise);
   if (too_bent(ok)) return ok;
-  for (int i = 0; i < 60; ++i) {
+  for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (ok + bent);
     (too_bent(mid) ? bent : ok) = mid;
   }
   return ok;
 }
+
+// How much of its range the trailing ankle may use at KF2 before the heel must rise, and at KF3 (toe-off,
+// where the foot is about to push off and swing, a margin is kept).
+constexpr double ankle_share_at_kf2 = 0.95, ankle_share_at_kf3 = 0.8;
+
+// Phase 1: the standing trailing heel rises evenly toward its KF2 pitch, which is 0 unless the ankle would
+// pass 95% of its dorsiflexion at KF2 (a long step, or going down, where the pelvis sinks far ahead of it).
+double land_trailing_pitch(const StepGeometry& g, double s) { return g.trailing_pitch_kf2 * s; }
 
 // Phase 1 pelvis: on the arc around the trailing ankle (radius and angle interpolated, an exact arc when both
 // keyframes are at the same distance), or on the line between the keyframes when going down.
@@ -208,17 +224,30 @@ std::string leg_problem(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, d
   return limit_violation(body, *a);
 }
 
-// The first point of a phase (checked at checks_per_phase + 1 evenly spaced points) where a leg is out of
+// The largest turn of any joint of either leg from one pose to the next, rad.
+double largest_turn(const StepPose& a, const StepPose& b) {
+  double turn = 0;
+  for (auto [p, q] : {std::pair{a.trailing_leg, b.trailing_leg}, std::pair{a.leading_leg, b.leading_leg}}) {
+    turn = std::max({turn, std::abs(p.hip - q.hip), std::abs(p.knee - q.knee), std::abs(p.ankle - q.ankle)});
+  }
+  return turn;
+}
+
+// The first point of a phase (checked at the pieces_per_phase + 1 piece edges) where a leg is out of
 // reach or out of its joint range. With stance_only, only the trailing (standing) leg of the landing phase is
-// checked, which needs no swing curve.
-std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Phase phase, bool stance_only) {
-  for (int i = 0; i <= checks_per_phase; ++i) {
-    const double s = static_cast<double>(i) / checks_per_phase;
+// checked, which needs no swing curve. Otherwise `turns`, when given, receives each piece's largest joint
+// turn.
+std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Phase phase, bool stance_only,
+                                     std::vector<double>* turns = nullptr) {
+  std::optional<StepPose> last;
+  if (turns) turns->clear();
+  for (int i = 0; i <= pieces_per_phase; ++i) {
+    const double s = piece_edge(i);
     std::string problem;
     double x = g.from.x;
     if (stance_only) {
       const glm::dvec2 pelvis = land_pelvis(g, s);
-      const double heel = heel_rise_for_ankle(body, g, pelvis);
+      const double heel = land_trailing_pitch(g, s);
       const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, heel), heel);
       x = pelvis.x;
       if (!leg) {
@@ -236,6 +265,10 @@ std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Ph
         problem = "leading leg " + w;
       }
       if (pose) x = pose->pelvis.x;
+      if (pose && turns) {
+        if (last) turns->push_back(largest_turn(*last, *pose));
+        last = *pose;
+      }
     }
     if (!problem.empty()) {
       char text[256];
@@ -258,6 +291,43 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
   t.land = land_share_of_swing * (total - t.double_support);
   t.pass = total - t.land - t.double_support;
   return t;
+}
+
+double piece_edge(int i) {
+  constexpr double pi = 3.14159265358979323846;
+  if (i <= 0) return 0.0;
+  if (i >= pieces_per_phase) return 1.0;
+  return 0.5 - 0.5 * std::cos(pi * i / pieces_per_phase);
+}
+
+double PhaseClock::progress_at(double t) const {
+  if (knots.size() != pieces_per_phase + 1) return 1.0;
+  t = std::clamp(t, 0.0, knots.back());
+  const int i = std::clamp(static_cast<int>(std::upper_bound(knots.begin(), knots.end(), t) - knots.begin()),
+                           1, pieces_per_phase);
+  const double t0 = knots[static_cast<std::size_t>(i - 1)], t1 = knots[static_cast<std::size_t>(i)];
+  const double within = t1 > t0 ? (t - t0) / (t1 - t0) : 1.0;
+  return piece_edge(i - 1) + within * (piece_edge(i) - piece_edge(i - 1));
+}
+
+PhaseClock phase_clock(const Body& body, const std::vector<double>& turns, double preferred_duration) {
+  PhaseClock clock;
+  clock.knots.reserve(pieces_per_phase + 1);
+  clock.knots.push_back(0.0);
+  for (int i = 0; i < pieces_per_phase; ++i) {
+    // Without turns (a phase that was not sampled), the preferred timing alone.
+    const double turn = turns.size() == pieces_per_phase ? turns[static_cast<std::size_t>(i)] : 0.0;
+    const double preferred = preferred_duration * (piece_edge(i + 1) - piece_edge(i));
+    clock.knots.push_back(clock.knots.back() + std::max(preferred, turn / body.max_joint_speed));
+  }
+  return clock;
+}
+
+StepClocks step_clocks(const Body& body, const StepGeometry& step) {
+  const StepTiming preferred = step_timing(body, step.from, step.to);
+  return {phase_clock(body, step.land_turns, preferred.land),
+          phase_clock(body, step.double_support_turns, preferred.double_support),
+          phase_clock(body, step.pass_turns, preferred.pass)};
 }
 
 double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle) {
@@ -288,9 +358,7 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
   switch (phase) {
     case Phase::land: {
       p.pelvis = land_pelvis(g, s);
-      // The trailing heel stays down unless the ankle would bend past 80% of its dorsiflexion (going down,
-      // the pelvis sinks far ahead of the trailing foot): then it rises about the toe just enough.
-      const double heel = heel_rise_for_ankle(body, g, p.pelvis);
+      const double heel = land_trailing_pitch(g, s);
       p.trailing = {rolled_ankle(body, g, heel), heel, heel < 0 ? Contact::toe : Contact::flat};
       const glm::dvec2 ankle = land_ankle(g, s, g.land_curve);
       p.leading = {ankle, s < 1 ? land_pitch(body, g, s, ankle) : 0.0, s < 1 ? Contact::none : Contact::flat};
@@ -302,10 +370,11 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
       const double reach = reach_with_knee(body, lerp(0.0, knee_at_toe_off, s));
       const Result<double> needed = heel_rise_needed(body, g, p.pelvis, reach);
       if (!needed) return needed.error();
-      // The heel rises at least toward its KF3 pitch (late: s squared), more if the leg or the ankle needs
-      // it.
-      const double pitch =
-          std::min({*needed, heel_rise_for_ankle(body, g, p.pelvis), g.trailing_pitch_kf3 * s * s});
+      // The heel goes from its KF2 pitch toward its KF3 pitch (late: s squared), and rises more where the
+      // leg needs it to reach. (No search for the ankle here: how far the ankle bends need not fall steadily
+      // as the heel rises, so such a search can jump between answers from one frame to the next; the
+      // keyframes hold the ankle's rule, and the checks its range.)
+      const double pitch = std::min(*needed, lerp(g.trailing_pitch_kf2, g.trailing_pitch_kf3, s * s));
       p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
       p.leading = {g.leading_ankle, 0.0, Contact::flat};
       break;
@@ -370,6 +439,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
           : (g.trailing_ankle.y <= g.leading_ankle.y ? g.trailing_ankle : g.leading_ankle);
   g.pelvis_kf2 = {from.x + half, lower.y + std::sqrt(leg * leg - half * half)};
 
+  // The trailing heel at KF2 (raised only if the ankle needs it).
+  g.trailing_pitch_kf2 = heel_rise_for_ankle(body, g, g.pelvis_kf2, ankle_share_at_kf2);
+
   // KF3.
   const double x3 = from.x + kf3_share(g.double_support_share) * dx;
   const double behind_leading = to.x - x3;
@@ -393,7 +465,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     if (!pitch) return pitch.error();
     // Going down the trailing shank leans far forward over its foot: the heel rises further if the ankle
     // would otherwise pass 80% of its dorsiflexion.
-    g.trailing_pitch_kf3 = std::min(*pitch, heel_rise_for_ankle(body, g, g.pelvis_kf3));
+    g.trailing_pitch_kf3 = std::min(*pitch, heel_rise_for_ankle(body, g, g.pelvis_kf3, ankle_share_at_kf3));
   }
   const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
   if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, to.x);
@@ -413,7 +485,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
 
   // What the swing curves do not change is checked first, so a step that fails there costs no curve search:
   // double support whole, and the standing leg of the landing phase.
-  if (std::optional<Error> e = phase_violation(body, g, Phase::double_support, false)) return *e;
+  if (std::optional<Error> e =
+          phase_violation(body, g, Phase::double_support, false, &g.double_support_turns))
+    return *e;
   if (std::optional<Error> e = phase_violation(body, g, Phase::land, true)) return *e;
 
   // The surfaces the swinging feet leave from and land on (where the clearance may ramp down to touching).
@@ -497,9 +571,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   g.pass_curve = *pass_curve;
 
   // Every phase at evenly spaced points: both legs reachable and within their joint ranges.
-  for (Phase phase : {Phase::land, Phase::pass}) {
-    if (std::optional<Error> e = phase_violation(body, g, phase, false)) return *e;
-  }
+  if (std::optional<Error> e = phase_violation(body, g, Phase::land, false, &g.land_turns)) return *e;
+  if (std::optional<Error> e = phase_violation(body, g, Phase::pass, false, &g.pass_turns)) return *e;
   return g;
 }
 

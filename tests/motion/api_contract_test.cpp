@@ -279,6 +279,7 @@ TEST(BodyContract, EveryFieldMustBeFinite) {
       {"toe_length", &Body::toe_length},
       {"hip_width", &Body::hip_width},
       {"max_heel_rise", &Body::max_heel_rise},
+      {"max_joint_speed", &Body::max_joint_speed},
       {"step_length", &Body::step_length},
       {"lift_height", &Body::lift_height},
       {"speed", &Body::speed},

@@ -138,10 +138,7 @@ TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasur
         ++walk_failures;
         ++failing_kinds[course.description.substr(0, course.description.find(' '))];
       }
-      // Joint angle jumps are a known engine gap (issue 2 open), counted and reported as a skip below.
-      EXPECT_TRUE(testing::hard_failures(failures).empty())
-          << who << " walk fails check_walk:\n"
-          << testing::join(testing::hard_failures(failures));
+      EXPECT_TRUE(failures.empty()) << who << " walk fails check_walk:\n" << testing::join(failures);
     };
 
     walked.clear();
@@ -189,10 +186,7 @@ TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasur
   for (const auto& [kind, count] : failing_kinds) std::printf(" (%s first: %d)", kind.c_str(), count);
   std::printf("\n");
   EXPECT_EQ(optimal_ok, ways);
-  if (walk_failures > 0) {
-    GTEST_SKIP() << "known engine gap (issue 2 open): " << walk_failures << " of " << walks
-                 << " walks fail only the 10 deg/frame joint jump check";
-  }
+  EXPECT_GT(walks, 0);
 }
 
 }  // namespace

@@ -52,7 +52,6 @@ TEST(Planner, StepRangeFollowsTheBody) {
 }
 
 TEST(Planner, FlatGroundBothSearchesReachTheGoalAndWalk) {
-  std::string jump_gap;  // known engine gap (issue 2 open): joint angle jumps over 10 deg/frame
   const Terrain terrain = flat_ground(10);
   const Body body;
   for (Search search : {Search::paper, Search::optimal}) {
@@ -65,10 +64,8 @@ TEST(Planner, FlatGroundBothSearchesReachTheGoalAndWalk) {
     ASSERT_TRUE(motion.ok()) << motion.error().message;
     EXPECT_EQ(motion->footsteps.size(), plan->footholds.size() + 2);
     const auto failures = testing::check_walk(terrain, *motion);
-    EXPECT_TRUE(testing::hard_failures(failures).empty()) << testing::join(testing::hard_failures(failures));
-    if (!failures.empty()) jump_gap = failures.front();
+    EXPECT_TRUE(failures.empty()) << testing::join(failures);
   }
-  if (!jump_gap.empty()) GTEST_SKIP() << "known engine gap (issue 2 open): " << jump_gap;
 }
 
 }  // namespace
@@ -113,7 +110,6 @@ TEST(Planner, TrapWithoutLookAheadLandsOnTheLedgeAndIsStuck) {
 }
 
 TEST(Planner, TrapWithThreeStepsAheadStepsOverTheLedge) {
-  std::string jump_gap;  // known engine gap (issue 2 open): joint angle jumps over 10 deg/frame
   const Terrain terrain = trap();
   const Body body;
   for (const PlannerSettings& settings : {settings_for(Search::paper, 3), settings_for(Search::paper, 5),
@@ -128,10 +124,8 @@ TEST(Planner, TrapWithThreeStepsAheadStepsOverTheLedge) {
     const Result<Motion> motion = walk(terrain, body, xs);
     ASSERT_TRUE(motion.ok()) << motion.error().message;
     const auto failures = testing::check_walk(terrain, *motion);
-    EXPECT_TRUE(testing::hard_failures(failures).empty()) << testing::join(testing::hard_failures(failures));
-    if (!failures.empty()) jump_gap = failures.front();
+    EXPECT_TRUE(failures.empty()) << testing::join(failures);
   }
-  if (!jump_gap.empty()) GTEST_SKIP() << "known engine gap (issue 2 open): " << jump_gap;
 }
 
 TEST(Planner, AutomaticLookAheadFollowsTheRoughness) {
@@ -288,8 +282,7 @@ TEST(LiveWalker, InputTakesEffectFromTheNextStepAndThePlanStaysFeasible) {
   }
   EXPECT_NEAR(walker->standing().x, 5.0, 0.011);
   const auto failures = testing::check_walk(terrain, walker->motion());
-  EXPECT_TRUE(testing::hard_failures(failures).empty()) << testing::join(testing::hard_failures(failures));
-  if (!failures.empty()) GTEST_SKIP() << "known engine gap (issue 2 open): " << failures.front();
+  EXPECT_TRUE(failures.empty()) << testing::join(failures);
   // A bad value is refused when given.
   WalkInput bad;
   bad.lift_height = -1;

@@ -78,21 +78,6 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
   return failures;
 }
 
-// The engine does not yet keep every joint within 10 degrees per frame on stairs and short steps (issue 2 is
-// open for it). Tests that walk such courses call this: sinking, sliding and joint limits fail the test as
-// always; when the only failures are angle jumps the test is reported SKIPPED with the count, so the gap
-// stays visible in every run and nothing passes silently.
-inline bool is_jump(const std::string& failure) {
-  return failure.find("joint angle jump") != std::string::npos;
-}
-inline std::vector<std::string> hard_failures(const std::vector<std::string>& failures) {
-  std::vector<std::string> hard;
-  for (const std::string& f : failures) {
-    if (!is_jump(f)) hard.push_back(f);
-  }
-  return hard;
-}
-
 inline std::string join(const std::vector<std::string>& lines) {
   std::string s;
   for (const std::string& l : lines) s += l + "\n";

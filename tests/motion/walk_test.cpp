@@ -101,10 +101,10 @@ Course random_course(unsigned seed) {
   return c;
 }
 
-// Counts of the known engine gaps met by a test (issue 2): steps the engine cannot yet synthesise, and walks
-// whose only per-frame failures are joint angle jumps over 10 degrees.
+// The known engine gap met by a test (issue 2): steps the engine cannot yet synthesise. Every walk that is
+// synthesised must pass every per-frame check.
 struct Gaps {
-  int infeasible = 0, jumpy = 0;
+  int infeasible = 0;
   std::string first;
 };
 
@@ -120,19 +120,14 @@ void expect_sound_walk(const Course& c, Gaps& gaps) {
   ASSERT_TRUE(motion.ok()) << c.description << "\n" << motion.error().message;
   EXPECT_EQ(motion->footsteps.size(), c.footholds.size() + 2);
   const auto failures = testing::check_walk(terrain, *motion);
-  const auto hard = testing::hard_failures(failures);
-  EXPECT_TRUE(hard.empty()) << c.description << "\n" << testing::join(hard);
-  if (!failures.empty() && hard.empty()) {
-    ++gaps.jumpy;
-    if (gaps.first.empty()) gaps.first = c.description + ": " + failures.front();
-  }
+  EXPECT_TRUE(failures.empty()) << c.description << "\n" << testing::join(failures);
 }
 
 void report_gaps(const Gaps& gaps, int walks) {
-  if (gaps.infeasible == 0 && gaps.jumpy == 0) return;
+  if (gaps.infeasible == 0) return;
   GTEST_SKIP() << "known engine gap (issue 2 open): of " << walks << " walks, " << gaps.infeasible
-               << " have a step the engine cannot synthesise yet and " << gaps.jumpy
-               << " only fail the 10 deg/frame joint jump check; first: " << gaps.first;
+               << " have a step the engine cannot synthesise yet (the others pass every check); first: "
+               << gaps.first;
 }
 
 void expect_sound_walk(const Course& c) {

@@ -47,6 +47,11 @@ struct Body {
   JointRange ankle{-40 * degrees, 30 * degrees};
   double max_heel_rise =
       50 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
+  // The fastest any joint turns, rad/s. The swinging knee of a brisk walk peaks near 350 deg/s (Winter's gait
+  // data); we hold every joint to 250 deg/s, so that at 30 fps no joint turns more than 10 degrees between
+  // frames (8.3 on average over a phase's piece, and the margin covers the uneven turning within a piece).
+  // A step that would turn faster takes longer where it must (step.hpp, PhaseClock).
+  double max_joint_speed = 250 * degrees;
 
   // Gait preferences.
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
@@ -62,7 +67,8 @@ struct Body {
   // Rules (each broken rule is one Error, naming the field):
   //   every field finite; thigh, shank in [0.1, 2] m; ankle_height in [0.01, 0.5] m; heel_length in [0, 0.5]
   //   m; toe_length in (0, 0.6] m; hip_width in [0, 1] m; each joint range min < max, hip containing 0, knee
-  //   with min = 0 and max in (0, 170 deg], ankle containing 0; max_heel_rise in (0, 80 deg]; step_length in
+  //   with min = 0 and max in (0, 170 deg], ankle containing 0; max_heel_rise in (0, 80 deg];
+  //   max_joint_speed in [30, 2000] deg/s; step_length in
   //   [0.1, 1.6 * leg_length]; lift_height in [0, leg_length / 2]; speed in [0.1, 5] m/s; clearance in [0,
   //   0.2] m; edge_margin in [0, 0.1] m.
   std::vector<Error> validate() const;

@@ -79,7 +79,8 @@ class MotionBuilder {
 
  private:
   MotionBuilder(const Body& body, Foothold start, double fps);
-  void emit(double t0, double t1, const std::function<Frame(double s)>& pose_at, bool include_end);
+  void emit(double t0, const PhaseClock& clock, const std::function<Frame(double s)>& pose_at,
+            bool include_end);
   Motion motion_;
   Foot leading_ = Foot::right;
   Foothold last_;

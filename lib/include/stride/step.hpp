@@ -48,6 +48,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <optional>
+#include <vector>
 
 #include "stride/body.hpp"
 #include "stride/leg_ik.hpp"
@@ -94,7 +95,15 @@ struct StepTiming {
   double land = 0, double_support = 0, pass = 0;  // s
   double total() const { return land + double_support + pass; }
 };
+// The preferred timing; the step's clocks (step_clocks below) stretch it where the joints would turn faster
+// than the body's max_joint_speed.
 StepTiming step_timing(const Body& body, Foothold from, Foothold to);
+
+// A phase is checked, and timed, over this many pieces of its progress s. The pieces are finest at the
+// phase's ends (edge i at s = (1 - cos(pi i / pieces_per_phase)) / 2), where feet touch down and lift off and
+// a leg straightening to its full length turns its knee fastest.
+inline constexpr int pieces_per_phase = 48;
+double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_phase) = 1)
 
 // Everything needed to evaluate the step at any moment: plain data, computed once per step.
 struct StepGeometry {
@@ -105,13 +114,37 @@ struct StepGeometry {
   glm::dvec2 trailing_ankle, leading_ankle;  // flat-footed ankle positions at `from` and `to`
   glm::dvec2 raised_beside_trailing;         // leading ankle at KF1
   glm::dvec2 raised_beside_leading;          // trailing ankle at the next KF1
-  double trailing_pitch_kf3 = 0;             // trailing foot pitch at KF3 (<= 0: heel up), rad
+  double trailing_pitch_kf2 = 0;             // trailing foot pitch at KF2 (<= 0: heel up), rad
+  double trailing_pitch_kf3 = 0;             // trailing foot pitch at KF3, rad
   double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
   double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised), rad
   LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
   CubicBezier land_curve;  // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
   CubicBezier pass_curve;  // phase 3: trailing ankle from its KF3 place to beside `to`
+  // The largest turn of any joint of either leg over each of the pieces_per_phase pieces of a phase's
+  // progress s, rad: what the clocks need to keep every joint within max_joint_speed. (Independent of the
+  // body's speed, so a step synthesised once serves any speed.)
+  std::vector<double> land_turns, double_support_turns, pass_turns;
 };
+
+// How a phase's progress s advances with time: knots[i] is the time from the phase's start at which s
+// reaches piece_edge(i), and s is linear in time between knots. Each piece lasts its share of the
+// preferred phase time, or longer where a joint would otherwise turn faster than max_joint_speed, so the
+// walk slows only where it must (a stair swing folding the knee far) and is otherwise on its preferred
+// timing.
+struct PhaseClock {
+  std::vector<double> knots;  // knots.front() = 0, knots.back() = the phase's duration, s
+  double duration() const { return knots.empty() ? 0.0 : knots.back(); }
+  double progress_at(double t) const;  // s in [0, 1]; t is clamped to [0, duration]
+};
+PhaseClock phase_clock(const Body& body, const std::vector<double>& turns, double preferred_duration);
+
+struct StepClocks {
+  PhaseClock land, double_support, pass;
+  double total() const { return land.duration() + double_support.duration() + pass.duration(); }
+};
+// The clocks of the three phases from the preferred timing (step_timing) and the step's joint turns.
+StepClocks step_clocks(const Body& body, const StepGeometry& step);
 
 // The state of one foot at a moment of a step.
 struct FootState {
