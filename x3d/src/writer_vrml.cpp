@@ -1,17 +1,16 @@
 // VRML97 writer with the H-Anim 1.1 PROTOs declared in the file.
-#include <cmath>
 #include <sstream>
 
 #include "stride/x3d/writers.hpp"
+#include "writer_common.hpp"
 
 namespace stride::x3d {
 
 namespace {
 
-std::string vec(glm::dvec3 v, int decimals = 5) {
-  return format_number(v.x, decimals) + " " + format_number(v.y, decimals) + " " +
-         format_number(v.z, decimals);
-}
+using detail::colour;
+using detail::rotation;
+using detail::vec;
 
 // VRML string literal: quotes and backslashes escaped, control characters dropped.
 std::string quoted(const std::string& s) {
@@ -147,14 +146,14 @@ class Vrml {
   void shape(const SceneShape& s) {
     open("Transform {");
     if (s.translation != glm::dvec3{0}) line("translation " + vec(s.translation));
-    if (s.angle != 0) line("rotation " + vec(s.axis, 6) + " " + format_number(s.angle, 6));
+    if (s.angle != 0) line("rotation " + rotation(s.axis, s.angle));
     open("children Shape {");
     open("appearance Appearance {");
     std::string material = "material Material { ";
     if (s.kind == SceneShape::Kind::lines) {
-      material += "diffuseColor 0 0 0 emissiveColor " + vec(s.colour, 3);
+      material += "diffuseColor 0 0 0 emissiveColor " + colour(s.colour);
     } else {
-      material += "diffuseColor " + vec(s.colour, 3);
+      material += "diffuseColor " + colour(s.colour);
     }
     if (s.transparency > 0) material += " transparency " + format_number(s.transparency, 3);
     line(material + " }");
@@ -174,18 +173,14 @@ class Vrml {
         open("geometry IndexedFaceSet {");
         line("solid FALSE");
         points(s);
-        std::string index;
-        for (int i : s.index) index += (index.empty() ? "" : " ") + std::to_string(i);
-        line("coordIndex [ " + index + " ]");
+        line("coordIndex [ " + detail::face_index(s) + " ]");
         close();
         break;
       }
       case SceneShape::Kind::lines: {
         open("geometry IndexedLineSet {");
         points(s);
-        std::string index;
-        for (std::size_t i = 0; i < s.points.size(); ++i) index += std::to_string(i) + " ";
-        line("coordIndex [ " + index + "-1 ]");
+        line("coordIndex [ " + detail::polyline_index(s) + " ]");
         close();
         break;
       }
@@ -193,25 +188,7 @@ class Vrml {
     close();
     close();
   }
-  void points(const SceneShape& s) {
-    std::string p;
-    for (std::size_t i = 0; i < s.points.size(); ++i) p += (i ? ", " : "") + vec(s.points[i]);
-    line("coord Coordinate { point [ " + p + " ] }");
-  }
-  void primitive(const Primitive& p) {
-    SceneShape s;
-    s.kind = p.kind == Primitive::Kind::box        ? SceneShape::Kind::box
-             : p.kind == Primitive::Kind::cylinder ? SceneShape::Kind::cylinder
-                                                   : SceneShape::Kind::sphere;
-    s.translation = p.translation;
-    s.axis = p.axis;
-    s.angle = p.angle;
-    s.size = p.size;
-    s.radius = p.radius;
-    s.height = p.height;
-    s.colour = p.colour;
-    shape(s);
-  }
+  void points(const SceneShape& s) { line("coord Coordinate { point [ " + detail::point_list(s) + " ] }"); }
 
   void joint(const HumanoidModel& h, std::size_t i) {
     const JointModel& j = h.joints[i];
@@ -223,7 +200,7 @@ class Vrml {
       open("DEF hanim_" + j.segment.name + " Segment {");
       line("name " + quoted(j.segment.name));
       open("children [");
-      for (const Primitive& p : j.segment.shapes) primitive(p);
+      for (const Primitive& p : j.segment.shapes) shape(detail::shape_of(p));
       for (const SiteModel& site : j.segment.sites) {
         line("DEF hanim_" + site.name + " Site { name " + quoted(site.name) + " translation " +
              vec(site.position) + " }");
@@ -246,15 +223,15 @@ class Vrml {
     open("humanoidBody [");
     joint(h, 0);
     close("]");
-    std::string joints, segments, sites;
-    for (const JointModel& j : h.joints) {
-      joints += " USE hanim_" + j.name;
-      if (!j.segment.name.empty()) segments += " USE hanim_" + j.segment.name;
-      for (const SiteModel& s : j.segment.sites) sites += " USE hanim_" + s.name;
-    }
-    line("joints [" + joints + " ]");
-    line("segments [" + segments + " ]");
-    line("sites [" + sites + " ]");
+    const detail::HumanoidUses uses = detail::humanoid_uses(h);
+    auto use_list = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const std::string& name : names) text += " USE " + name;
+      return text + " ]";
+    };
+    line("joints [" + use_list(uses.joints));
+    line("segments [" + use_list(uses.segments));
+    line("sites [" + use_list(uses.sites));
     close();
   }
 
@@ -263,34 +240,15 @@ class Vrml {
     line("DEF walk_clock TimeSensor { cycleInterval " + format_number(t.duration, 6) + " loop " +
          (scene.loop ? "TRUE" : "FALSE") + " }");
     if (!scene.loop) line("DEF walk_start ProximitySensor { size 100000 100000 100000 }");
-    auto keys = [](const std::vector<double>& key) {
-      std::string s;
-      for (std::size_t i = 0; i < key.size(); ++i) s += (i ? " " : "") + format_number(key[i], 8);
-      return s;
-    };
-    open("DEF humanoid_root_translation PositionInterpolator {");
-    line("key [ " + keys(t.root.key) + " ]");
-    std::string values;
-    for (std::size_t i = 0; i < t.root.value.size(); ++i) values += (i ? ", " : "") + vec(t.root.value[i]);
-    line("keyValue [ " + values + " ]");
-    close();
-    for (const AngleTrack& track : t.rotations) {
-      open("DEF " + scene.humanoid.joint(track.joint).name + "_rotation OrientationInterpolator {");
-      line("key [ " + keys(track.key) + " ]");
-      std::string v;
-      for (std::size_t i = 0; i < track.angle.size(); ++i) {
-        v += (i ? ", " : "") + std::string("1 0 0 ") + format_number(track.angle[i], 6);
-      }
-      line("keyValue [ " + v + " ]");
+    for (const detail::InterpolatorText& i : detail::interpolators(scene)) {
+      open("DEF " + i.name + (i.position ? " PositionInterpolator {" : " OrientationInterpolator {"));
+      line("key [ " + i.key + " ]");
+      line("keyValue [ " + i.key_value + " ]");
       close();
     }
-    if (!scene.loop) line("ROUTE walk_start.enterTime TO walk_clock.set_startTime");
-    line("ROUTE walk_clock.fraction_changed TO humanoid_root_translation.set_fraction");
-    line("ROUTE humanoid_root_translation.value_changed TO hanim_humanoid_root.set_translation");
-    for (const AngleTrack& track : t.rotations) {
-      const std::string& name = scene.humanoid.joint(track.joint).name;
-      line("ROUTE walk_clock.fraction_changed TO " + name + "_rotation.set_fraction");
-      line("ROUTE " + name + "_rotation.value_changed TO hanim_" + name + ".set_rotation");
+    for (const detail::RouteText& r : detail::routes(scene)) {
+      line("ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
+           detail::vrml_to_field(r.to_field));
     }
   }
 
@@ -301,25 +259,17 @@ class Vrml {
     out_ << hanim_protos << '\n';
     line("WorldInfo { title " + quoted(s.title) + " info [ \"Walk synthesised by stride\" ] }");
     line("NavigationInfo { type [ \"EXAMINE\" \"ANY\" ] }");
-    line("Background { skyColor [ " + vec(s.sky_colour, 3) + " ] }");
+    line("Background { skyColor [ " + colour(s.sky_colour) + " ] }");
     for (const ViewpointModel& v : s.viewpoints) {
       line("DEF " + v.name + " Viewpoint { description " + quoted(v.description) + " position " +
-           vec(v.position, 4) + " orientation " + vec(v.axis, 6) + " " + format_number(v.angle, 6) +
-           " fieldOfView " + format_number(v.field_of_view, 6) + " }");
+           vec(v.position, 4) + " orientation " + rotation(v.axis, v.angle) + " fieldOfView " +
+           format_number(v.field_of_view, 6) + " }");
     }
     line("DirectionalLight { direction " + vec(s.light_direction, 4) +
          " intensity 0.8 ambientIntensity 0.3 }");
-    open("DEF terrain Group { children [");
-    for (const SceneShape& shape_ : s.terrain) shape(shape_);
-    close("] }");
-    if (!s.markers.empty()) {
-      open("DEF footstep_markers Group { children [");
-      for (const SceneShape& m : s.markers) shape(m);
-      close("] }");
-    }
-    if (s.pelvis_path) {
-      open("DEF pelvis_path Group { children [");
-      shape(*s.pelvis_path);
+    for (const detail::ShapeGroup& group : detail::shape_groups(s)) {
+      open(std::string("DEF ") + group.name + " Group { children [");
+      for (const SceneShape* shape_ : group.shapes) shape(*shape_);
       close("] }");
     }
     humanoid(s.humanoid);
@@ -336,10 +286,7 @@ class Vrml {
 stride::Status write_vrml(std::ostream& out, const Scene& scene) {
   std::ostringstream text;
   Vrml(text).scene(scene);
-  const std::string s = text.str();
-  out.write(s.data(), static_cast<std::streamsize>(s.size()));
-  if (!out) return Error{ErrorKind::invalid_argument, "the output stream failed", "", std::nan(""), -1};
-  return Ok{};
+  return detail::put(out, text.str());
 }
 
 }  // namespace stride::x3d

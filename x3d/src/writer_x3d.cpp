@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "stride/x3d/writers.hpp"
+#include "writer_common.hpp"
 
 namespace stride::x3d {
 
@@ -18,22 +19,17 @@ std::string format_number(double value, int decimals) {
     while (!s.empty() && s.back() == '0') s.pop_back();
     if (!s.empty() && s.back() == '.') s.pop_back();
   }
-  if (s == "-0" || s.empty()) s = "0";
+  if (s == "-0" || s.empty()) return "0";
   return s;
 }
 
 namespace {
 
-Error write_error(std::string message) {
-  return Error{ErrorKind::invalid_argument, std::move(message), "", std::nan(""), -1};
-}
-
-std::string vec(glm::dvec3 v, int decimals = 5) {
-  return format_number(v.x, decimals) + " " + format_number(v.y, decimals) + " " +
-         format_number(v.z, decimals);
-}
-std::string colour(glm::dvec3 c) { return vec(c, 3); }
-std::string rotation(glm::dvec3 axis, double angle) { return vec(axis, 6) + " " + format_number(angle, 6); }
+using detail::colour;
+using detail::put;
+using detail::rotation;
+using detail::vec;
+using detail::write_error;
 
 // An XML document built in memory with xmlTextWriter. Every call records the first failure.
 class XmlOut {
@@ -140,9 +136,7 @@ struct Emitter {
         break;
       case SceneShape::Kind::faces: {
         out.start("IndexedFaceSet");
-        std::string index;
-        for (int i : s.index) index += (index.empty() ? "" : " ") + std::to_string(i);
-        out.attr("coordIndex", index);
+        out.attr("coordIndex", detail::face_index(s));
         out.attr("solid", "false");
         points(s);
         out.end();
@@ -150,10 +144,7 @@ struct Emitter {
       }
       case SceneShape::Kind::lines: {
         out.start("IndexedLineSet");
-        std::string index;
-        for (std::size_t i = 0; i < s.points.size(); ++i) index += std::to_string(i) + " ";
-        index += "-1";
-        out.attr("coordIndex", index);
+        out.attr("coordIndex", detail::polyline_index(s));
         points(s);
         out.end();
         break;
@@ -164,25 +155,8 @@ struct Emitter {
   }
   void points(const SceneShape& s) {
     out.start("Coordinate");
-    std::string p;
-    for (std::size_t i = 0; i < s.points.size(); ++i) p += (i ? ", " : "") + vec(s.points[i]);
-    out.attr("point", p);
+    out.attr("point", detail::point_list(s));
     out.end();
-  }
-
-  void primitive(const Primitive& p) {
-    SceneShape s;
-    s.kind = p.kind == Primitive::Kind::box        ? SceneShape::Kind::box
-             : p.kind == Primitive::Kind::cylinder ? SceneShape::Kind::cylinder
-                                                   : SceneShape::Kind::sphere;
-    s.translation = p.translation;
-    s.axis = p.axis;
-    s.angle = p.angle;
-    s.size = p.size;
-    s.radius = p.radius;
-    s.height = p.height;
-    s.colour = p.colour;
-    shape(s);
   }
 
   void joint(const HumanoidModel& h, std::size_t i) {
@@ -196,7 +170,7 @@ struct Emitter {
       out.start(hanim() ? "HAnimSegment" : "Group");
       out.attr("DEF", "hanim_" + j.segment.name);
       if (hanim()) out.attr("name", j.segment.name);
-      for (const Primitive& p : j.segment.shapes) primitive(p);
+      for (const Primitive& p : j.segment.shapes) shape(detail::shape_of(p));
       for (const SiteModel& site : j.segment.sites) {
         out.start(hanim() ? "HAnimSite" : "Transform");
         out.attr("DEF", "hanim_" + site.name);
@@ -226,36 +200,17 @@ struct Emitter {
     out.attr("version", "2.0");
     out.attr("info", "\"authorName=stride\" \"humanoidVersion=1\"");
     joint(h, 0);
-    for (const JointModel& j : h.joints) {
-      out.start("HAnimJoint");
-      out.attr("USE", "hanim_" + j.name);
-      out.attr("containerField", "joints");
-      out.end();
-    }
-    for (const JointModel& j : h.joints) {
-      if (j.segment.name.empty()) continue;
-      out.start("HAnimSegment");
-      out.attr("USE", "hanim_" + j.segment.name);
-      out.attr("containerField", "segments");
-      out.end();
-    }
-    for (const JointModel& j : h.joints) {
-      for (const SiteModel& site : j.segment.sites) {
-        out.start("HAnimSite");
-        out.attr("USE", "hanim_" + site.name);
-        out.attr("containerField", "sites");
-        out.end();
-      }
-    }
+    const detail::HumanoidUses uses = detail::humanoid_uses(h);
+    for (const std::string& name : uses.joints) use("HAnimJoint", name, "joints");
+    for (const std::string& name : uses.segments) use("HAnimSegment", name, "segments");
+    for (const std::string& name : uses.sites) use("HAnimSite", name, "sites");
     out.end();
   }
 
-  void route(const std::string& from, const char* from_field, const std::string& to, const char* to_field) {
-    out.start("ROUTE");
-    out.attr("fromNode", from);
-    out.attr("fromField", from_field);
-    out.attr("toNode", to);
-    out.attr("toField", to_field);
+  void use(const char* element, const std::string& name, const char* container_field) {
+    out.start(element);
+    out.attr("USE", name);
+    out.attr("containerField", container_field);
     out.end();
   }
 
@@ -272,36 +227,20 @@ struct Emitter {
       out.attr("size", "100000 100000 100000");
       out.end();
     }
-    auto keys = [](const std::vector<double>& key) {
-      std::string s;
-      for (std::size_t i = 0; i < key.size(); ++i) s += (i ? " " : "") + format_number(key[i], 8);
-      return s;
-    };
-    out.start("PositionInterpolator");
-    out.attr("DEF", "humanoid_root_translation");
-    out.attr("key", keys(t.root.key));
-    std::string values;
-    for (std::size_t i = 0; i < t.root.value.size(); ++i) values += (i ? ", " : "") + vec(t.root.value[i]);
-    out.attr("keyValue", values);
-    out.end();
-    for (const AngleTrack& track : t.rotations) {
-      out.start("OrientationInterpolator");
-      out.attr("DEF", scene.humanoid.joint(track.joint).name + "_rotation");
-      out.attr("key", keys(track.key));
-      std::string v;
-      for (std::size_t i = 0; i < track.angle.size(); ++i) {
-        v += (i ? ", " : "") + std::string("1 0 0 ") + format_number(track.angle[i], 6);
-      }
-      out.attr("keyValue", v);
+    for (const detail::InterpolatorText& i : detail::interpolators(scene)) {
+      out.start(i.position ? "PositionInterpolator" : "OrientationInterpolator");
+      out.attr("DEF", i.name);
+      out.attr("key", i.key);
+      out.attr("keyValue", i.key_value);
       out.end();
     }
-    if (!scene.loop) route("walk_start", "enterTime", "walk_clock", "startTime");
-    route("walk_clock", "fraction_changed", "humanoid_root_translation", "set_fraction");
-    route("humanoid_root_translation", "value_changed", "hanim_humanoid_root", "translation");
-    for (const AngleTrack& track : t.rotations) {
-      const std::string& name = scene.humanoid.joint(track.joint).name;
-      route("walk_clock", "fraction_changed", name + "_rotation", "set_fraction");
-      route(name + "_rotation", "value_changed", "hanim_" + name, "rotation");
+    for (const detail::RouteText& r : detail::routes(scene)) {
+      out.start("ROUTE");
+      out.attr("fromNode", r.from_node);
+      out.attr("fromField", r.from_field);
+      out.attr("toNode", r.to_node);
+      out.attr("toField", r.to_field);
+      out.end();
     }
   }
 
@@ -330,20 +269,10 @@ struct Emitter {
     out.attr("intensity", "0.8");
     out.attr("ambientIntensity", "0.3");
     out.end();
-    out.start("Group");
-    out.attr("DEF", "terrain");
-    for (const SceneShape& s : scene.terrain) shape(s);
-    out.end();
-    if (!scene.markers.empty()) {
+    for (const detail::ShapeGroup& group : detail::shape_groups(scene)) {
       out.start("Group");
-      out.attr("DEF", "footstep_markers");
-      for (const SceneShape& s : scene.markers) shape(s);
-      out.end();
-    }
-    if (scene.pelvis_path) {
-      out.start("Group");
-      out.attr("DEF", "pelvis_path");
-      shape(*scene.pelvis_path);
+      out.attr("DEF", group.name);
+      for (const SceneShape* s : group.shapes) shape(*s);
       out.end();
     }
     humanoid(scene.humanoid);
@@ -388,10 +317,47 @@ std::optional<std::string> x3d_document(const Scene& scene, const std::string& v
   return out.finish();
 }
 
-stride::Status put(std::ostream& out, const std::string& text) {
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) return write_error("the output stream failed");
-  return Ok{};
+// The start of an HTML page: <html lang="en"><head>, the charset and the title.
+void open_page(XmlOut& page, const std::string& title) {
+  page.start("html");
+  page.attr("lang", "en");
+  page.start("head");
+  page.start("meta");
+  page.attr("charset", "utf-8");
+  page.end_short();
+  page.start("title");
+  page.text(title);
+  page.end();
+}
+
+void script_element(XmlOut& page, const std::string& src) {
+  page.start("script");
+  page.attr("type", "text/javascript");
+  page.attr("src", src);
+  page.text("");
+  page.end();
+}
+
+// The page's style sheet, the end of its head, and the start of its body with the title as a heading.
+void open_body(XmlOut& page, const std::string& title, const std::string& style) {
+  page.start("style");
+  page.text(style);
+  page.end();
+  page.end();  // head
+  page.start("body");
+  page.start("h1");
+  page.text(title);
+  page.end();
+}
+
+// Ends the body and the page and writes it to `out` after an HTML5 DOCTYPE (finish() adds no XML declaration
+// since the document was never started with one).
+stride::Status close_page(XmlOut& page, std::ostream& out, const char* failure) {
+  page.end();  // body
+  page.end();  // html
+  auto text = page.finish();
+  if (!text) return write_error(failure);
+  return put(out, "<!DOCTYPE html>\n" + *text);
 }
 
 }  // namespace
@@ -406,33 +372,14 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Exp
   const std::string script = options.x3dom_script.empty() ? default_x3dom_script : options.x3dom_script;
   const std::string css = options.x3dom_css.empty() ? default_x3dom_css : options.x3dom_css;
   XmlOut page(true);
-  page.start("html");
-  page.attr("lang", "en");
-  page.start("head");
-  page.start("meta");
-  page.attr("charset", "utf-8");
-  page.end_short();
-  page.start("title");
-  page.text(scene.title);
-  page.end();
+  open_page(page, scene.title);
   page.start("link");
   page.attr("rel", "stylesheet");
   page.attr("type", "text/css");
   page.attr("href", css);
   page.end_short();
-  page.start("script");
-  page.attr("type", "text/javascript");
-  page.attr("src", script);
-  page.text("");
-  page.end();
-  page.start("style");
-  page.text("body { font-family: sans-serif; } x3d { border: 1px solid #888; }");
-  page.end();
-  page.end();  // head
-  page.start("body");
-  page.start("h1");
-  page.text(scene.title);
-  page.end();
+  script_element(page, script);
+  open_body(page, scene.title, "body { font-family: sans-serif; } x3d { border: 1px solid #888; }");
   page.start("x3d");
   page.attr("id", "stride_x3d");
   page.attr("width", "960px");
@@ -447,12 +394,7 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Exp
       "Viewpoints: side view and three-quarter view (PgUp / PgDn). The skeleton is made of Transforms named "
       "after the H-Anim joints.");
   page.end();
-  page.end();  // body
-  page.end();  // html
-  auto text = page.finish();
-  if (!text) return write_error("libxml2 could not write the X3DOM page");
-  // finish() adds no XML declaration since the document was never started with one.
-  return put(out, "<!DOCTYPE html>\n" + *text);
+  return close_page(page, out, "libxml2 could not write the X3DOM page");
 }
 
 stride::Status write_xite_page(std::ostream& out, const Scene& scene, const ExportOptions& options) {
@@ -460,30 +402,12 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Expo
   auto x3d = x3d_document(scene, options.x3d_version);
   if (!x3d) return write_error("libxml2 could not write the X3D document");
   XmlOut page(true);
-  page.start("html");
-  page.attr("lang", "en");
-  page.start("head");
-  page.start("meta");
-  page.attr("charset", "utf-8");
-  page.end_short();
-  page.start("title");
-  page.text(scene.title);
-  page.end();
-  page.start("script");
-  page.attr("type", "text/javascript");
-  page.attr("src", script);
-  page.text("");
-  page.end();
-  page.start("style");
-  page.text(
+  open_page(page, scene.title);
+  script_element(page, script);
+  open_body(
+      page, scene.title,
       "body { font-family: sans-serif; } x3d-canvas { width: 960px; height: 540px; border: 1px solid #888; "
       "}");
-  page.end();
-  page.end();  // head
-  page.start("body");
-  page.start("h1");
-  page.text(scene.title);
-  page.end();
   page.start("x3d-canvas");
   page.attr("id", "stride_canvas");
   page.text("");
@@ -504,11 +428,7 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Expo
       "  document.body.dataset.strideLoaded = \"true\";\n"
       "})();\n");
   page.end();
-  page.end();  // body
-  page.end();  // html
-  auto text = page.finish();
-  if (!text) return write_error("libxml2 could not write the X_ITE page");
-  return put(out, "<!DOCTYPE html>\n" + *text);
+  return close_page(page, out, "libxml2 could not write the X_ITE page");
 }
 
 }  // namespace stride::x3d
