@@ -5,19 +5,17 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
+#include "stride/x3d/writers.hpp"
 #include "test_walks.hpp"
+#include "xml_support.hpp"
 
 namespace stride::x3d {
 namespace {
 
-std::string read_all(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_all;
 
 TEST(Export, FormatFromPath) {
   EXPECT_EQ(format_from_path("walk.x3d"), Format::x3d);
@@ -46,6 +44,14 @@ TEST(Export, ValidateNamesTheBrokenOption) {
   o = {};
   o.title = "two\nlines";
   EXPECT_EQ(validate(o).error().field, "title");
+  for (double width : {0.0, -1.0, 100.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    o = {};
+    o.terrain_width = width;
+    EXPECT_EQ(validate(o).error().field, "terrain_width") << width;
+  }
+  o = {};
+  o.terrain_width = 100;
+  EXPECT_TRUE(validate(o).ok());
 }
 
 TEST(Export, RefusesAnEmptyMotion) {
@@ -82,6 +88,32 @@ TEST(Export, EachFormatStartsAsItShould) {
   EXPECT_EQ(x3dom.str().find("/>", x3dom.str().find("<x3d")), std::string::npos);
   EXPECT_NE(x3dom.str().find("</Transform>"), std::string::npos);
   EXPECT_NE(xite.str().find("<HAnimHumanoid"), std::string::npos);
+}
+
+// The terrain's boxes are as wide across the walk as ExportOptions::terrain_width says (world files carry
+// it); the ground stays wider than the terrain.
+TEST(Export, TerrainBoxesHaveTheOptionsWidth) {
+  const testing::Walk w = testing::flat_walk(2);
+  const std::vector<TerrainFeature> features{TerrainFeature::flat(2), TerrainFeature::stairs(3, 0.17, 0.3),
+                                             TerrainFeature::flat(2)};
+  const Terrain terrain = Terrain::from_features(features).value();
+  for (double width : {1.2, 2.5}) {
+    ExportOptions options;
+    if (width != 1.2) options.terrain_width = width;  // 1.2: the default
+    std::ostringstream x3d, vrml;
+    ASSERT_TRUE(write_scene(x3d, terrain, w.motion, Format::x3d, options).ok());
+    const std::vector<double> widths = testing::terrain_box_widths(x3d.str());
+    ASSERT_GE(widths.size(), 5u) << "the level pieces (flat, the treads, flat) and the ground";
+    for (std::size_t i = 0; i + 1 < widths.size(); ++i) EXPECT_DOUBLE_EQ(widths[i], width) << i;
+    EXPECT_GT(widths.back(), width + 7);
+    // VRML97 writes the same boxes.
+    ASSERT_TRUE(write_scene(vrml, terrain, w.motion, Format::vrml, options).ok());
+    const std::string box = "geometry Box { size " + format_number(width, 5) + " ";
+    std::size_t boxes = 0;
+    for (std::size_t at = vrml.str().find(box); at != std::string::npos; at = vrml.str().find(box, at + 1))
+      ++boxes;
+    EXPECT_EQ(boxes, widths.size() - 1) << box;
+  }
 }
 
 TEST(Export, FileWrapperReplacesAtomicallyAndLeavesNothingOnFailure) {

@@ -19,6 +19,7 @@
 
 #include "stride/x3d/export.hpp"
 #include "test_walks.hpp"
+#include "xml_support.hpp"
 
 namespace stride::x3d {
 namespace {
@@ -80,13 +81,7 @@ std::vector<double> numbers(const std::string& text) {
   return v;
 }
 
-std::string prop(xmlNodePtr n, const char* name) {
-  xmlChar* v = xmlGetProp(n, reinterpret_cast<const xmlChar*>(name));
-  if (!v) return {};
-  std::string s = reinterpret_cast<const char*>(v);
-  xmlFree(v);
-  return s;
-}
+using testing::attribute;
 bool is(xmlNodePtr n, const char* name) {
   return xmlStrEqual(n->name, reinterpret_cast<const xmlChar*>(name));
 }
@@ -132,21 +127,21 @@ struct ParsedScene {
 void read_skeleton(xmlNodePtr node, int parent_joint, ParsedScene& s,
                    std::map<std::string, int>& joint_by_def) {
   for (xmlNodePtr n = node; n; n = n->next) {
-    if (n->type != XML_ELEMENT_NODE || !prop(n, "USE").empty()) continue;
+    if (n->type != XML_ELEMENT_NODE || !attribute(n, "USE").empty()) continue;
     int here = parent_joint;
     if (is(n, "HAnimJoint")) {
       ParsedScene::Joint j;
-      j.name = prop(n, "name");
+      j.name = attribute(n, "name");
       j.parent = parent_joint;
-      j.center = vec3(prop(n, "center"));
-      j.translation = vec3(prop(n, "translation"));
-      const auto r = numbers(prop(n, "rotation"));
+      j.center = vec3(attribute(n, "center"));
+      j.translation = vec3(attribute(n, "translation"));
+      const auto r = numbers(attribute(n, "rotation"));
       if (r.size() == 4) j.rotation = from_axis_angle(r[0], r[1], r[2], r[3]);
       s.joints.push_back(j);
       here = static_cast<int>(s.joints.size()) - 1;
-      joint_by_def[prop(n, "DEF")] = here;
+      joint_by_def[attribute(n, "DEF")] = here;
     } else if (is(n, "HAnimSite")) {
-      s.sites.push_back({prop(n, "name"), parent_joint, vec3(prop(n, "translation"))});
+      s.sites.push_back({attribute(n, "name"), parent_joint, vec3(attribute(n, "translation"))});
     }
     if (is(n, "HAnimJoint") || is(n, "HAnimSegment") || is(n, "HAnimHumanoid") || is(n, "Scene") ||
         is(n, "X3D")) {
@@ -166,16 +161,17 @@ ParsedScene parse_scene(const std::string& text) {
   std::function<void(xmlNodePtr)> scan = [&](xmlNodePtr node) {
     for (xmlNodePtr n = node; n; n = n->next) {
       if (n->type != XML_ELEMENT_NODE) continue;
-      if (is(n, "TimeSensor")) s.cycle = std::stod(prop(n, "cycleInterval"));
+      if (is(n, "TimeSensor")) s.cycle = std::stod(attribute(n, "cycleInterval"));
       if (is(n, "PositionInterpolator") || is(n, "OrientationInterpolator")) {
         Interpolator in;
-        in.key = numbers(prop(n, "key"));
-        in.value = numbers(prop(n, "keyValue"));
+        in.key = numbers(attribute(n, "key"));
+        in.value = numbers(attribute(n, "keyValue"));
         in.width = is(n, "PositionInterpolator") ? 3 : 4;
-        s.interpolators[prop(n, "DEF")] = in;
+        s.interpolators[attribute(n, "DEF")] = in;
       }
       if (is(n, "ROUTE")) {
-        routes.push_back({prop(n, "fromNode"), prop(n, "fromField"), prop(n, "toNode"), prop(n, "toField")});
+        routes.push_back({attribute(n, "fromNode"), attribute(n, "fromField"), attribute(n, "toNode"),
+                          attribute(n, "toField")});
       }
       scan(n->children);
     }

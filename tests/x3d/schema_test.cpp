@@ -16,6 +16,7 @@
 
 #include "stride/x3d/export.hpp"
 #include "test_walks.hpp"
+#include "xml_support.hpp"
 
 namespace stride::x3d {
 namespace {
@@ -98,13 +99,7 @@ std::string dtd_errors(Schemas& s, xmlDocPtr doc) {
   return messages;
 }
 
-std::string attribute(xmlNodePtr node, const char* name) {
-  xmlChar* v = xmlGetProp(node, reinterpret_cast<const xmlChar*>(name));
-  if (!v) return {};
-  std::string s = reinterpret_cast<const char*>(v);
-  xmlFree(v);
-  return s;
-}
+using testing::attribute;
 
 void walk_tree(xmlNodePtr node, const std::function<void(xmlNodePtr)>& visit) {
   for (xmlNodePtr n = node; n; n = n->next) {

@@ -1,12 +1,14 @@
 #pragma once
 // Walks the exporter tests use: flat ground, stairs up, stairs down (stride::walk over fixed footholds), and
-// helpers to find the repository's shared folders and programs.
+// helpers to find the repository's shared folders and programs and to read files.
 
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -85,6 +87,14 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
   std::filesystem::remove_all(base);
   std::filesystem::create_directories(base);
   return base;
+}
+
+// The whole file as bytes ("" when it cannot be read).
+inline std::string read_all(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 // True when `program` is on PATH.

@@ -13,12 +13,7 @@
 namespace stride::x3d {
 namespace {
 
-std::string read_all(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::read_all;
 
 struct Case {
   std::string walk;

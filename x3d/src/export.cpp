@@ -61,6 +61,9 @@ stride::Status validate(const ExportOptions& options) {
   if (!std::isfinite(options.foot_tolerance) || options.foot_tolerance <= 0 || options.foot_tolerance > 0.1) {
     return invalid("foot tolerance must be in (0, 0.1] m", "foot_tolerance");
   }
+  if (!std::isfinite(options.terrain_width) || options.terrain_width <= 0 || options.terrain_width > 100) {
+    return invalid("terrain width must be in (0, 100] m", "terrain_width");
+  }
   for (char c : options.title) {
     if (static_cast<unsigned char>(c) < 0x20) return invalid("title has a control character", "title");
   }

@@ -9,7 +9,6 @@ namespace stride::x3d {
 
 namespace {
 
-constexpr double terrain_half_width = 0.6;  // m, scene x
 const glm::dvec3 stone_a{0.63, 0.61, 0.57};
 const glm::dvec3 stone_b{0.50, 0.49, 0.46};
 const glm::dvec3 ground_colour{0.42, 0.55, 0.35};
@@ -27,12 +26,11 @@ SceneShape box_between(glm::dvec3 low, glm::dvec3 high, glm::dvec3 colour) {
   return s;
 }
 
-// A prism across the walk under the sloped top from (z0, y0) to (z1, y1), down to `base`.
-SceneShape slope_prism(double z0, double y0, double z1, double y1, double base, glm::dvec3 colour) {
+// A prism from x = -w to w under the sloped top from (z0, y0) to (z1, y1), down to `base`.
+SceneShape slope_prism(double w, double z0, double y0, double z1, double y1, double base, glm::dvec3 colour) {
   SceneShape s;
   s.kind = SceneShape::Kind::faces;
   s.colour = colour;
-  const double w = terrain_half_width;
   // 0..3 at x = -w, 4..7 at x = +w: bottom-start, bottom-end, top-end, top-start.
   for (double x : {-w, w}) {
     s.points.push_back({x, base, z0});
@@ -105,21 +103,23 @@ Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const Ex
     first = false;
   }
   const double base = lowest - 0.1;
+  const double half_width = options.terrain_width / 2;  // scene x
   std::size_t piece = 0;
   for (const TerrainSegment& s : terrain.segments()) {
     if (!s.solid || s.x1 <= s.x0) continue;
     const glm::dvec3 colour = piece++ % 2 == 0 ? stone_a : stone_b;
     if (s.level()) {
-      scene.terrain.push_back(box_between({-terrain_half_width, base, s.x0},
-                                          {terrain_half_width, std::max(s.z0, base + 0.001), s.x1}, colour));
+      scene.terrain.push_back(
+          box_between({-half_width, base, s.x0}, {half_width, std::max(s.z0, base + 0.001), s.x1}, colour));
     } else {
-      scene.terrain.push_back(slope_prism(s.x0, s.z0, s.x1, s.z1, base, colour));
+      scene.terrain.push_back(slope_prism(half_width, s.x0, s.z0, s.x1, s.z1, base, colour));
     }
   }
   const double start = terrain.start_x(), end = terrain.end_x();
   const double margin = 6.0;
-  SceneShape ground = box_between({-margin - 4, base - 0.05, start - margin},
-                                  {margin + 4, base - 0.002, end + margin}, ground_colour);
+  const double ground_half_width = std::max(margin + 4, half_width + 4);  // scene x
+  SceneShape ground = box_between({-ground_half_width, base - 0.05, start - margin},
+                                  {ground_half_width, base - 0.002, end + margin}, ground_colour);
   scene.terrain.push_back(ground);
 
   // Footstep markers: a thin slab under each sole where the foot is set down.

@@ -40,14 +40,16 @@ struct ExportOptions {
   bool markers = false;           // footstep markers (a flat disc at each foothold)
   bool pelvis_path = false;       // the pelvis path as a line (paper's Fig. 15-17)
   bool loop = true;               // TimeSensor loop
+  double terrain_width = 1.2;     // m, the terrain's extent across the walk (scene x), in (0, 100]; world
+                                  // files carry it as <terrain width>
   std::string title = "stride walk";
   // Script and style sheet addresses for the HTML pages; empty: the projects' published addresses.
   std::string x3dom_script, x3dom_css, x_ite_script;
 };
 
-// Rules: x3d_version is "3.3" or "4.0"; the tolerances are finite and in the ranges above; the title has no
-// control characters; the script addresses contain no quote, '<' or '>'. One Error per broken rule (the
-// first).
+// Rules: x3d_version is "3.3" or "4.0"; the tolerances and the terrain width are finite and in the ranges
+// above; the title has no control characters; the script addresses contain no quote, '<' or '>'. One Error
+// per broken rule (the first).
 stride::Status validate(const ExportOptions& options);
 
 // Statistics for the benchmark and the README: bytes written, frames of the motion, keys kept per

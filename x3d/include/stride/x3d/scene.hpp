@@ -6,14 +6,15 @@
 // Scene frame (X3D, Y up, m): engine x -> scene z, engine z -> scene y, same origin; the walk runs along +Z
 // at x = 0, the humanoid's left toward +X.
 //
-// Terrain geometry: each solid level segment of the profile is a box 1.2 m across (x from -0.6 to 0.6), from
-// the scene's base up to its height, so risers and block sides are vertical faces where two boxes meet; each
-// solid sloped segment is the same prism with a sloped top (an IndexedFaceSet); gaps get nothing (left open)
-// and vertical jumps need nothing. The base is 0.1 m below the lowest point of the profile (gap floors
-// included), and the ground is a wide thin slab just under the base. Neighbouring segments alternate two
-// stone greys so treads read apart. Viewpoints: "side" looks from the walker's right (-X) toward +X, so the
-// walk runs left to right across the picture as in the paper's figures, far enough back to hold the whole
-// walk; "three_quarter" looks from ahead-left and above at the middle of the walk.
+// Terrain geometry: each solid level segment of the profile is a box ExportOptions::terrain_width across
+// (default 1.2 m: x from -0.6 to 0.6), from the scene's base up to its height, so risers and block sides are
+// vertical faces where two boxes meet; each solid sloped segment is the same prism with a sloped top (an
+// IndexedFaceSet); gaps get nothing (left open) and vertical jumps need nothing. The base is 0.1 m below the
+// lowest point of the profile (gap floors included), and the ground is a wide thin slab just under the base,
+// reaching at least 4 m past the terrain's sides. Neighbouring segments alternate two stone greys so treads
+// read apart. Viewpoints: "side" looks from the walker's right (-X) toward +X, so the walk runs left to right
+// across the picture as in the paper's figures, far enough back to hold the whole walk; "three_quarter" looks
+// from ahead-left and above at the middle of the walk.
 
 #include <glm/vec3.hpp>
 #include <optional>
