@@ -84,24 +84,32 @@ double reach_with_knee(const Body& body, double knee) {
 }
 
 // The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes
-// within `reach` of the pelvis. The distance from pelvis to ankle shrinks as the heel rises, so bisection
-// finds it.
+// within `reach` of the pelvis. Rolling about the toe tip moves the ankle on a circle around it, so the pitch
+// where that circle meets the circle of radius `reach` around the pelvis is found in closed form (this runs
+// at every sample and frame of double support).
 Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis,
                                 double reach_limit) {
   auto too_far = [&](double pitch) {
     return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
   };
   if (!too_far(0.0)) return 0.0;
-  double reach = -body.max_heel_rise;  // reaches
-  if (too_far(reach)) {
+  if (too_far(-body.max_heel_rise)) {
     return infeasible("the trailing leg cannot reach the pelvis even with the heel raised", g.from.x);
   }
-  double short_of = 0.0;  // does not reach
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (reach + short_of);
-    (too_far(mid) ? short_of : reach) = mid;
+  // ankle(p) = toe - rho (cos(p + phi0), sin(p + phi0)); |ankle(p) - pelvis| = reach gives
+  // cos(p + phi0 - psi) = k with psi the direction from the pelvis to the toe.
+  const glm::dvec2 toe = toe_point(body, g.trailing_ankle, 0.0), d = toe - pelvis;
+  const double rho = std::hypot(body.toe_length, body.ankle_height), distance = glm::length(d);
+  const double phi0 = std::atan2(-body.ankle_height, body.toe_length), psi = std::atan2(d.y, d.x);
+  const double k = std::clamp(
+      (distance * distance + rho * rho - reach_limit * reach_limit) / (2 * rho * distance), -1.0, 1.0);
+  constexpr double pi = 3.14159265358979323846;
+  double best = -body.max_heel_rise;  // reaches, as checked above
+  for (double sign : {1.0, -1.0}) {
+    const double p = std::remainder(psi + sign * std::acos(k) - phi0, 2 * pi);
+    if (p <= 0 && p > best) best = p;
   }
-  return reach;
+  return best;
 }
 
 // The least heel rise that keeps the trailing ankle's dorsiflexion within `share` of its range with the
@@ -169,15 +177,37 @@ glm::dvec2 pass_ankle(const Body& body, const StepGeometry& g, double s, const C
 }
 
 // Phase 3: the swinging foot's pitch from its ankle joint angle, interpolated between the keyframes, and the
-// shank's direction for the ankle's place on the curve.
-double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 pelvis, glm::dvec2 ankle) {
-  const Result<LegAngles> leg = solve_leg(body, pelvis, ankle, 0.0);
-  if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
+// shank's direction (from the leg solved with the foot flat: the foot's pitch does not move the shank).
+double pass_pitch_for(const Body& body, const StepGeometry& g, double s, const LegAngles& flat) {
   // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in
   // swing to clear the ground), most in mid-swing, and never beyond the range.
   const double between = lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
   const double toe_up = std::max(0.0, 0.8 * body.ankle.max - between) * std::sin(3.14159265358979323846 * s);
-  return (leg->hip - leg->knee) + between + toe_up;
+  return (flat.hip - flat.knee) + between + toe_up;
+}
+double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 pelvis, glm::dvec2 ankle) {
+  const Result<LegAngles> leg = solve_leg(body, pelvis, ankle, 0.0);
+  if (!leg) return lerp(g.trailing_pitch_kf3, 0.0, s);  // out of reach: the leg check reports it
+  return pass_pitch_for(body, g, s, *leg);
+}
+
+// A raised foot held flat unless that would take the ankle out of its range; then tilted just enough to keep
+// the ankle at the range's edge (from the leg solved with the foot flat).
+double flat_as_the_ankle_allows_for(const Body& body, const LegAngles& flat) {
+  const double shank = flat.hip - flat.knee;
+  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
+}
+
+// The swinging foot at a sample of a swing search: the leg is solved once with the foot flat, `pitch_for`
+// turns that into the foot's pitch, and the ankle joint follows from the pitch without solving again.
+template <typename PitchFor>
+SwingFoot swing_foot(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, PitchFor pitch_for) {
+  const Result<LegAngles> flat = solve_leg(body, pelvis, ankle, 0.0);
+  if (!flat) return {0.0, flat.error().message};
+  LegAngles angles = *flat;
+  const double pitch = pitch_for(angles);
+  angles.ankle = pitch - (angles.hip - angles.knee);
+  return {pitch, limit_violation(body, angles)};
 }
 
 // Phase 1's swing curve is laid in the pelvis's frame (engine axes, origin at the moving pelvis), from the
@@ -208,21 +238,12 @@ glm::dvec2 land_ankle(const StepGeometry& g, double s, const CubicBezier& curve)
 // Phase 1: the swinging foot is held flat, ready to land, unless that would take the ankle out of its range;
 // then it tilts just enough to keep the ankle at the range's edge.
 double land_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
-  const Result<LegAngles> leg = solve_leg(body, land_pelvis(g, s), ankle, 0.0);
-  if (!leg) return 0.0;  // out of reach: the leg check reports it
-  const double shank = leg->hip - leg->knee;
-  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
+  return flat_as_the_ankle_allows(body, land_pelvis(g, s), ankle);
 }
 
 // KF3's pelvis x as a share of the step: the pelvis covers the second half of the step at an even mean speed
 // through double support (d of the step's time) and the pass phase.
 double kf3_share(double d) { return 0.5 + 0.5 * d / (d + (1 - land_share_of_swing) * (1 - d)); }
-
-std::string leg_problem(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, double pitch) {
-  const Result<LegAngles> a = solve_leg(body, pelvis, ankle, pitch);
-  if (!a) return a.error().message;
-  return limit_violation(body, *a);
-}
 
 // The largest turn of any joint of either leg from one pose to the next, rad.
 double largest_turn(const StepPose& a, const StepPose& b) {
@@ -333,8 +354,7 @@ StepClocks step_clocks(const Body& body, const StepGeometry& step) {
 double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle) {
   const Result<LegAngles> leg = solve_leg(body, hip, ankle, 0.0);
   if (!leg) return 0.0;  // out of reach: the caller's leg check reports it
-  const double shank = leg->hip - leg->knee;
-  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
+  return flat_as_the_ankle_allows_for(body, *leg);
 }
 
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance) {
@@ -528,12 +548,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   land.ankle_at = [&](double s, const CubicBezier& curve) {
     return g.kind == StepCase::down ? curve.at(s) : land_pelvis_at(s) + curve.at(s);
   };
-  land.foot_pitch = [&](double s, glm::dvec2 ankle) {
-    return flat_as_the_ankle_allows(body, land_pelvis_at(s), ankle);
-  };
-  land.leg_can_follow = [&](double s, glm::dvec2 ankle) {
-    const glm::dvec2 pelvis = land_pelvis_at(s);
-    return leg_problem(body, pelvis, ankle, flat_as_the_ankle_allows(body, pelvis, ankle));
+  land.foot = [&](double s, glm::dvec2 ankle) {
+    return swing_foot(body, land_pelvis_at(s), ankle,
+                      [&](const LegAngles& flat) { return flat_as_the_ankle_allows_for(body, flat); });
   };
   Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
   if (!land_curve) {
@@ -555,12 +572,9 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   pass.leave_to = from_x1;
   pass.land_from = to_x0;
   pass.land_to = to_x1;
-  pass.foot_pitch = [&](double s, glm::dvec2 ankle) {
-    return pass_pitch(body, g, s, pass_pelvis_at(s), ankle);
-  };
-  pass.leg_can_follow = [&](double s, glm::dvec2 ankle) {
-    const glm::dvec2 pelvis = pass_pelvis_at(s);
-    return leg_problem(body, pelvis, ankle, pass_pitch(body, g, s, pelvis, ankle));
+  pass.foot = [&](double s, glm::dvec2 ankle) {
+    return swing_foot(body, pass_pelvis_at(s), ankle,
+                      [&](const LegAngles& flat) { return pass_pitch_for(body, g, s, flat); });
   };
   Result<CubicBezier> pass_curve = find_swing_curve(terrain, body, pass);
   if (!pass_curve) {

@@ -79,18 +79,27 @@ struct LevelResult {
   bool any_followable = false;       // the middle of some curve at this height is within the leg's reach
 };
 
-bool clears(const Terrain& terrain, const Body& body, const SwingProblem& problem, const CubicBezier& curve,
-            double& hit_x) {
+// Whether a curve's sole clears the terrain at every sample, and the first reason the leg cannot follow it
+// (empty when it can follow it all the way).
+struct CurveCheck {
+  bool clear = true;
+  std::string reach_problem;
+};
+
+CurveCheck check_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem,
+                       const CubicBezier& curve, double& hit_x) {
   // Each sample's sole, and the paths of heel and toe from the sample before (so a corner passed between two
   // samples is still seen).
   const int samples = std::max(problem.samples, 2);
   const double step = 1.0 / samples;
+  CurveCheck check;
   glm::dvec2 last_heel{0}, last_toe{0};
   for (int i = 0; i <= samples; ++i) {
     const double s = static_cast<double>(i) / samples;
     const glm::dvec2 ankle = problem.ankle_at(s, curve);
-    const double pitch = problem.foot_pitch(s, ankle);
-    const glm::dvec2 heel = heel_point(body, ankle, pitch), toe = toe_point(body, ankle, pitch);
+    SwingFoot foot = problem.foot(s, ankle);
+    if (check.reach_problem.empty()) check.reach_problem = std::move(foot.problem);
+    const glm::dvec2 heel = heel_point(body, ankle, foot.pitch), toe = toe_point(body, ankle, foot.pitch);
     double shortfall = clearance_shortfall(terrain, body, problem, s, heel, toe);
     if (i > 0) {
       // Along a path the ramped requirement is the smaller of its two ends'.
@@ -102,30 +111,28 @@ bool clears(const Terrain& terrain, const Body& body, const SwingProblem& proble
     last_toe = toe;
     if (shortfall > 1e-9) {
       if (std::isnan(hit_x)) hit_x = ankle.x;
-      return false;
+      check.clear = false;
+      return check;
     }
   }
-  return true;
+  return check;
 }
 
 LevelResult try_height(const Terrain& terrain, const Body& body, const SwingProblem& problem, double raise,
                        double& hit_x, std::string& reach_reason) {
-  const int samples = std::max(problem.samples, 2);
   LevelResult result;
   for (double level : {0.0, 1.0}) {
     for (double widen : widen_steps) {
       const CubicBezier curve = problem.candidate(raise, widen, level);
       // The base makes no difference when the endpoints are level: the second family is tried only otherwise.
       if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) return result;
-      // The middle of the curve is where raising takes it out of reach first; checking it alone keeps the
-      // search cheap, and a clear curve that passes it is then checked in full.
-      std::string reason = problem.leg_can_follow(0.5, problem.ankle_at(0.5, curve));
+      // The middle of the curve is where raising takes it out of reach first: it tells whether raising
+      // further can still help.
+      std::string reason = problem.foot(0.5, problem.ankle_at(0.5, curve)).problem;
       if (reason.empty()) result.any_followable = true;
-      const bool clear = clears(terrain, body, problem, curve, hit_x);
-      for (int i = 0; i <= samples && reason.empty() && clear; ++i) {
-        const double s = static_cast<double>(i) / samples;
-        reason = problem.leg_can_follow(s, problem.ankle_at(s, curve));
-      }
+      const CurveCheck check = check_curve(terrain, body, problem, curve, hit_x);
+      const bool clear = check.clear;
+      if (reason.empty()) reason = check.reach_problem;
       if (clear && reason.empty()) {
         result.curve = curve;
         return result;

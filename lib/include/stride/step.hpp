@@ -102,7 +102,7 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to);
 // A phase is checked, and timed, over this many pieces of its progress s. The pieces are finest at the
 // phase's ends (edge i at s = (1 - cos(pi i / pieces_per_phase)) / 2), where feet touch down and lift off and
 // a leg straightening to its full length turns its knee fastest.
-inline constexpr int pieces_per_phase = 48;
+inline constexpr int pieces_per_phase = 32;
 double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_phase) = 1)
 
 // Everything needed to evaluate the step at any moment: plain data, computed once per step.

@@ -35,17 +35,23 @@ struct CubicBezier {
 // stepping down can then leave level and drop at the end, one stepping up rise first and move across after.
 CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen, double level = 0.0);
 
+// The swinging foot at one moment: its pitch (rad) and, when the leg cannot reach the ankle within its joint
+// limits, the reason (empty when it can).
+struct SwingFoot {
+  double pitch = 0;
+  std::string problem;
+};
+
 // What the search needs to know about one swing, as functions of the phase's progress s in [0, 1]:
 //   candidate(raise, widen, level)  the curve to try for a point of the search grid (raised_curve's terms);
 //   ankle_at(s, curve)        where the ankle is (engine frame) at s on that curve;
-//   foot_pitch(s, ankle)      the foot's pitch there, rad;
-//   leg_can_follow(s, ankle)  empty when the leg reaches the ankle within its joint limits, else the reason.
+//   foot(s, ankle)            the foot's pitch there and whether the leg can follow (one leg solution serves
+//                             both, so the search solves the leg once a sample).
 struct SwingProblem {
   std::function<CubicBezier(double raise, double widen, double level)> candidate;
   std::function<glm::dvec2(double s, const CubicBezier& curve)> ankle_at;
-  std::function<double(double s, glm::dvec2 ankle)> foot_pitch;
-  std::function<std::string(double s, glm::dvec2 ankle)> leg_can_follow;
-  int samples = 48;  // points checked along the phase (the ends included)
+  std::function<SwingFoot(double s, glm::dvec2 ankle)> foot;
+  int samples = 32;  // points checked along the phase (the ends included)
   // The x ranges of the surfaces the foot leaves from and lands on. Over them the required clearance ramps
   // from 0 at the ends of the phase (the foot must be able to touch them); over any other terrain (a riser, a
   // block, a stair edge) the full clearance applies all the way.
