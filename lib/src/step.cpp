@@ -358,10 +358,13 @@ double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ank
 }
 
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance) {
-  // The highest terrain under the foot and up to half a foot length ahead of its toe (a horizontal segment at
-  // height 0 clears the terrain by minus that height).
+  // The highest terrain from half a foot length behind the heel to half a foot length ahead of the toe (a
+  // horizontal segment at height 0 clears the terrain by minus that height). Ahead: a riser or block just in
+  // front of the stance foot is passed high. Behind: where the stance foot has just stepped down past a stair
+  // nose, the swing foot passes above the nose it comes from instead of having to drop right behind it.
   const double ahead = stance.x + body.toe_length + 0.5 * body.foot_length();
-  const double highest = -terrain.lowest_clearance({stance.x - body.heel_length, 0.0}, {ahead, 0.0});
+  const double behind = stance.x - body.heel_length - 0.5 * body.foot_length();
+  const double highest = -terrain.lowest_clearance({behind, 0.0}, {ahead, 0.0});
   return body.lift_height + std::max(0.0, highest - stance.height);
 }
 

@@ -41,9 +41,10 @@ struct Body {
   double toe_length = 0.19;     // toe tip ahead of the ankle, along the sole
   double hip_width = 0.18;      // between the hip joint centres (used by the scene, not the sagittal engine)
 
-  // Joint ranges of motion, radians (healthy adult ranges, trimmed toward what walking uses).
+  // Joint ranges of motion, radians (healthy adult ranges, trimmed toward what walking uses; the knee's is
+  // the AAOS normal flexion range, 0-135 deg, which a high step over a block just ahead of the feet uses).
   JointRange hip{-30 * degrees, 100 * degrees};
-  JointRange knee{0.0, 130 * degrees};
+  JointRange knee{0.0, 135 * degrees};
   JointRange ankle{-40 * degrees, 30 * degrees};
   double max_heel_rise =
       50 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
