@@ -16,33 +16,22 @@
 #include <regex>
 #include <sstream>
 
+#include "../x3d/xml_support.hpp"
+#include "cli_support.hpp"
 #include "stride/x3d/world.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using stride::cli_testing::files_in;
+using stride::cli_testing::have_program;
+using stride::cli_testing::quote;
+using stride::cli_testing::read_all;
 
 const fs::path source_dir = STRIDE_SOURCE_DIR;
 const fs::path shared_dir = STRIDE_SHARED_DIR;
 const fs::path worlds_dir = source_dir / "worlds";
 const fs::path bad_worlds_dir = source_dir / "tests/cli/bad_worlds";
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
-bool have_program(const std::string& name) {
-  return std::system(("command -v " + name + " >/dev/null 2>&1").c_str()) == 0;
-}
 
 // A fresh, empty directory for one test.
 fs::path fresh_dir(const std::string& name) {
@@ -78,13 +67,6 @@ Outcome stride(const std::string& args, const fs::path& dir) {
   return run;
 }
 
-std::vector<std::string> files_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 // The last foothold's x in `stride plan --json` output.
 double last_foothold_x(const std::string& json) {
   static const std::regex x_field("\"x\": (-?[0-9.eE+-]+)");
@@ -104,6 +86,13 @@ double route_to(const fs::path& world) {
 // The planner's goal tolerance: the last foothold is at or beyond `to` (planner.hpp); allow one grid step
 // short.
 constexpr double goal_tolerance = 0.05;
+
+// `stride plan --json EXTRA WORLD` exits 0 and its last foothold reaches the world's goal.
+void expect_plan_reaches_goal(const fs::path& world, const std::string& extra, const fs::path& dir) {
+  Outcome run = stride("plan --json " + extra + quote(world.string()), dir);
+  ASSERT_EQ(run.code, 0) << extra << run.err;
+  EXPECT_GE(last_foothold_x(run.out), route_to(world) - goal_tolerance) << run.out;
+}
 
 // xmllint with the X3D 3.3 schema: the same check the exporter's tests make. Returns false (and says why)
 // when the schema or xmllint is missing, so the caller can skip only if no check at all could run.
@@ -167,6 +156,14 @@ TEST(Usage, HelpAndVersion) {
        {"--count", "--rise", "--tread", "--landing", "--width", "--up", "--down", "--up-down", "--flights"}) {
     EXPECT_NE(stairs_help.out.find(option), std::string::npos) << option;
   }
+  // Every command's help lists the exit codes and says what an option left out means.
+  for (const char* command : {"walk", "plan", "stairs", "plot"}) {
+    Outcome sub = stride(std::string(command) + " --help", dir);
+    EXPECT_NE(sub.out.find("Exit codes: 0 done; 2 bad usage"), std::string::npos) << command << "\n"
+                                                                                  << sub.out;
+    EXPECT_NE(sub.out.find("default"), std::string::npos) << command << "\n" << sub.out;
+  }
+  EXPECT_NE(walk_help.out.find("else 30)"), std::string::npos) << "the default fps\n" << walk_help.out;
   Outcome version = stride("--version", dir);
   EXPECT_EQ(version.code, 0);
   EXPECT_EQ(version.out.rfind("stride ", 0), 0u) << version.out;
@@ -188,6 +185,39 @@ TEST(Usage, BadUsageExitsTwo) {
     EXPECT_FALSE(run.err.empty()) << "stride " << args;
   }
   EXPECT_TRUE(files_in(dir).empty());
+}
+
+TEST(Usage, UnknownSubcommandIsNamedWithTheValidOnes) {
+  const fs::path dir = fresh_dir("unknown");
+  Outcome run = stride("fly", dir);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.err.find("unknown subcommand 'fly'"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("walk, plan, stairs, plot"), std::string::npos) << run.err;
+  EXPECT_TRUE(run.out.empty()) << run.out;
+  // No subcommand at all: says one is needed and lists them too.
+  Outcome none = stride("", dir);
+  EXPECT_EQ(none.code, 2);
+  EXPECT_NE(none.err.find("subcommand"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("walk, plan, stairs, plot"), std::string::npos) << none.err;
+  // A known subcommand's usage error names the subcommand's help.
+  Outcome missing = stride("plan", dir);
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("stride plan --help"), std::string::npos) << missing.err;
+  EXPECT_TRUE(files_in(dir).empty());
+}
+
+TEST(Usage, PlotRefusesANameThatIsNotSvg) {
+  const fs::path dir = fresh_dir("plot-png");
+  const std::string world = quote((worlds_dir / "flat.xml").string());
+  Outcome run = stride("plot " + world + " -o " + quote((dir / "p.png").string()), dir);
+  EXPECT_EQ(run.code, 2);
+  EXPECT_NE(run.err.find("plot writes SVG; use a .svg name"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("p.png"), std::string::npos) << run.err;
+  EXPECT_TRUE(files_in(dir).empty());
+  // The extension's letter case does not matter.
+  Outcome upper = stride("plot " + world + " -o " + quote((dir / "P.SVG").string()), dir);
+  EXPECT_EQ(upper.code, 0) << upper.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"P.SVG"});
 }
 
 TEST(Usage, MissingWorldFileIsAnIoError) {
@@ -215,9 +245,7 @@ class ShippedWorld : public ::testing::TestWithParam<std::string> {};
 TEST_P(ShippedWorld, WalksToItsGoal) {
   const fs::path world = worlds_dir / (GetParam() + ".xml");
   const fs::path dir = fresh_dir("plan");
-  Outcome plan = stride("plan --json " + quote(world.string()), dir);
-  ASSERT_EQ(plan.code, 0) << plan.err;
-  EXPECT_GE(last_foothold_x(plan.out), route_to(world) - goal_tolerance) << plan.out;
+  expect_plan_reaches_goal(world, "", dir);
   Outcome table = stride("plan " + quote(world.string()), dir);
   ASSERT_EQ(table.code, 0) << table.err;
   EXPECT_NE(table.out.find("foot"), std::string::npos);
@@ -277,12 +305,34 @@ TEST(Walk, OverridesAndFormats) {
   EXPECT_GT(duration(slow.out), duration(fast.out) + 0.5);
 }
 
+// The world file's terrain width is the width of the scene's terrain boxes (the ground stays wider); stairs
+// --width does the same for the scene it writes.
+TEST(Walk, TerrainWidthFromTheWorldFile) {
+  const fs::path dir = fresh_dir("width");
+  const fs::path world = dir / "wide.xml";
+  {
+    std::ofstream(world)
+        << "<world name=\"wide\">\n  <terrain width=\"2.5\">\n    <flat length=\"1.5\"/>\n"
+           "    <stairs count=\"3\" rise=\"0.15\" tread=\"0.32\"/>\n    <flat length=\"1.5\"/>\n"
+           "  </terrain>\n</world>\n";
+  }
+  const fs::path x3d = dir / "wide.x3d", stairs = dir / "stairs.x3d";
+  Outcome run = stride("walk " + quote(world.string()) + " -o " + quote(x3d.string()), dir);
+  ASSERT_EQ(run.code, 0) << run.err;
+  Outcome made = stride("stairs --count 3 --width 2.5 -o " + quote(stairs.string()), dir);
+  ASSERT_EQ(made.code, 0) << made.err;
+  for (const fs::path& scene : {x3d, stairs}) {
+    const std::vector<double> widths = stride::x3d::testing::terrain_box_widths(read_all(scene));
+    ASSERT_GE(widths.size(), 3u) << scene;
+    for (std::size_t i = 0; i + 1 < widths.size(); ++i)
+      EXPECT_DOUBLE_EQ(widths[i], 2.5) << scene << " box " << i;
+    EXPECT_GT(widths.back(), 2.5) << scene << ": the ground";
+  }
+}
+
 TEST(Walk, AutomaticLookaheadWalksFlatGround) {
   const fs::path world = worlds_dir / "flat.xml";
-  const fs::path dir = fresh_dir("auto");
-  Outcome run = stride("plan --json --lookahead auto " + quote(world.string()), dir);
-  ASSERT_EQ(run.code, 0) << run.err;
-  EXPECT_GE(last_foothold_x(run.out), route_to(world) - goal_tolerance);
+  expect_plan_reaches_goal(world, "--lookahead auto ", fresh_dir("auto"));
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -308,9 +358,7 @@ TEST(Trap, FailsWithoutLookaheadNamingTheLedge) {
 TEST(Trap, SucceedsWithLookaheadThree) {
   const fs::path world = worlds_dir / "trap.xml";
   const fs::path dir = fresh_dir("trap3");
-  Outcome run = stride("plan --json --lookahead 3 " + quote(world.string()), dir);
-  ASSERT_EQ(run.code, 0) << run.err;
-  EXPECT_GE(last_foothold_x(run.out), route_to(world) - goal_tolerance);
+  expect_plan_reaches_goal(world, "--lookahead 3 ", dir);
   Outcome walk =
       stride("walk " + quote(world.string()) + " --lookahead 3 -o " + quote((dir / "t.x3d").string()), dir);
   EXPECT_EQ(walk.code, 0) << walk.err;

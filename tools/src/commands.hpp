@@ -21,15 +21,19 @@ enum Exit : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_no_plan = 
 // Options every command that walks a world accepts; each overrides the world's value when given.
 struct WorldOverrides {
   double fps = 30;
-  std::string lookahead;  // "1".."6" or "auto"
-  std::string search;     // "paper" or "optimal"
-  double speed = 1.3;
-  double step_length = 0.65;
+  std::string lookahead;   // "1".."6" or "auto"
+  std::string search;      // "paper" or "optimal"
+  double speed = 0;        // only used when given (speed_option)
+  double step_length = 0;  // only used when given (step_length_option)
   CLI::Option* fps_option = nullptr;
   CLI::Option* speed_option = nullptr;
   CLI::Option* step_length_option = nullptr;
 };
-void add_world_overrides(CLI::App* command, WorldOverrides& overrides);
+// `group` heads the options in --help; `defaults` says where a value left out comes from, before the
+// engine's default ("the world's, else ").
+void add_world_overrides(CLI::App* command, WorldOverrides& overrides,
+                         const std::string& group = "World overrides (each replaces the world file's value)",
+                         const std::string& defaults = "the world's, else ");
 void apply_overrides(const WorldOverrides& overrides, x3d::World& world);
 
 // Scene options of walk (and stairs when it writes a scene).
@@ -44,6 +48,15 @@ struct SceneOptions {
 };
 void add_scene_options(CLI::App* command, SceneOptions& options);
 
+// The world file argument of walk, plan and plot.
+void add_world_argument(CLI::App* command, std::string& world);
+
+// The exit codes, for the end of each command's --help.
+inline constexpr const char* exit_codes_help =
+    "Exit codes: 0 done; 2 bad usage or bad world (the message names FILE:LINE and the field);\n"
+    "3 no feasible plan (the message names the x where the walk is blocked); 1 anything else (I/O).\n"
+    "A failed command never leaves a partial output file; an existing one stays as it was.";
+
 // Reads the world (printing the problems on failure); exit code in `exit_code` when it fails.
 std::optional<x3d::World> load_world(const std::string& path, int& exit_code);
 
@@ -54,6 +67,16 @@ struct TimedWalk {
 // Plans and synthesises the world's walk; prints the reason on failure: no plan (exit 3, naming the x where
 // the walk is blocked), invalid settings (exit 2).
 std::optional<TimedWalk> walk_world(const x3d::World& world, int& exit_code);
+
+// A world read from its file with the overrides applied, and its walk.
+struct WalkedWorld {
+  x3d::World world;
+  TimedWalk walked;
+};
+// load_world, apply_overrides and walk_world in turn; nothing (and the exit code in `exit_code`) when one
+// fails, having printed why.
+std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOverrides& overrides,
+                                         int& exit_code);
 
 // Writes a scene of the walk to `path` (format from `options.format` or the extension); prints why on
 // failure.
@@ -67,7 +90,17 @@ std::string write_file_atomically(const std::string& path, const std::string& te
 // Steps of a walk: footholds after the two standing feet, the closing one not counted.
 std::size_t step_count(const Motion& motion);
 
+// True when `text` ends with `suffix`, letter case aside (".SVG" ends with ".svg").
+bool ends_with(const std::string& text, const std::string& suffix);
+
 std::string format_seconds(double seconds);  // "12 ms", "1.4 s"
+
+// The planner's look-ahead as the user writes it: "auto" or "1".."6".
+std::string lookahead_text(const PlannerSettings& planner);
+
+// Footstep i's case in tables: "start" (the two standing feet), "stop" (the closing step), else its kind
+// (flat, up, down).
+const char* footstep_case(const Motion& motion, std::size_t i);
 
 // One per subcommand: declares it on `app`; its callback runs it and stores its exit code in `exit_code`.
 CLI::App* setup_walk(CLI::App& app, int& exit_code);

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -14,28 +15,55 @@
 
 namespace stride::cli {
 
-void add_world_overrides(CLI::App* command, WorldOverrides& overrides) {
-  overrides.fps_option =
-      command->add_option("--fps", overrides.fps, "Frames per second of the motion (1..1000)")
-          ->check(CLI::Range(1.0, 1000.0))
-          ->group("World overrides");
-  command->add_option("--lookahead", overrides.lookahead, "Steps the planner looks ahead: 1..6 or auto")
-      ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "auto"}))
-      ->group("World overrides");
+namespace {
+
+// "1.25": a default for --help.
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
+
+void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std::string& group,
+                         const std::string& defaults) {
+  const Body body;
+  const PlannerSettings planner;
+  overrides.fps_option = command
+                             ->add_option("--fps", overrides.fps,
+                                          "Frames per second of the motion, 1..1000 (default: " + defaults +
+                                              number_text(WalkOptions{}.fps) + ")")
+                             ->check(CLI::Range(1.0, 1000.0))
+                             ->group(group);
   command
-      ->add_option(
-          "--search", overrides.search,
-          "Planner: paper (the paper's depth-first look-ahead) or optimal (least cost over the route)")
+      ->add_option("--lookahead", overrides.lookahead,
+                   "Steps the planner looks ahead: 1..6, or auto (chosen before each step from the terrain "
+                   "ahead) (default: " +
+                       defaults + lookahead_text(planner) + ")")
+      ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "auto"}))
+      ->group(group);
+  command
+      ->add_option("--search", overrides.search,
+                   "Planner: paper (the paper's depth-first look-ahead) or optimal (least cost over the "
+                   "whole route); default: " +
+                       defaults + std::string(to_string(planner.search)))
       ->check(CLI::IsMember({"paper", "optimal"}))
-      ->group("World overrides");
+      ->group(group);
   overrides.speed_option =
-      command->add_option("--speed", overrides.speed, "Preferred walking speed, m/s (0.1..5)")
+      command
+          ->add_option("--speed", overrides.speed,
+                       "Preferred walking speed on level ground, m/s, 0.1..5 (default: " + defaults +
+                           number_text(body.speed) + ")")
           ->check(CLI::Range(0.1, 5.0))
-          ->group("World overrides");
+          ->group(group);
   overrides.step_length_option =
-      command->add_option("--step-length", overrides.step_length, "Preferred step length, m")
+      command
+          ->add_option("--step-length", overrides.step_length,
+                       "Preferred step length on level ground, m, 0.1..3 (default: " + defaults +
+                           number_text(body.step_length) + ")")
           ->check(CLI::Range(0.1, 3.0))
-          ->group("World overrides");
+          ->group(group);
 }
 
 void apply_overrides(const WorldOverrides& overrides, x3d::World& world) {
@@ -53,21 +81,36 @@ void apply_overrides(const WorldOverrides& overrides, x3d::World& world) {
 }
 
 void add_scene_options(CLI::App* command, SceneOptions& options) {
+  const x3d::ExportOptions exporter;
   command
       ->add_option("--format", options.format,
-                   "Scene format; default from the output's extension (.x3d, .wrl, .html, .xite.html)")
+                   "Scene format (default: from the output's extension: .x3d, .wrl, .html for X3DOM, "
+                   ".xite.html for X_ITE)")
       ->check(CLI::IsMember({"x3d", "vrml", "x3dom-html", "xite-html"}))
       ->group("Scene");
   command
-      ->add_option("--x3d", options.x3d_version, "X3D version: 3.3 (default) or 4.0 (HAnim 2.0 joint names)")
+      ->add_option("--x3d", options.x3d_version,
+                   "X3D version: 3.3 (ISO 19774 joint names, l_ankle) or 4.0 (HAnim 2.0 names, l_talocrural)")
       ->check(CLI::IsMember({"3.3", "4.0"}))
+      ->capture_default_str()
       ->group("Scene");
-  command->add_flag("--no-reduce", options.no_reduce, "Keep every frame's key (no key reduction)")
+  command
+      ->add_flag(
+          "--no-reduce", options.no_reduce,
+          "Keep every frame's key (default: drop the keys a browser's interpolation reproduces within " +
+              number_text(exporter.joint_tolerance) + " degrees per joint and " +
+              number_text(exporter.foot_tolerance * 1000) + " mm at the feet)")
       ->group("Scene");
   command->add_flag("--markers", options.markers, "Mark each foothold with a disc")->group("Scene");
   command->add_flag("--pelvis-path", options.pelvis_path, "Draw the pelvis path as a line")->group("Scene");
-  command->add_flag("--once", options.once, "Play the walk once (default: loop)")->group("Scene");
+  command->add_flag("--once", options.once, "Play the walk once when the scene opens (default: loop)")
+      ->group("Scene");
   command->add_option("--title", options.title, "Scene title (default: the world's name)")->group("Scene");
+}
+
+void add_world_argument(CLI::App* command, std::string& world) {
+  command->add_option("world", world, "World file (XML, schema worlds/world.xsd), e.g. worlds/default.xml")
+      ->required();
 }
 
 std::optional<x3d::World> load_world(const std::string& path, int& exit_code) {
@@ -114,6 +157,16 @@ std::optional<TimedWalk> walk_world(const x3d::World& world, int& exit_code) {
   return TimedWalk{std::move(motion).value(), seconds};
 }
 
+std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOverrides& overrides,
+                                         int& exit_code) {
+  auto world = load_world(path, exit_code);
+  if (!world) return std::nullopt;
+  apply_overrides(overrides, *world);
+  auto walked = walk_world(*world, exit_code);
+  if (!walked) return std::nullopt;
+  return WalkedWorld{std::move(*world), std::move(*walked)};
+}
+
 int write_scene(const std::string& path, const x3d::World& world, const Motion& motion,
                 const SceneOptions& options) {
   std::optional<x3d::Format> format;
@@ -137,6 +190,7 @@ int write_scene(const std::string& path, const x3d::World& world, const Motion& 
   exporter.pelvis_path = options.pelvis_path;
   exporter.loop = !options.once;
   exporter.title = options.title.empty() ? world.name : options.title;
+  exporter.terrain_width = world.width;
   // Bad scene options (e.g. a --title with a control character) are bad usage, not an I/O failure.
   if (auto status = x3d::validate(exporter); !status) {
     std::cerr << "stride: scene option " << status.error().field << ": " << status.error().message << '\n';
@@ -176,6 +230,17 @@ std::size_t step_count(const Motion& motion) {
   return motion.footsteps.size() >= 3 ? motion.footsteps.size() - 3 : 0;
 }
 
+bool ends_with(const std::string& text, const std::string& suffix) {
+  if (text.size() < suffix.size()) return false;
+  const std::size_t start = text.size() - suffix.size();
+  for (std::size_t i = 0; i < suffix.size(); ++i) {
+    if (std::tolower(static_cast<unsigned char>(text[start + i])) !=
+        std::tolower(static_cast<unsigned char>(suffix[i])))
+      return false;
+  }
+  return true;
+}
+
 std::string format_seconds(double seconds) {
   char text[64];
   if (seconds < 1.0) {
@@ -184,6 +249,16 @@ std::string format_seconds(double seconds) {
     std::snprintf(text, sizeof text, "%.2f s", seconds);
   }
   return text;
+}
+
+std::string lookahead_text(const PlannerSettings& planner) {
+  return planner.lookahead == 0 ? std::string("auto") : std::to_string(planner.lookahead);
+}
+
+const char* footstep_case(const Motion& motion, std::size_t i) {
+  if (i < 2) return "start";
+  if (i + 1 == motion.footsteps.size()) return "stop";
+  return to_string(motion.footsteps[i].kind);
 }
 
 }  // namespace stride::cli

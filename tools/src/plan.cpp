@@ -40,14 +40,13 @@ std::string table(const x3d::World& world, const TimedWalk& walked) {
   char line[160];
   out << world.name << ": " << step_count(motion) << " steps, " << motion.duration << " s, planned in "
       << format_seconds(walked.seconds) << " (" << to_string(world.planner.search) << " search, lookahead "
-      << (world.planner.lookahead == 0 ? std::string("auto") : std::to_string(world.planner.lookahead))
-      << ")\n";
+      << lookahead_text(world.planner) << ")\n";
   std::snprintf(line, sizeof line, "%4s  %-5s  %8s  %8s  %8s  %7s  %s\n", "#", "foot", "x [m]", "height",
                 "step [m]", "time [s]", "case");
   out << line;
   for (std::size_t i = 0; i < motion.footsteps.size(); ++i) {
     const Footstep& f = motion.footsteps[i];
-    const char* kind = i < 2 ? "start" : i + 1 == motion.footsteps.size() ? "stop" : to_string(f.kind);
+    const char* kind = footstep_case(motion, i);
     std::snprintf(line, sizeof line, "%4zu  %-5s  %8.3f  %8.3f  %8.3f  %8.3f  %s\n", i, to_string(f.foot),
                   f.hold.x, f.hold.height, f.length, f.time, kind);
     out << line;
@@ -62,12 +61,12 @@ std::string json(const x3d::World& world, const TimedWalk& walked) {
   out << "{\n  \"world\": " << json_string(world.name) << ",\n  \"steps\": " << step_count(motion)
       << ",\n  \"duration\": " << motion.duration << ",\n  \"planning_seconds\": " << walked.seconds
       << ",\n  \"search\": \"" << to_string(world.planner.search) << "\",\n  \"lookahead\": "
-      << (world.planner.lookahead == 0 ? std::string("\"auto\"") : std::to_string(world.planner.lookahead))
+      << (world.planner.lookahead == 0 ? json_string("auto") : lookahead_text(world.planner))
       << ",\n  \"route\": {\"from\": " << world.route.from << ", \"to\": " << world.route.to << "},\n"
       << "  \"footsteps\": [";
   for (std::size_t i = 0; i < motion.footsteps.size(); ++i) {
     const Footstep& f = motion.footsteps[i];
-    const char* kind = i < 2 ? "start" : i + 1 == motion.footsteps.size() ? "stop" : to_string(f.kind);
+    const char* kind = footstep_case(motion, i);
     out << (i ? ",\n" : "\n") << "    {\"foot\": \"" << to_string(f.foot) << "\", \"x\": " << f.hold.x
         << ", \"height\": " << f.hold.height << ", \"length\": " << f.length << ", \"time\": " << f.time
         << ", \"case\": \"" << kind << "\"}";
@@ -78,12 +77,9 @@ std::string json(const x3d::World& world, const TimedWalk& walked) {
 
 int run_plan(const PlanCommandOptions& options) {
   int exit_code = exit_ok;
-  auto world = load_world(options.world, exit_code);
-  if (!world) return exit_code;
-  apply_overrides(options.overrides, *world);
-  auto walked = walk_world(*world, exit_code);
+  auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
-  std::cout << (options.json ? json(*world, *walked) : table(*world, *walked));
+  std::cout << (options.json ? json(walked->world, walked->walked) : table(walked->world, walked->walked));
   std::cout.flush();
   return std::cout ? exit_ok : exit_failure;
 }
@@ -93,15 +89,20 @@ int run_plan(const PlanCommandOptions& options) {
 CLI::App* setup_plan(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlanCommandOptions>();
   CLI::App* command = app.add_subcommand("plan", "Print the footsteps of a world's walk as a table or JSON");
-  command->add_option("world", options->world, "World file (worlds/*.xml)")->required();
-  command->add_flag("--json", options->json, "Print JSON for programs instead of the table");
+  add_world_argument(command, options->world);
+  command->add_flag("--json", options->json,
+                    "Print JSON for programs instead of the table: world, steps, duration, planning_seconds, "
+                    "search, lookahead, route and the footsteps (foot, x, height, length, time, case)");
   add_world_overrides(command, options->overrides);
   command->footer(
-      "Columns: the foot set down, its ankle x and surface height (m), the step length from the other foot "
-      "(m),\n"
-      "the time it lands (s), and the case: flat, up or down (start: the two standing feet; stop: the "
-      "closing\n"
-      "step). Example: stride plan worlds/trap.xml --lookahead 3");
+      std::string(
+          "Columns: the foot set down, its ankle x and surface height (m), the step length from the "
+          "other foot (m),\n"
+          "the time it lands (s), and the case: flat, up or down (start: the two standing feet; stop: "
+          "the closing\n"
+          "step). Writes no file.\n"
+          "Example: stride plan worlds/trap.xml --lookahead 3\n") +
+      exit_codes_help);
   command->callback([options, &exit_code] { exit_code = run_plan(*options); });
   return command;
 }

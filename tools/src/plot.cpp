@@ -156,7 +156,7 @@ std::string svg(const x3d::World& world, const Motion& motion, const PlotCommand
       text, sizeof text,
       "  <text x=\"10\" y=\"20\" font-size=\"15\">%s: %zu steps, %.2f s, %s search, lookahead %s</text>\n",
       escape(world.name).c_str(), step_count(motion), motion.duration, to_string(world.planner.search),
-      world.planner.lookahead == 0 ? "auto" : std::to_string(world.planner.lookahead).c_str());
+      lookahead_text(world.planner).c_str());
   out << text;
   out << "  <text x=\"10\" y=\"38\" font-size=\"12\"><tspan fill=\"#c0182a\">pelvis path</tspan>  "
          "<tspan fill=\"#1f5fbf\">left leg / foot</tspan>  <tspan fill=\"#d9822b\">right leg / foot</tspan>  "
@@ -167,19 +167,21 @@ std::string svg(const x3d::World& world, const Motion& motion, const PlotCommand
 }
 
 int run_plot(const PlotCommandOptions& options) {
+  if (!ends_with(options.output, ".svg")) {
+    std::cerr << "stride plot: " << options.output << ": plot writes SVG; use a .svg name\n";
+    return exit_usage;
+  }
   int exit_code = exit_ok;
-  auto world = load_world(options.world, exit_code);
-  if (!world) return exit_code;
-  apply_overrides(options.overrides, *world);
-  auto walked = walk_world(*world, exit_code);
+  auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
-  if (auto problem = write_file_atomically(options.output, svg(*world, walked->motion, options));
+  const Motion& motion = walked->walked.motion;
+  if (auto problem = write_file_atomically(options.output, svg(walked->world, motion, options));
       !problem.empty()) {
     std::cerr << "stride: " << problem << '\n';
     return exit_failure;
   }
-  std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", world->name.c_str(), step_count(walked->motion),
-              walked->motion.duration, format_seconds(walked->seconds).c_str(), options.output.c_str());
+  std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", walked->world.name.c_str(), step_count(motion),
+              motion.duration, format_seconds(walked->walked.seconds).c_str(), options.output.c_str());
   return exit_ok;
 }
 
@@ -189,16 +191,20 @@ CLI::App* setup_plot(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<PlotCommandOptions>();
   CLI::App* command = app.add_subcommand(
       "plot", "Draw the walk's sagittal view as SVG: terrain, footsteps, stick figures and the pelvis path");
-  command->add_option("world", options->world, "World file (worlds/*.xml)")->required();
-  command->add_option("-o,--output", options->output, "SVG file to write")->required();
+  add_world_argument(command, options->world);
+  command->add_option("-o,--output", options->output, "SVG file to write (the name must end in .svg)")
+      ->required();
   command
-      ->add_option("--every", options->every, "Frames between stick figures (default: about five a second)")
+      ->add_option("--every", options->every,
+                   "Frames between stick figures of the legs (default: about five a second, fps / 5)")
       ->check(CLI::Range(1, 100000));
   command->add_option("--scale", options->scale, "Pixels per metre")
       ->check(CLI::Range(10.0, 2000.0))
       ->capture_default_str();
   add_world_overrides(command, options->overrides);
-  command->footer("Example: stride plot worlds/trap.xml --lookahead 3 -o trap.svg");
+  command->footer(std::string("Prints one line: steps, duration and the planning time.\n"
+                              "Example: stride plot worlds/trap.xml --lookahead 3 -o trap.svg\n") +
+                  exit_codes_help);
   command->callback([options, &exit_code] { exit_code = run_plot(*options); });
   return command;
 }

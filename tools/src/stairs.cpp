@@ -27,11 +27,6 @@ struct StairsCommandOptions {
   SceneOptions scene;
 };
 
-bool ends_with(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 // Lead-in flat, the flights (landings between them), for up-down a landing at the top and the flights down,
 // then a flat run-out; the route from 0.3 m in to 0.5 m before the end.
 x3d::World staircase(const StairsCommandOptions& o) {
@@ -134,7 +129,9 @@ CLI::App* setup_stairs(CLI::App& app, int& exit_code) {
   command->add_option("--lead", options->lead, "Level ground before the first and after the last flight, m")
       ->check(CLI::Range(0.8, 50.0))
       ->capture_default_str();
-  command->add_option("--width", options->width, "Width of the stairs across the walk (scene only), m")
+  command
+      ->add_option("--width", options->width,
+                   "Width of the stairs across the walk, m (the terrain's width in the scene)")
       ->check(CLI::Range(0.2, 20.0))
       ->capture_default_str();
   command
@@ -146,13 +143,20 @@ CLI::App* setup_stairs(CLI::App& app, int& exit_code) {
   auto* up_down = command->add_flag("--up-down", options->up_down, "Up, a landing, and down again");
   up->excludes(down)->excludes(up_down);
   down->excludes(up_down);
-  command->add_option("--name", options->name, "World name (default from the parameters)");
-  add_world_overrides(command, options->overrides);
+  command->add_option("--name", options->name,
+                      "World name (default from the parameters, e.g. stairs-up-1x6-rise0.15-tread0.3)");
+  add_world_overrides(command, options->overrides, "Body, planner and motion (written into the world)", "");
   add_scene_options(command, options->scene);
   command->footer(
-      "Examples:\n"
-      "  stride stairs --up-down --count 8 --rise 0.17 --tread 0.30 -o worlds/my-stairs.xml\n"
-      "  stride stairs --down --flights 2 -o stairs-down.x3d");
+      std::string(
+          "The world: --lead m of level ground, the flights, --lead m again; the route from 0.3 m in to "
+          "0.5 m\n"
+          "before the end. A .xml output is that world file; any scene extension walks it and writes "
+          "the scene.\n"
+          "Examples:\n"
+          "  stride stairs --up-down --count 8 --rise 0.17 --tread 0.30 -o worlds/my-stairs.xml\n"
+          "  stride stairs --down --flights 2 -o stairs-down.x3d\n") +
+      exit_codes_help);
   command->callback([options, &exit_code] { exit_code = run_stairs(*options); });
   return command;
 }
