@@ -365,7 +365,10 @@ double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance)
   const double ahead = stance.x + body.toe_length + 0.5 * body.foot_length();
   const double behind = stance.x - body.heel_length - 0.5 * body.foot_length();
   const double highest = -terrain.lowest_clearance({behind, 0.0}, {ahead, 0.0});
-  return body.lift_height + std::max(0.0, highest - stance.height);
+  // Over terrain higher than the stance surface (a riser, a block) the sole passes by the lift height plus
+  // the swing clearance: the swing curve leaves keyframe 1 sagging a little before it rises.
+  const double above = std::max(0.0, highest - stance.height);
+  return body.lift_height + above + (above > level_tolerance ? body.clearance : 0.0);
 }
 
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {

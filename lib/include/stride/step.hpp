@@ -176,7 +176,8 @@ double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ank
 
 // How high the swing sole is above the stance foot's surface at keyframe 1 (beside the stance foot): the
 // body's lift_height above the higher of that surface and the terrain from half a foot length behind the heel
-// to half a foot length ahead of the toe, m.
+// to half a foot length ahead of the toe, plus the body's clearance where that terrain is higher than the
+// stance surface, m.
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance);
 
 // The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the
