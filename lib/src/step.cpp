@@ -231,16 +231,10 @@ CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double wid
   c.p2 = end + retraction * forward_tangent;
   return c;
 }
-glm::dvec2 land_ankle(const StepGeometry& g, double s, const CubicBezier& curve) {
-  if (g.kind == StepCase::down) return curve.at(s);
-  return land_pelvis(g, s) + curve.at(s);
+// Phase 1's ankle: on the landing curve, in the world frame going down, else in the pelvis's frame.
+glm::dvec2 land_ankle(const StepGeometry& g, glm::dvec2 pelvis, double s) {
+  return g.kind == StepCase::down ? g.land_curve.at(s) : pelvis + g.land_curve.at(s);
 }
-// Phase 1: the swinging foot is held flat, ready to land, unless that would take the ankle out of its range;
-// then it tilts just enough to keep the ankle at the range's edge.
-double land_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 ankle) {
-  return flat_as_the_ankle_allows(body, land_pelvis(g, s), ankle);
-}
-
 // KF3's pelvis x as a share of the step: the pelvis covers the second half of the step at an even mean speed
 // through double support (d of the step's time) and the pass phase.
 double kf3_share(double d) { return 0.5 + 0.5 * d / (d + (1 - land_share_of_swing) * (1 - d)); }
@@ -386,8 +380,10 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
       p.pelvis = land_pelvis(g, s);
       const double heel = land_trailing_pitch(g, s);
       p.trailing = {rolled_ankle(body, g, heel), heel, heel < 0 ? Contact::toe : Contact::flat};
-      const glm::dvec2 ankle = land_ankle(g, s, g.land_curve);
-      p.leading = {ankle, s < 1 ? land_pitch(body, g, s, ankle) : 0.0, s < 1 ? Contact::none : Contact::flat};
+      const glm::dvec2 ankle = land_ankle(g, p.pelvis, s);
+      // The swinging foot is held flat, ready to land, unless that would take the ankle out of its range.
+      p.leading = {ankle, s < 1 ? flat_as_the_ankle_allows(body, p.pelvis, ankle) : 0.0,
+                   s < 1 ? Contact::none : Contact::flat};
       break;
     }
     case Phase::double_support: {
@@ -552,7 +548,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   const auto land_pelvis_at = sample_pelvis([&](double s) { return land_pelvis(g, s); });
   const auto pass_pelvis_at = sample_pelvis([&](double s) { return pass_pelvis(body, g, s); });
   land.ankle_at = [&](double s, const CubicBezier& curve) {
-    return g.kind == StepCase::down ? curve.at(s) : land_pelvis_at(s) + curve.at(s);
+    return g.kind == StepCase::down ? curve.at(s) : land_pelvis_at(s) + curve.at(s);  // as land_ankle
   };
   land.foot = [&](double s, glm::dvec2 ankle) {
     return swing_foot(body, land_pelvis_at(s), ankle,

@@ -47,7 +47,17 @@ double clearance_shortfall(const Terrain& terrain, const Body& body, const Swing
                            glm::dvec2 heel, glm::dvec2 toe) {
   if (toe.x < heel.x) std::swap(heel, toe);
   const double ramped = required_clearance(body, s);
-  // Cut the sole at the edges of the two support surfaces and hold each piece to its own requirement.
+  auto over_support = [&](double x) {
+    return (x >= problem.leave_from && x <= problem.leave_to) ||
+           (x >= problem.land_from && x <= problem.land_to);
+  };
+  // Mostly no edge of a support surface lies under the sole: one requirement for all of it.
+  const std::array<double, 4> edges{problem.leave_from, problem.leave_to, problem.land_from, problem.land_to};
+  if (std::none_of(edges.begin(), edges.end(), [&](double e) { return e >= heel.x && e <= toe.x; })) {
+    return (over_support(0.5 * (heel.x + toe.x)) ? ramped : body.clearance) -
+           terrain.lowest_clearance(heel, toe);
+  }
+  // Otherwise cut the sole at those edges and hold each piece to its own requirement.
   std::array<double, 6> cuts{heel.x, problem.leave_from, problem.leave_to, problem.land_from, problem.land_to,
                              toe.x};
   std::sort(cuts.begin(), cuts.end());
@@ -55,10 +65,7 @@ double clearance_shortfall(const Terrain& terrain, const Body& body, const Swing
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double x0 = std::max(cuts[i], heel.x), x1 = std::min(cuts[i + 1], toe.x);
     if (x1 < x0) continue;
-    const double mid = 0.5 * (x0 + x1);
-    const bool over_support = (mid >= problem.leave_from && mid <= problem.leave_to) ||
-                              (mid >= problem.land_from && mid <= problem.land_to);
-    const double need = over_support ? ramped : body.clearance;
+    const double need = over_support(0.5 * (x0 + x1)) ? ramped : body.clearance;
     worst = std::max(worst, need - terrain.lowest_clearance(at_x(heel, toe, x0), at_x(heel, toe, x1)));
   }
   return worst;
