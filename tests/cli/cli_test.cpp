@@ -488,12 +488,6 @@ TEST_P(GeneratedStairs, WalkToTheGoal) {
   Outcome make = stride(args + quote(world.string()), dir);
   ASSERT_EQ(make.code, 0) << make.err;
   Outcome plan = stride("plan --json " + quote(world.string()), dir);
-  // Known engine gap (issue 2 open): going down onto a 0.26 m tread, where the trailing toe stands at the
-  // stair nose, the passing swing needs more knee flexion than the body allows. Reported as a skip, not a
-  // pass.
-  if (plan.code == 3 && c.tread < 0.27 && std::string(c.mode) != "--up") {
-    GTEST_SKIP() << "known engine gap (issue 2 open): " << args << ": " << plan.err;
-  }
   ASSERT_EQ(plan.code, 0) << args << "\n" << plan.err;
   EXPECT_GE(last_foothold_x(plan.out), route_to(world) - goal_tolerance) << plan.out;
 }

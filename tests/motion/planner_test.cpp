@@ -78,8 +78,8 @@ namespace {
 // platform B 0.40 above the ledge (0.20 above A): too high to climb from the ledge, a long step up from A.
 Terrain trap() { return Terrain::from_features(testing::trap_features(2.0, 0.20, 0.36, 0.40, 2.0)).value(); }
 
-// The world is a trap only if the engine can step down onto the ledge; until it can, the walk without
-// look-ahead never reaches the ledge, and the tests that need it say why they are skipped.
+// The world is a trap only if the engine can step down onto the ledge (otherwise the walk without look-ahead
+// never reaches it): empty when it can, else the engine's reason.
 std::string trap_engine_problem() {
   const Terrain terrain = trap();
   const Body body;
@@ -100,7 +100,8 @@ bool on_ledge(const Foothold& f) { return f.x > ledge_start && f.x < ledge_end; 
 TEST(Planner, TrapWithoutLookAheadLandsOnTheLedgeAndIsStuck) {
   const Terrain terrain = trap();
   const Body body;
-  if (const std::string problem = trap_engine_problem(); !problem.empty()) GTEST_SKIP() << problem;
+  ASSERT_EQ(trap_engine_problem(), "")
+      << "the trap is a trap only if the engine can step down onto the ledge";
   const Result<Plan> plan = plan_route(terrain, body, settings_for(Search::paper, 1), trap_route);
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().kind, ErrorKind::no_plan);
@@ -312,7 +313,8 @@ TEST(LiveWalker, TimedInputsInWalkRoute) {
 }
 
 TEST(LiveWalker, StuckWalkSaysWhere) {
-  if (const std::string problem = trap_engine_problem(); !problem.empty()) GTEST_SKIP() << problem;
+  ASSERT_EQ(trap_engine_problem(), "")
+      << "the trap is a trap only if the engine can step down onto the ledge";
   const Terrain terrain = trap();
   const Body body;
   const Result<Motion> motion = walk_route(terrain, body, settings_for(Search::paper, 1), trap_route);

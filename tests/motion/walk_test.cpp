@@ -234,9 +234,7 @@ TEST(PelvisPath, LineLineArcDownStairs) {
   const Terrain terrain =
       Terrain::from_features(std::vector{F::flat(2), F::stairs(3, -0.17, 0.30), F::flat(2)}).value();
   const Result<StepGeometry> step = synthesise_step(terrain, Body{}, {2.08, -0.17}, {2.38, -0.34});
-  if (!step.ok()) {
-    GTEST_SKIP() << "known engine gap (issue 2 open): " << step.error().message;
-  }
+  ASSERT_TRUE(step.ok()) << step.error().message;
   const PelvisShape s = pelvis_shape(terrain, {2.08, -0.17}, {2.38, -0.34});
   EXPECT_LT(s.land_sagitta, 1e-9) << "phase 1 a straight line going down";
   EXPECT_LT(s.support_sagitta, 1e-9);
@@ -250,9 +248,7 @@ TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
       Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.15), F::flat(2)}).value();
   const Foothold from{2 - 0.05 - body.toe_length, 0}, to{2.15 + 0.05 + body.heel_length, 0};
   const Result<StepGeometry> g = synthesise_step(terrain, body, from, to);
-  if (!g.ok()) {
-    GTEST_SKIP() << "known engine gap (issue 2 open): " << g.error().message;
-  }
+  ASSERT_TRUE(g.ok()) << g.error().message;
   // Both curves had to rise above the straight chord to clear the block.
   EXPECT_GT(g->land_curve.p1.y, 0.5 * (g->land_curve.p0.y + g->land_curve.p3.y) + 0.05);
   EXPECT_GT(g->pass_curve.p1.y, 0.5 * (g->pass_curve.p0.y + g->pass_curve.p3.y) + 0.05);

@@ -49,7 +49,7 @@ TEST(Browser, X3domAndXitePagesPlayTheWalk) {
   const std::string chromium = chromium_path();
   if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
   if (!testing::have_program("node")) GTEST_SKIP() << "node not installed (Debian package nodejs)";
-  STRIDE_WALK_OR_SKIP(w, "stairs_up");
+  STRIDE_MAKE_WALK(w, "stairs_up");
 
   const auto dir = testing::fresh_dir("browser");
   ExportOptions options;

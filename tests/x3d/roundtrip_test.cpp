@@ -283,7 +283,7 @@ double worst_foot_error(const testing::Walk& w, const ParsedScene& s, const std:
 class RoundTrip : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(RoundTrip, FeetMatchTheEngineWithKeyReduction) {
-  STRIDE_WALK_OR_SKIP(w, GetParam());
+  STRIDE_MAKE_WALK(w, GetParam());
   for (const std::string version : {"3.3", "4.0"}) {
     SCOPED_TRACE(version);
     ExportOptions options;
@@ -297,7 +297,7 @@ TEST_P(RoundTrip, FeetMatchTheEngineWithKeyReduction) {
 }
 
 TEST_P(RoundTrip, FeetMatchTheEngineExactlyWithoutReduction) {
-  STRIDE_WALK_OR_SKIP(w, GetParam());
+  STRIDE_MAKE_WALK(w, GetParam());
   ExportOptions options;
   options.reduce_keys = false;
   const ParsedScene s = parse_scene(export_x3d(w, options));
@@ -306,7 +306,7 @@ TEST_P(RoundTrip, FeetMatchTheEngineExactlyWithoutReduction) {
 }
 
 TEST_P(RoundTrip, ReducedJointsStayWithinTheirBoundAndKeysAreSound) {
-  STRIDE_WALK_OR_SKIP(w, GetParam());
+  STRIDE_MAKE_WALK(w, GetParam());
   ExportOptions full_options;
   full_options.reduce_keys = false;
   const ParsedScene full = parse_scene(export_x3d(w, full_options));

@@ -166,7 +166,7 @@ TEST_P(SchemaTest, ValidatesAgainstXsdAndDtd) {
   std::string why;
   auto schemas = load(c.version, why);
   if (!schemas) GTEST_SKIP() << why;
-  STRIDE_WALK_OR_SKIP(w, c.walk);
+  STRIDE_MAKE_WALK(w, c.walk);
   ExportOptions options;
   options.x3d_version = c.version;
   options.reduce_keys = c.reduce;

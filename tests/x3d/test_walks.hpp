@@ -70,11 +70,10 @@ inline MadeWalk make_walk(const std::string& name) {
   }
 }
 
-// Skips the test (with the engine's reason) when the engine cannot make the walk: the exporter's tests test
-// the exporter, and the engine's own tests report the engine's failures.
-#define STRIDE_WALK_OR_SKIP(var, name)                       \
+// Makes the named walk, failing the test (with the engine's reason) when the engine cannot make it.
+#define STRIDE_MAKE_WALK(var, name)                          \
   auto var##_made = ::stride::x3d::testing::make_walk(name); \
-  if (!var##_made.walk) GTEST_SKIP() << var##_made.why;      \
+  ASSERT_TRUE(var##_made.walk) << var##_made.why;            \
   const ::stride::x3d::testing::Walk& var = *var##_made.walk
 
 inline std::filesystem::path shared_dir() { return STRIDE_SHARED_DIR; }

@@ -31,7 +31,7 @@ TEST_P(Tovrmlx3d, ReadsTheFileWithoutWarnings) {
   if (!testing::have_program("tovrmlx3d"))
     GTEST_SKIP() << "tovrmlx3d not installed (Debian package view3dscene)";
   const Case& c = GetParam();
-  STRIDE_WALK_OR_SKIP(w, c.walk);
+  STRIDE_MAKE_WALK(w, c.walk);
   ExportOptions options;
   options.x3d_version = c.version;
   options.markers = options.pelvis_path = c.extras;
