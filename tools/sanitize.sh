@@ -10,6 +10,11 @@
 #   PlannerCourses.OptimalFindsAWayWhereverOneExists...  500 random courses against an exhaustive search;
 #       ~95 s in the release build, over 25 minutes (timed out) under ASan in Debug
 #   Walk.TwoHundredSeededRandomCourses                   ~5 minutes under ASan in Debug
+# Build on a tree nobody edits meanwhile: a header changed during the build leaves objects compiled against
+# two layouts of one struct, which ASan reports as a stack-buffer-overflow (issue 6: World::World() in the
+# CLI tests, after body.hpp gained a field mid-build). In a shared working tree, sanitize a snapshot:
+#   d=$(mktemp -d) && git archive HEAD | tar -x -C "$d" && "$d"/tools/sanitize.sh
+# (there the X3D schema and browser tests skip: they look for ../shared/ and node_modules/ beside the tree).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${STRIDE_ASAN_DIR:-build-asan}

@@ -51,8 +51,8 @@
 //     node and after every step synthesis (a paper-planner node may synthesise tens of candidate steps), so
 //     a time budget is overrun by at most about one synthesise_step call: measured (api_contract_test,
 //     PlannerBudget.OneMillisecondBudget..., release build, loaded 2-core machine) a 1 ms budget ends after
-//     8.4 ms with either search, the longest single step synthesis on that terrain (a step at a 1 m wall)
-//     taking 15.7 ms (a flat step takes about 0.16 ms, README). Before, with the clock read every 16 nodes,
+//     7.4 ms with either search, the longest single step synthesis on that terrain (a step at a 1 m wall)
+//     taking 9.8 ms (a flat step takes under 0.1 ms, README). Before, with the clock read every 16 nodes,
 //     it ended after 3 s (paper) and 0.3 s (optimal). The search a time budget ends depends on the machine's
 //     speed; for reproducible plans use a node budget and a generous time budget.
 //   Stuck.  When no plan exists the planners fail with ErrorKind::no_plan, Error::x the x where the walk
