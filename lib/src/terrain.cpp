@@ -314,14 +314,26 @@ double Terrain::lowest_clearance(glm::dvec2 a, glm::dvec2 b) const {
   auto line_z = [&](double x) {
     return b.x == a.x ? std::min(a.y, b.y) : a.y + (x - a.x) / (b.x - a.x) * (b.y - a.y);
   };
-  double lowest = std::min(a.y - height_at(a.x), b.y - height_at(b.x));
+  // height_at for x that never decrease: the segment it would search for only moves forward, so a cursor
+  // walks to it (this query runs for every sample of every swing curve tried).
+  const std::size_t first = segment_index(a.x);
+  std::size_t cursor = first;
+  auto height = [&](double x) {
+    while (cursor + 1 < segments_.size() && segments_[cursor].x1 < x) ++cursor;
+    double h = height_on(segments_[cursor], x);
+    if (cursor + 1 < segments_.size() && segments_[cursor + 1].x0 <= x) {
+      h = std::max(h, height_on(segments_[cursor + 1], x));
+    }
+    return h;
+  };
+  double lowest = a.y - height(a.x);
   // The difference is linear between terrain vertices, so its minimum is at a vertex or an end.
-  for (std::size_t i = segment_index(a.x); i < segments_.size() && segments_[i].x0 <= b.x; ++i) {
+  for (std::size_t i = first; i < segments_.size() && segments_[i].x0 <= b.x; ++i) {
     for (double x : {segments_[i].x0, segments_[i].x1}) {
-      if (x >= a.x && x <= b.x) lowest = std::min(lowest, line_z(x) - height_at(x));
+      if (x >= a.x && x <= b.x) lowest = std::min(lowest, line_z(x) - height(x));
     }
   }
-  return lowest;
+  return std::min(lowest, b.y - height(b.x));
 }
 
 std::vector<TerrainSegment> Terrain::level_surfaces() const {
