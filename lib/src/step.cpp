@@ -212,10 +212,10 @@ SwingFoot swing_foot(const Body& body, glm::dvec2 pelvis, glm::dvec2 ankle, Pitc
 
 // Phase 1's swing curve is laid in the pelvis's frame (engine axes, origin at the moving pelvis), from the
 // raised foot at KF1 to the landed foot at KF2. The paper's search moves the first control point (raised and
-// widened); the second is fixed by how the foot lands: on the tangent of the leg's reach circle at KF2, on
+// widened); the second is set by how the foot lands: on the tangent of the leg's reach circle at KF2, on
 // the side that swings the leg back (terminal-swing retraction), as far as makes the foot's horizontal speed
-// zero at contact. So the foot comes down without skidding, and where the leg lands straight its length
-// approaches the straight leg smoothly (no sudden knee snap in the last frames).
+// zero at contact, and lifted with the widening. So the foot comes down without skidding, and where the leg
+// lands straight its length approaches the straight leg smoothly (no sudden knee snap in the last frames).
 glm::dvec2 land_pelvis(const StepGeometry& g, double s);
 CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double widen, double level) {
   // Going down, the pelvis falls along a line while the foot must first clear the upper edge: there the curve
@@ -228,7 +228,10 @@ CubicBezier land_curve_candidate(const StepGeometry& g, double raise, double wid
   const glm::dvec2 forward_tangent = glm::dvec2{-end.y, end.x} / glm::length(end);
   const double retraction = forward_tangent.x > 0.1 ? pelvis_velocity.x / (3 * forward_tangent.x) : 0.0;
   CubicBezier c = raised_curve(start, end, raise, widen, level);
-  c.p2 = end + retraction * forward_tangent;
+  // Widening also lifts the second control point, by half the raise at most, so a curve can stay high until
+  // late (a block just before the landing foot). Its horizontal offset is kept: the foot still meets the
+  // ground with no horizontal speed, only coming down more steeply.
+  c.p2 = end + retraction * forward_tangent + glm::dvec2{0.0, 0.5 * std::min(widen, 1.0) * raise};
   return c;
 }
 // Phase 1's ankle: on the landing curve, in the world frame going down, else in the pelvis's frame.
