@@ -61,11 +61,7 @@ MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : las
 namespace {
 // The largest turn of any joint of either leg between two frames, rad.
 double largest_turn(const Frame& a, const Frame& b) {
-  double turn = 0;
-  for (auto [p, q] : {std::pair{a.left, b.left}, std::pair{a.right, b.right}}) {
-    turn = std::max({turn, std::abs(p.hip - q.hip), std::abs(p.knee - q.knee), std::abs(p.ankle - q.ankle)});
-  }
-  return turn;
+  return std::max(largest_turn(a.left, b.left), largest_turn(a.right, b.right));
 }
 // The clock of a start or stop: its preferred duration, longer where lifting or lowering the foot would turn
 // a joint faster than the body allows.

@@ -244,11 +244,7 @@ double kf3_share(double d) { return 0.5 + 0.5 * d / (d + (1 - land_share_of_swin
 
 // The largest turn of any joint of either leg from one pose to the next, rad.
 double largest_turn(const StepPose& a, const StepPose& b) {
-  double turn = 0;
-  for (auto [p, q] : {std::pair{a.trailing_leg, b.trailing_leg}, std::pair{a.leading_leg, b.leading_leg}}) {
-    turn = std::max({turn, std::abs(p.hip - q.hip), std::abs(p.knee - q.knee), std::abs(p.ankle - q.ankle)});
-  }
-  return turn;
+  return std::max(largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg));
 }
 
 // The first point of a phase (checked at the pieces_per_phase + 1 piece edges) where a leg is out of

@@ -62,9 +62,7 @@ double largest_frame_turn(const Motion& m) {
   double turn = 0;
   for (std::size_t k = 1; k < m.frames.size(); ++k) {
     for (Foot foot : {Foot::left, Foot::right}) {
-      const LegAngles a = m.frames[k].leg(foot), b = m.frames[k - 1].leg(foot);
-      turn =
-          std::max({turn, std::abs(a.hip - b.hip), std::abs(a.knee - b.knee), std::abs(a.ankle - b.ankle)});
+      turn = std::max(turn, largest_turn(m.frames[k].leg(foot), m.frames[k - 1].leg(foot)));
     }
   }
   return turn;

@@ -8,6 +8,8 @@
 // line from the downward vertical, knee = acos(...), ankle = foot pitch − (hip − knee). The knee always bends
 // forward (knee ahead of the hip–ankle line), as a human knee does.
 
+#include <algorithm>
+#include <cmath>
 #include <glm/vec2.hpp>
 
 #include "stride/body.hpp"
@@ -48,6 +50,12 @@ glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double foot_pitch);
 
 // Foot pitch (absolute, rad) of a leg: hip − knee + ankle (NaN in, NaN out).
 inline double foot_pitch(const LegAngles& a) { return a.hip - a.knee + a.ankle; }
+
+// The largest change of any of the three joint angles from one pose of a leg to another, rad (NaN in, NaN
+// out).
+inline double largest_turn(const LegAngles& a, const LegAngles& b) {
+  return std::max({std::abs(a.hip - b.hip), std::abs(a.knee - b.knee), std::abs(a.ankle - b.ankle)});
+}
 
 // True when every angle lies in the body's ranges (with a tolerance of 1e-9 rad); a NaN angle never does.
 bool within_limits(const Body& body, const LegAngles& angles);

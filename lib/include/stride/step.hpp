@@ -4,43 +4,44 @@
 // A step goes from keyframe 1 to the next keyframe 1. Two feet take part: the trailing foot stands at `from`
 // when the step begins; the leading foot swings and lands at `to`. (In the next step their roles swap.)
 //
-//   KF1  trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading
-//   foot
-//        flat, beside it (same x) and raised by lift_height above the trailing foot's surface.
-//   KF2  the leading foot has just landed flat at `to`; both feet flat (the trailing heel may be up going
-//   down). Pelvis x halfway between the ankles, its
-//        height by Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading).
-//   KF3  the trailing toe is about to leave the ground.
-//        flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
-//          x = from + (0.5 + 0.5 d / (d + 0.45 (1 − d))) * (to − from) where d is the double-support share of
-//          the step (so the pelvis covers the second half of the step at an even mean speed); the trailing
-//          heel rises about its toe just as far as the leg needs to reach the pelvis with its knee bent 25
-//          degrees (the knee starts to fold before toe-off; not at all if it reaches so flat-footed), and
-//          going down further if needed to keep the trailing ankle within 80% of its dorsiflexion.
-//        up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the
-//        same
-//          x with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is
-//          lower.
-//   Phase 1 (KF1→KF2): pelvis on the arc around the trailing ankle (flat, up) — both keyframes lie on it — or
-//   on
-//        the straight line between them (down); leading ankle along a swing curve (swing_curve.hpp), the foot
-//        held flat unless the ankle would leave its range, then tilted just enough to keep it at the range's
-//        edge.
-//   Phase 2 (KF2→KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3
-//   (the
-//        paper calls this an arc between the two keyframes; its figures 15–17 show it straight, so we take
-//        the arc of infinite radius); the trailing knee bends evenly from straight to its toe-off flexion
-//        while the trailing heel rises about the toe as far as the leg then needs to reach the pelvis, and at
-//        least (KF3 pitch) × s², so it meets KF3 exactly.
-//   Phase 3 (KF3→next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly from
-//   KF3
-//        to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics;
-//        the trailing ankle swings along a second swing curve to its place beside the leading foot, raised;
-//        its ankle joint angle goes from its KF3 value to its value at the next KF1 (foot flat), dorsiflexing
-//        toward 80% of its range in mid-swing to lift the toe, and the foot's pitch follows from it, so the
-//        foot trails the shank after toe-off as a real one does and the ankle stays within its range. Along
-//        both swing curves the foot eases out of take-off and into landing and is fastest at keyframe 1
-//        (ease_in / ease_out in swing_curve.hpp).
+// KF1: the trailing leg straight and upright (pelvis right above its ankle), foot flat at `from`; the leading
+// foot beside it (same x), flat as the ankle allows, raised by keyframe1_lift.
+//
+// KF2: the leading foot has just landed flat at `to`. Pelvis x halfway between the ankles, its height by
+// Pythagoras with the lower foot's leg straight (flat: either; up: trailing; down: leading). The trailing
+// heel is down unless the ankle would pass 95% of its dorsiflexion (a long step, or going down): then it
+// rises about the toe as far as that needs.
+//
+// KF3: the trailing toe is about to leave the ground.
+//   flat / down: the pelvis is on the arc of radius leg length around the leading ankle, at
+//   x = from + (0.5 + 0.5 d / (d + 0.45 (1 - d))) (to - from), d the double-support share of the step (so the
+//   pelvis covers the second half of the step at an even mean speed). The trailing heel rises about its toe
+//   just as far as the leg needs to reach the pelvis with its knee bent 25 degrees (the knee starts to fold
+//   before toe-off), and further if needed to keep the ankle within 80% of its dorsiflexion.
+//   up: the trailing heel first rises about its toe by max_heel_rise, then the pelvis is placed at the same x
+//   with the trailing knee bent 25 degrees (IK), or as high as the leading leg allows if that is lower.
+//
+// Phase 1 (KF1 to KF2): pelvis on the arc around the trailing ankle (flat, up; both keyframes lie on it) or
+// on the straight line between them (down); the trailing heel rises evenly from flat to its KF2 pitch; the
+// leading ankle follows a swing curve (swing_curve.hpp), the foot held flat unless the ankle would leave its
+// range, then tilted just enough to keep it at the range's edge.
+//
+// Phase 2 (KF2 to KF3, double support): leading foot flat; the pelvis on the straight line from KF2 to KF3
+// (the paper calls this an arc between the two keyframes; its figures 15-17 show it straight, so we take the
+// arc of infinite radius); the trailing knee's least flexion grows evenly from straight to 25 degrees while
+// the trailing heel goes from its KF2 pitch toward its KF3 pitch (s squared), rising further wherever the leg
+// needs it to reach the pelvis, so it meets KF3 exactly. Between keyframes the heel is interpolated, never
+// searched for: a search for the ankle's bend can jump between answers from one frame to the next.
+//
+// Phase 3 (KF3 to the next KF1): the leading foot stands; its knee and ankle angles are interpolated linearly
+// to the next KF1 (leg straight and upright) and the pelvis follows from them by forward kinematics; the
+// trailing ankle swings along a second swing curve to its place beside the leading foot, raised; its ankle
+// joint angle goes from its KF3 value to its value at the next KF1, dorsiflexing toward 80% of its range in
+// mid-swing to lift the toe, and the foot's pitch follows from it, so the foot trails the shank after toe-off
+// as a real one does and the ankle stays within its range.
+//
+// Timing: each phase runs on a PhaseClock (below), which keeps the preferred timing (step_timing) except
+// where a joint would turn faster than the body's max_joint_speed.
 //
 // Cases: up when the leading sole is more than 1 cm above the trailing one, down when more than 1 cm below,
 // flat otherwise.
