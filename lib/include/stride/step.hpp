@@ -162,8 +162,10 @@ struct StepPose {
 
 // Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a
 // foot is not fully supported on a level surface, a keyframe is out of reach or breaks a joint limit, or no
-// swing curve clears the terrain within the leg's reach. Checks every phase at 24 points (and the keyframes),
-// so a feasible step stays within the joint limits between them to within the sampling.
+// swing curve clears the terrain within the leg's reach. Checks every phase at its pieces_per_phase + 1 piece
+// edges, so a feasible step stays within the joint limits between them to within the sampling, and records
+// each piece's joint turns for the clocks. A non-finite foothold or a step that does not go forward is
+// infeasible too, with the reason.
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
 
 // The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
