@@ -27,6 +27,7 @@ const char* every_field = R"(<?xml version="1.0"?>
 <world name="every field">
   <body thigh="0.45" shank="0.44" ankleHeight="0.07" heelLength="0.05" toeLength="0.19" hipWidth="0.2"
         hipMin="-25" hipMax="95" kneeMin="0" kneeMax="125" ankleMin="-35" ankleMax="28" maxHeelRise="30"
+        maxJointSpeed="200"
         stepLength="0.6" liftHeight="0.06" speed="1.1" clearance="0.03" edgeMargin="0.015"/>
   <planner search="optimal" lookahead="4" resolution="0.01" nodeBudget="12345" timeBudget="2.5"
            reuseFeasibility="false">
@@ -71,6 +72,7 @@ TEST(WorldReader, ReadsEveryField) {
   EXPECT_DOUBLE_EQ(w.body.ankle.min, -35 * degrees);
   EXPECT_DOUBLE_EQ(w.body.ankle.max, 28 * degrees);
   EXPECT_DOUBLE_EQ(w.body.max_heel_rise, 30 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.max_joint_speed, 200 * degrees);
   EXPECT_DOUBLE_EQ(w.body.step_length, 0.6);
   EXPECT_DOUBLE_EQ(w.body.lift_height, 0.06);
   EXPECT_DOUBLE_EQ(w.body.speed, 1.1);
@@ -148,6 +150,7 @@ TEST(WorldWriter, RoundTripsEveryField) {
   EXPECT_EQ(a.body.thigh, b.body.thigh);
   EXPECT_NEAR(a.body.hip.min, b.body.hip.min, 1e-12);
   EXPECT_NEAR(a.body.max_heel_rise, b.body.max_heel_rise, 1e-12);
+  EXPECT_NEAR(a.body.max_joint_speed, b.body.max_joint_speed, 1e-12);
   EXPECT_EQ(a.body.edge_margin, b.body.edge_margin);
   EXPECT_EQ(a.planner.search, b.planner.search);
   EXPECT_EQ(a.planner.node_budget, b.planner.node_budget);

@@ -277,6 +277,7 @@ void read_body(ElementReader& r, Body& body) {
   r.number("ankleMin", body.ankle.min, degrees);
   r.number("ankleMax", body.ankle.max, degrees);
   r.number("maxHeelRise", body.max_heel_rise, degrees);
+  r.number("maxJointSpeed", body.max_joint_speed, degrees);
   r.number("stepLength", body.step_length);
   r.number("liftHeight", body.lift_height);
   r.number("speed", body.speed);

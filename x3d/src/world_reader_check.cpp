@@ -32,7 +32,7 @@ std::string camel_case(const std::string& snake) {
 
 bool is_angle(const std::string& field) {
   return field == "hip" || field == "knee" || field == "ankle" || field == "max_heel_rise" ||
-         field.ends_with("_min") || field.ends_with("_max");
+         field == "max_joint_speed" || field.ends_with("_min") || field.ends_with("_max");
 }
 
 // The world-file attribute for an engine field name ("body.step_length" -> "stepLength"; "body.hip" ->

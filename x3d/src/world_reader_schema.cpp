@@ -92,6 +92,7 @@ const char* world_schema() {
     <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit, deg, at most 0</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit, deg, at least 0</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe, deg, (0, 80]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns, deg/s, [30, 2000]; a step that would turn faster takes longer</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground, m, [0.1, 1.6 leg length]</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground at mid-swing, m, [0, leg length / 2]</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground, m/s, [0.1, 5]</xs:documentation></xs:annotation></xs:attribute>

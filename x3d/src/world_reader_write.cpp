@@ -98,6 +98,7 @@ std::string write_world(const World& world) {
   body.degrees_if("ankleMin", b.ankle.min, d.ankle.min);
   body.degrees_if("ankleMax", b.ankle.max, d.ankle.max);
   body.degrees_if("maxHeelRise", b.max_heel_rise, d.max_heel_rise);
+  body.degrees_if("maxJointSpeed", b.max_joint_speed, d.max_joint_speed);
   body.number_if("stepLength", b.step_length, d.step_length);
   body.number_if("liftHeight", b.lift_height, d.lift_height);
   body.number_if("speed", b.speed, d.speed);
