@@ -316,6 +316,7 @@ double piece_edge(int i) {
 
 double PhaseClock::progress_at(double t) const {
   if (knots.size() != pieces_per_phase + 1) return 1.0;
+  if (std::isnan(t)) return 0.0;
   t = std::clamp(t, 0.0, knots.back());
   const int i = std::clamp(static_cast<int>(std::upper_bound(knots.begin(), knots.end(), t) - knots.begin()),
                            1, pieces_per_phase);
@@ -326,6 +327,7 @@ double PhaseClock::progress_at(double t) const {
 
 PhaseClock phase_clock(const Body& body, const std::vector<double>& turns, double preferred_duration) {
   PhaseClock clock;
+  if (!std::isfinite(preferred_duration) || preferred_duration < 0) preferred_duration = 0;
   clock.knots.reserve(pieces_per_phase + 1);
   clock.knots.push_back(0.0);
   for (int i = 0; i < pieces_per_phase; ++i) {

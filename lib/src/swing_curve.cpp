@@ -116,7 +116,7 @@ CurveCheck check_curve(const Terrain& terrain, const Body& body, const SwingProb
     }
     last_heel = heel;
     last_toe = toe;
-    if (shortfall > 1e-9) {
+    if (!(shortfall <= 1e-9)) {  // NaN (a non-finite point) is not clear either
       if (std::isnan(hit_x)) hit_x = ankle.x;
       check.clear = false;
       return check;
@@ -156,6 +156,10 @@ constexpr double coarse_raise_step =
 }  // namespace
 
 Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem) {
+  if (!problem.candidate || !problem.ankle_at || !problem.foot) {
+    return Error{ErrorKind::invalid_argument, "the swing problem needs candidate, ankle_at and foot",
+                 "problem", std::nan(""), -1};
+  }
   const double max_raise = body.leg_length();
   double hit_x = std::nan("");
   std::string reach_reason;

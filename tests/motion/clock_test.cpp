@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "walk_checks.hpp"
 
@@ -45,6 +46,27 @@ TEST(PhaseClock, FastTurnsStretchOnlyTheirOwnPieces) {
   EXPECT_EQ(clock.progress_at(clock.duration()), 1.0);
   for (int i = 0; i <= pieces_per_phase; ++i)
     EXPECT_NEAR(clock.progress_at(clock.knots[i]), piece_edge(i), 1e-12);
+}
+
+TEST(PhaseClock, BadArgumentsGiveTheDocumentedClock) {
+  const Body body;
+  // Turns of the wrong size, or NaN turns: the preferred timing alone.
+  EXPECT_NEAR(phase_clock(body, std::vector<double>(5, 1.0), 0.3).duration(), 0.3, 1e-12);
+  EXPECT_NEAR(phase_clock(body, std::vector<double>(pieces_per_phase, std::nan("")), 0.3).duration(), 0.3,
+              1e-12);
+  // A negative or non-finite duration counts as 0: the phase is over at once.
+  for (double bad : {-1.0, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    const PhaseClock clock = phase_clock(body, {}, bad);
+    EXPECT_EQ(clock.duration(), 0.0) << bad;
+    EXPECT_EQ(clock.progress_at(0.0), 1.0) << bad;
+  }
+  const PhaseClock clock = phase_clock(body, {}, 0.3);
+  EXPECT_EQ(clock.progress_at(std::nan("")), 0.0);
+  EXPECT_EQ(clock.progress_at(-5), 0.0);
+  EXPECT_EQ(clock.progress_at(5), 1.0);
+  EXPECT_EQ(PhaseClock{}.progress_at(0.1), 1.0);
+  EXPECT_EQ(piece_edge(-3), 0.0);
+  EXPECT_EQ(piece_edge(pieces_per_phase + 3), 1.0);
 }
 
 TEST(PhaseClock, PiecesAreFinestAtThePhaseEnds) {

@@ -73,6 +73,7 @@ enum class Contact {
   toe
 };  // how a foot touches the ground: not, with the whole sole, on its toe
 
+// Names ("flat", "land", ...); "?" for a value outside the enum.
 const char* to_string(StepCase c);
 const char* to_string(Phase p);
 
@@ -84,6 +85,7 @@ struct Foothold {
 
 // The height difference that makes a step up or down, m.
 inline constexpr double level_tolerance = 0.01;
+// flat, up or down by the height change; a non-finite height gives flat (synthesise_step refuses it).
 StepCase classify_step(Foothold from, Foothold to);
 
 // Seconds each phase of a step lasts. Rules (the paper leaves timing open; DESIGN.md's reference numbers):
@@ -97,14 +99,15 @@ struct StepTiming {
   double total() const { return land + double_support + pass; }
 };
 // The preferred timing; the step's clocks (step_clocks below) stretch it where the joints would turn faster
-// than the body's max_joint_speed.
+// than the body's max_joint_speed. Expects a valid body and finite footholds (non-finite ones give NaN
+// durations; synthesise_step refuses such steps first).
 StepTiming step_timing(const Body& body, Foothold from, Foothold to);
 
 // A phase is checked, and timed, over this many pieces of its progress s. The pieces are finest at the
 // phase's ends (edge i at s = (1 - cos(pi i / pieces_per_phase)) / 2), where feet touch down and lift off and
 // a leg straightening to its full length turns its knee fastest.
 inline constexpr int pieces_per_phase = 32;
-double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_phase) = 1)
+double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_phase) = 1); clamped to 0..1
 
 // Everything needed to evaluate the step at any moment: plain data, computed once per step.
 struct StepGeometry {
@@ -136,8 +139,12 @@ struct StepGeometry {
 struct PhaseClock {
   std::vector<double> knots;  // knots.front() = 0, knots.back() = the phase's duration, s
   double duration() const { return knots.empty() ? 0.0 : knots.back(); }
-  double progress_at(double t) const;  // s in [0, 1]; t is clamped to [0, duration]
+  // s in [0, 1]; t is clamped to [0, duration] and NaN counts as 0; a clock without its pieces_per_phase + 1
+  // knots (default-constructed) is complete at once (1).
+  double progress_at(double t) const;
 };
+// Turns of any other size than pieces_per_phase are ignored (the preferred timing alone), as are NaN turns; a
+// negative or non-finite preferred duration counts as 0.
 PhaseClock phase_clock(const Body& body, const std::vector<double>& turns, double preferred_duration);
 
 struct StepClocks {
@@ -169,12 +176,14 @@ struct StepPose {
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
 
 // The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
-// Pure: the same geometry, phase and s give the same pose.
+// Pure: the same geometry, phase and s give the same pose. s is clamped to [0, 1]; the start and stop phases
+// are ErrorKind::invalid_argument; a geometry not made by synthesise_step may give an unreachable error.
 Result<StepPose> step_pose(const Body& body, const StepGeometry& step, Phase phase, double s);
 
 // The pitch of a swinging foot with its ankle at `ankle` and the hip at `hip`: flat (0) when the ankle joint
 // can hold it so, otherwise tilted just enough to keep the ankle at the edge of its range. Used wherever a
-// raised foot is "flat" (keyframe 1, the landing swing, the start and stop), so all of them agree.
+// raised foot is "flat" (keyframe 1, the landing swing, the start and stop), so all of them agree. An ankle
+// out of the leg's reach (or a non-finite point) gives 0.
 double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle);
 
 // How high the swing sole is above the stance foot's surface at keyframe 1 (beside the stance foot): the
@@ -184,7 +193,7 @@ double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ank
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance);
 
 // The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the
-// body's edge margin), or nothing.
+// body's edge margin), or nothing (also for a non-finite x or one beyond the terrain).
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x);
 
 }  // namespace stride

@@ -26,13 +26,14 @@ namespace stride {
 
 struct CubicBezier {
   glm::dvec2 p0, p1, p2, p3;      // m
-  glm::dvec2 at(double t) const;  // t in [0, 1]
+  glm::dvec2 at(double t) const;  // t in [0, 1] (outside it the cubic goes on: the caller clamps)
 };
 
 // The paper's control points: both at the endpoints' midpoint raised by `raise`, then moved apart by `widen`
 // (0: at the midpoint; 1: above the endpoints; up to 1.5: beyond them). `level` lifts the base they are
 // raised from between the midpoint's height (0, the paper) and the higher endpoint's height (1): a foot
 // stepping down can then leave level and drop at the end, one stepping up rise first and move across after.
+// Plain arithmetic: non-finite arguments give non-finite points, which the search's clearance checks refuse.
 CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double widen, double level = 0.0);
 
 // The swinging foot at one moment: its pitch (rad) and, when the leg cannot reach the ankle within its joint
@@ -60,19 +61,22 @@ struct SwingProblem {
 
 // The least the sole must clear the take-off and landing surfaces at phase progress s: the body's clearance,
 // ramped linearly from 0 over the first and last 30% of the phase, where the foot leaves or meets the ground.
+// s outside [0, 1] needs 0; NaN gives NaN.
 double required_clearance(const Body& body, double s);
 
-// Least clearance of the foot's sole over the terrain for an ankle position and foot pitch, m.
+// Least clearance of the foot's sole over the terrain for an ankle position and foot pitch, m (NaN for a
+// non-finite ankle or pitch, as Terrain::lowest_clearance).
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double foot_pitch);
 
 // How far the sole (heel to toe) is short of its required clearance at phase progress s (<= 0 when clear):
-// the full clearance over terrain outside the take-off and landing surfaces, the ramped one over them.
+// the full clearance over terrain outside the take-off and landing surfaces, the ramped one over them. NaN
+// when a point is not finite (a NaN shortfall never counts as clear).
 double clearance_shortfall(const Terrain& terrain, const Body& body, const SwingProblem& problem, double s,
                            glm::dvec2 heel, glm::dvec2 toe);
 
 // Finds the lowest curve of the grid whose sole clears the terrain (required_clearance) at every sample and
 // that the leg can follow. Fails with ErrorKind::infeasible naming the x where the curve hit and what stopped
-// it.
+// it, and with ErrorKind::invalid_argument when one of the problem's functions is not set.
 Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem);
 
 }  // namespace stride
