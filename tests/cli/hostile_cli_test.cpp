@@ -29,20 +29,17 @@
 #include <thread>
 #include <vector>
 
+#include "cli_support.hpp"
+
 namespace {
+
+using stride::cli_testing::read_all;
 
 namespace fs = std::filesystem;
 
 const fs::path hostile_dir = fs::path(STRIDE_SOURCE_DIR) / "tests/cli/hostile_inputs";
 const fs::path flat_world = fs::path(STRIDE_SOURCE_DIR) / "worlds/flat.xml";
 const std::string precious = "precious bytes\n\x01\x02 keep me\n";
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void write_all(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -16,26 +16,17 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "stride/x3d/world.hpp"
 
 namespace {
 
+using stride::cli_testing::quote;
+using stride::cli_testing::read_all;
+
 namespace fs = std::filesystem;
 
 const fs::path worlds_dir = fs::path(STRIDE_SOURCE_DIR) / "worlds";
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-std::string quote(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir =

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli_support.hpp"
 #include "stride/planner.hpp"
 #include "stride/x3d/export.hpp"
 #include "stride/x3d/scene.hpp"
@@ -19,6 +20,8 @@
 #include "stride/x3d/writers.hpp"
 
 namespace {
+
+using stride::cli_testing::read_all;
 
 namespace fs = std::filesystem;
 using namespace stride;
@@ -28,13 +31,6 @@ constexpr double inf_value = std::numeric_limits<double>::infinity();
 
 const char* const good_world =
     "<world><terrain><flat length=\"4\"/></terrain><route from=\"0.3\" to=\"3\"/></world>";
-
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("stride-x3d-api-" + std::to_string(::getpid())) / name;
