@@ -17,29 +17,29 @@ bool finite(glm::dvec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
 }  // namespace
 
 glm::dvec2 heel_point(const Body& body, glm::dvec2 ankle, double pitch) {
-  return ankle + rotate({-body.heel_length, -body.ankle_height}, pitch);
+  return ankle + rotate({-body.geometry.heel_length, -body.geometry.ankle_height}, pitch);
 }
 glm::dvec2 toe_point(const Body& body, glm::dvec2 ankle, double pitch) {
-  return ankle + rotate({body.toe_length, -body.ankle_height}, pitch);
+  return ankle + rotate({body.geometry.toe_length, -body.geometry.ankle_height}, pitch);
 }
 glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double pitch) {
-  return toe - rotate({body.toe_length, -body.ankle_height}, pitch);
+  return toe - rotate({body.geometry.toe_length, -body.geometry.ankle_height}, pitch);
 }
 
 Result<LegAngles> solve_leg(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, double pitch) {
   if (!finite(hip) || !finite(ankle) || !std::isfinite(pitch)) {
-    return Error{ErrorKind::unreachable, "leg target is not finite", "", std::nan(""), -1};
+    return Error::unreachable("leg target is not finite");
   }
-  const double l1 = body.thigh, l2 = body.shank;
+  const double l1 = body.geometry.thigh, l2 = body.geometry.shank;
   const glm::dvec2 d = ankle - hip;
   const double r = std::hypot(d.x, d.y);
   if (r > l1 + l2 + reach_tolerance) {
     char text[96];
     std::snprintf(text, sizeof text, "ankle %.3f m from the hip, beyond the leg's %.3f m", r, l1 + l2);
-    return Error{ErrorKind::unreachable, text, "", ankle.x, -1};
+    return Error::unreachable(text).at_x(ankle.x);
   }
   if (r < std::abs(l1 - l2) - reach_tolerance || r == 0) {
-    return Error{ErrorKind::unreachable, "ankle too close to the hip", "", ankle.x, -1};
+    return Error::unreachable("ankle too close to the hip").at_x(ankle.x);
   }
   const double cos_knee = std::clamp((r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
   const double knee = std::acos(cos_knee);
@@ -55,8 +55,8 @@ Result<LegAngles> solve_leg(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, 
 LegPoints leg_points(const Body& body, glm::dvec2 hip, const LegAngles& a) {
   LegPoints p;
   p.hip = hip;
-  p.knee = hip + body.thigh * down_along(a.hip);
-  p.ankle = p.knee + body.shank * down_along(a.hip - a.knee);
+  p.knee = hip + body.geometry.thigh * down_along(a.hip);
+  p.ankle = p.knee + body.geometry.shank * down_along(a.hip - a.knee);
   const double pitch = foot_pitch(a);
   p.heel = heel_point(body, p.ankle, pitch);
   p.toe = toe_point(body, p.ankle, pitch);
@@ -74,9 +74,9 @@ std::string limit_violation(const Body& body, const LegAngles& a) {
                   (low ? range.min : range.max) / degrees);
     return text;
   };
-  if (auto v = check("hip", a.hip, body.hip); !v.empty()) return v;
-  if (auto v = check("knee", a.knee, body.knee); !v.empty()) return v;
-  return check("ankle", a.ankle, body.ankle);
+  if (auto v = check("hip", a.hip, body.limits.hip); !v.empty()) return v;
+  if (auto v = check("knee", a.knee, body.limits.knee); !v.empty()) return v;
+  return check("ankle", a.ankle, body.limits.ankle);
 }
 
 }  // namespace stride

@@ -39,7 +39,7 @@ Status check_fps(double fps) {
   if (!std::isfinite(fps) || fps < 1 || fps > 1000) {
     char text[96];
     std::snprintf(text, sizeof text, "fps must be in [1, 1000] (got %g)", fps);
-    return Error{ErrorKind::invalid_argument, text, "fps", std::nan(""), -1};
+    return Error::invalid_argument("fps", text);
   }
   return Ok{};
 }
@@ -140,7 +140,7 @@ std::size_t MotionBuilder::finish() {
   if (finished_) return first;
   finished_ = true;
   const Body& body = motion_.body;
-  const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
+  const glm::dvec2 ankle{last_.x, last_.height + body.geometry.ankle_height};
   const glm::dvec2 raised = steps_ > 0 ? last_raised_ : ankle;
   const Foot lowering = leading_;
   const std::function<Frame(double)> lowering_foot = [&](double s) {
@@ -161,10 +161,9 @@ std::size_t MotionBuilder::finish() {
 Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const double> footholds,
                     const WalkOptions& options) {
   if (Status s = check_fps(options.fps); !s) return s.error();
-  if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
+  if (auto status = body.validate(); !status) return status.error();
   if (footholds.size() < 2) {
-    return Error{ErrorKind::invalid_argument, "a walk needs at least two footholds", "footholds",
-                 std::nan(""), -1};
+    return Error::invalid_argument("footholds", "a walk needs at least two footholds");
   }
   std::vector<Foothold> holds;
   holds.reserve(footholds.size());
@@ -174,13 +173,13 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
     if (!std::isfinite(x) || (i > 0 && x <= footholds[i - 1])) {
       std::snprintf(text, sizeof text, "foothold %zu (x = %g) must be finite and ahead of the one before", i,
                     x);
-      return Error{ErrorKind::invalid_argument, text, "footholds", x, static_cast<int>(i)};
+      return Error::invalid_argument("footholds", text).at_x(x).at_step(static_cast<int>(i));
     }
     const std::optional<Foothold> hold = foothold_at(terrain, body, x);
     if (!hold) {
       std::snprintf(text, sizeof text,
                     "foothold %zu at x = %.3f m is not on a level surface wide enough for the foot", i, x);
-      return Error{ErrorKind::infeasible, text, "footholds", x, static_cast<int>(i)};
+      return Error::infeasible(text).in_field("footholds").at_x(x).at_step(static_cast<int>(i));
     }
     holds.push_back(*hold);
   }

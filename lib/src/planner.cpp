@@ -22,7 +22,7 @@ const char* to_string(Search s) {
 
 namespace {
 Error invalid(const std::string& message, const std::string& field) {
-  return Error{ErrorKind::invalid_argument, message, field, std::nan(""), -1};
+  return Error::invalid_argument(field, message);
 }
 }  // namespace
 
@@ -62,13 +62,14 @@ Status validate(const Route& route) {
 StepRange step_range(const Body& body) {
   const double leg = body.leg_length();
   StepRange r;
-  r.min = std::min(0.5 * body.foot_length(), body.step_length);
-  r.max = std::min(std::max(2 * leg * std::sin(std::abs(body.hip.min)), body.step_length), 1.6 * leg);
+  r.min = std::min(0.5 * body.foot_length(), body.gait.step_length);
+  r.max =
+      std::min(std::max(2 * leg * std::sin(std::abs(body.limits.hip.min)), body.gait.step_length), 1.6 * leg);
   return r;
 }
 
 int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
-  const double window_end = x + 3 * body.step_length;
+  const double window_end = x + 3 * body.gait.step_length;
   const auto segments = terrain.segments();
   auto flat_like = [](const TerrainSegment& a, const TerrainSegment& b) {
     return a.solid && b.solid && a.level() && b.level() && a.z1 == b.z0;
@@ -91,21 +92,25 @@ int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
 
 double step_cost(const CostWeights& w, const Body& body, Foothold from, Foothold to) {
   const double rise = to.height - from.height;
-  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.step_length) +
+  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.gait.step_length) +
          w.climb * std::max(0.0, rise) + w.drop * std::max(0.0, -rise);
 }
 
 // ---- StepCache ----
 
 namespace {
-bool same_range(const JointRange& a, const JointRange& b) { return a.min == b.min && a.max == b.max; }
-// Everything of the body that synthesise_step reads (all but speed and step_length).
+// The body as synthesise_step sees it: all of it but the fields only the timing (step_timing, phase_clock)
+// or the planner reads, which are set to 0: the gait's speed and step_length and the joint speed limit.
+// Comparing whole groups keeps a field added later compared (the safe side) until it is set aside here.
+Body as_step_sees_it(Body body) {
+  body.gait.speed = 0;
+  body.gait.step_length = 0;
+  body.limits.max_joint_speed = 0;
+  return body;
+}
 bool same_step_geometry(const Body& a, const Body& b) {
-  return a.thigh == b.thigh && a.shank == b.shank && a.ankle_height == b.ankle_height &&
-         a.heel_length == b.heel_length && a.toe_length == b.toe_length && a.hip_width == b.hip_width &&
-         same_range(a.hip, b.hip) && same_range(a.knee, b.knee) && same_range(a.ankle, b.ankle) &&
-         a.max_heel_rise == b.max_heel_rise && a.lift_height == b.lift_height && a.clearance == b.clearance &&
-         a.edge_margin == b.edge_margin;
+  const Body sa = as_step_sees_it(a), sb = as_step_sees_it(b);
+  return sa.geometry == sb.geometry && sa.limits == sb.limits && sa.gait == sb.gait;
 }
 std::uint64_t pair_key(std::int64_t from, std::int64_t to) {
   return (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(to & 0xffffffff);
@@ -145,8 +150,9 @@ const StepGeometry* StepCache::step(std::int64_t from, std::int64_t to) {
 
 bool StepCache::fits(const Terrain& terrain, const Body& body, double origin, double resolution,
                      bool reuse) const {
-  return &terrain == terrain_ && same_step_geometry(body, body_) && body.heel_length == body_.heel_length &&
-         origin == origin_ && resolution == resolution_ && reuse == reuse_;
+  return &terrain == terrain_ && same_step_geometry(body, body_) &&
+         body.geometry.heel_length == body_.geometry.heel_length && origin == origin_ &&
+         resolution == resolution_ && reuse == reuse_;
 }
 
 bool StepCache::on_open_ground(std::int64_t from, std::int64_t to) {
@@ -179,8 +185,9 @@ void StepCache::rebind(const Body& body) {
     known_.clear();
     open_ground_.clear();
   }
-  if (body.heel_length != body_.heel_length || body.toe_length != body_.toe_length ||
-      body.edge_margin != body_.edge_margin) {
+  if (body.geometry.heel_length != body_.geometry.heel_length ||
+      body.geometry.toe_length != body_.geometry.toe_length ||
+      body.gait.edge_margin != body_.gait.edge_margin) {
     holds_.clear();
   }
   body_ = body;
@@ -190,7 +197,7 @@ void StepCache::rebind(const Body& body) {
 
 namespace detail {
 
-Error no_plan(const std::string& message, double x) { return Error{ErrorKind::no_plan, message, "", x, -1}; }
+Error no_plan(const std::string& message, double x) { return Error::no_plan(message).at_x(x); }
 
 bool Budget::spend() {
   if (!why_.empty()) return false;
@@ -294,7 +301,7 @@ namespace {
 Status check_inputs(const Body& body, const PlannerSettings& settings, const Route& route) {
   if (Status s = validate(settings); !s) return s.error();
   if (Status s = validate(route); !s) return s.error();
-  if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
+  if (auto status = body.validate(); !status) return status.error();
   return Ok{};
 }
 
@@ -304,7 +311,7 @@ Result<Plan> run_planner(detail::RoutePlanner& planner, const Route& route) {
   if (!start) {
     char text[160];
     std::snprintf(text, sizeof text, "no foot can stand at the route's start x = %.3f m", route.from);
-    return Error{ErrorKind::invalid_argument, text, "route.from", route.from, -1};
+    return Error::invalid_argument("route.from", text).at_x(route.from);
   }
   plan.footholds.push_back(*start);
   while (!planner.at_goal()) {
@@ -335,9 +342,8 @@ Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerS
                         const Route& route, StepCache& cache) {
   if (Status s = check_inputs(body, settings, route); !s) return s.error();
   if (!cache.fits(terrain, body, route.from, settings.resolution, settings.reuse_feasibility)) {
-    return Error{ErrorKind::invalid_argument,
-                 "the step cache was made for another terrain, start, resolution or body", "cache",
-                 std::nan(""), -1};
+    return Error::invalid_argument("cache",
+                                   "the step cache was made for another terrain, start, resolution or body");
   }
   detail::RoutePlanner planner(terrain, body, settings, route, cache);
   return run_planner(planner, route);

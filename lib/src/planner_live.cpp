@@ -29,7 +29,7 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
                                      const WalkOptions& options) {
   if (Status s = validate(settings); !s) return s.error();
   if (Status s = validate(route); !s) return s.error();
-  if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
+  if (auto status = body.validate(); !status) return status.error();
   const std::optional<Foothold> start = foothold_at(terrain, body, route.from);
   Result<MotionBuilder> builder =
       MotionBuilder::create(body, start.value_or(Foothold{route.from, 0}), options.fps);
@@ -37,7 +37,7 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
   if (!start) {
     char text[160];
     std::snprintf(text, sizeof text, "no foot can stand at the route's start x = %.3f m", route.from);
-    return Error{ErrorKind::invalid_argument, text, "route.from", route.from, -1};
+    return Error::invalid_argument("route.from", text).at_x(route.from);
   }
   auto state = std::make_unique<State>(terrain, body, settings, route, std::move(builder).value());
   state->plan.footholds.push_back(*start);
@@ -47,25 +47,23 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
 namespace {
 // The body with the input's values applied.
 Body with_input(Body body, const WalkInput& input) {
-  if (input.speed) body.speed = *input.speed;
-  if (input.step_length) body.step_length = *input.step_length;
-  if (input.lift_height) body.lift_height = *input.lift_height;
+  if (input.speed) body.gait.speed = *input.speed;
+  if (input.step_length) body.gait.step_length = *input.step_length;
+  if (input.lift_height) body.gait.lift_height = *input.lift_height;
   return body;
 }
 }  // namespace
 
 Status LiveWalker::command(const WalkInput& input) {
   char text[200];
-  if (!std::isfinite(input.at))
-    return Error{ErrorKind::invalid_argument, "input time must be finite", "at", std::nan(""), -1};
+  if (!std::isfinite(input.at)) return Error::invalid_argument("at", "input time must be finite");
   if (input.goal && (!std::isfinite(*input.goal) || std::abs(*input.goal) > max_terrain_extent)) {
     std::snprintf(text, sizeof text, "input at t = %g s: goal must be finite and within the terrain limits",
                   input.at);
-    return Error{ErrorKind::invalid_argument, text, "goal", std::nan(""), -1};
+    return Error::invalid_argument("goal", text);
   }
-  if (const std::vector<Error> errors = with_input(state_->planner.body(), input).validate();
-      !errors.empty()) {
-    Error e = errors.front();
+  if (auto status = with_input(state_->planner.body(), input).validate(); !status) {
+    Error e = status.error();
     std::snprintf(text, sizeof text, "input at t = %g s: ", input.at);
     e.message = text + e.message;
     return e;
@@ -79,16 +77,14 @@ Status LiveWalker::command(const WalkInput& input) {
 
 Result<LiveStep> LiveWalker::next_step() {
   State& s = *state_;
-  if (s.done)
-    return Error{ErrorKind::invalid_argument, "the walk is over: no step after the stop", "", std::nan(""),
-                 -1};
+  if (s.done) return Error::invalid_argument("", "the walk is over: no step after the stop");
   // Commands due by the time this step starts.
   const double now = s.builder.time();
   std::size_t due = 0;
   while (due < s.pending.size() && s.pending[due].at <= now + 1e-9) {
     const WalkInput& input = s.pending[due];
     const Body body = with_input(s.planner.body(), input);
-    if (body.validate().empty()) s.planner.set_body(body);  // validated by command(); kept safe regardless
+    if (body.validate().ok()) s.planner.set_body(body);  // validated by command(); kept safe regardless
     if (input.goal) s.planner.set_goal(*input.goal);
     ++due;
   }
@@ -115,8 +111,9 @@ Result<LiveStep> LiveWalker::next_step() {
   const StepGeometry* step = s.planner.cache().step(s.planner.current(), *k);
   out.planning_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!step) {  // cannot happen: the planner only commits feasible steps
-    return Error{ErrorKind::infeasible, "the planned step is not feasible", "", here.x,
-                 static_cast<int>(s.plan.footholds.size())};
+    return Error::infeasible("the planned step is not feasible")
+        .at_x(here.x)
+        .at_step(static_cast<int>(s.plan.footholds.size()));
   }
   s.plan.stats.seconds_per_step.push_back(out.planning_seconds);
   out.foot = s.builder.next_swing_foot();

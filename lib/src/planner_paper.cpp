@@ -36,7 +36,7 @@ bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
   }
   if (!budget_->spend()) return false;
   std::vector<std::int64_t> order;
-  order_lengths(order, lengths_, goal_ - cache_->x(k), cache_->body().step_length, res);
+  order_lengths(order, lengths_, goal_ - cache_->x(k), cache_->body().gait.step_length, res);
   for (std::int64_t l : order) {
     const std::int64_t c = k + l;
     if (!cache_->foothold(c)) continue;

@@ -66,7 +66,7 @@ glm::dvec2 lerp(glm::dvec2 a, glm::dvec2 b, double s) { return a + s * (b - a); 
 double lerp(double a, double b, double s) { return a + s * (b - a); }
 glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}; }
 
-Error infeasible(const std::string& what, double x) { return Error{ErrorKind::infeasible, what, "", x, -1}; }
+Error infeasible(const std::string& what, double x) { return Error::infeasible(what).at_x(x); }
 
 // The trailing foot rolls about its toe tip: its ankle for a pitch.
 glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
@@ -79,8 +79,8 @@ constexpr double knee_at_toe_off = 25 * degrees;
 
 // Hip-to-ankle distance of a leg with the knee bent by `knee`.
 double reach_with_knee(const Body& body, double knee) {
-  return std::sqrt(body.thigh * body.thigh + body.shank * body.shank +
-                   2 * body.thigh * body.shank * std::cos(knee));
+  return std::sqrt(body.geometry.thigh * body.geometry.thigh + body.geometry.shank * body.geometry.shank +
+                   2 * body.geometry.thigh * body.geometry.shank * std::cos(knee));
 }
 
 // The least heel rise (pitch closest to 0, never below -max_heel_rise) with which the trailing ankle comes
@@ -93,18 +93,20 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
     return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
   };
   if (!too_far(0.0)) return 0.0;
-  if (too_far(-body.max_heel_rise)) {
+  if (too_far(-body.limits.max_heel_rise)) {
     return infeasible("the trailing leg cannot reach the pelvis even with the heel raised", g.from.x);
   }
   // ankle(p) = toe - rho (cos(p + phi0), sin(p + phi0)); |ankle(p) - pelvis| = reach gives
   // cos(p + phi0 - psi) = k with psi the direction from the pelvis to the toe.
   const glm::dvec2 toe = toe_point(body, g.trailing_ankle, 0.0), d = toe - pelvis;
-  const double rho = std::hypot(body.toe_length, body.ankle_height), distance = glm::length(d);
-  const double phi0 = std::atan2(-body.ankle_height, body.toe_length), psi = std::atan2(d.y, d.x);
+  const double rho = std::hypot(body.geometry.toe_length, body.geometry.ankle_height),
+               distance = glm::length(d);
+  const double phi0 = std::atan2(-body.geometry.ankle_height, body.geometry.toe_length),
+               psi = std::atan2(d.y, d.x);
   const double k = std::clamp(
       (distance * distance + rho * rho - reach_limit * reach_limit) / (2 * rho * distance), -1.0, 1.0);
   constexpr double pi = 3.14159265358979323846;
-  double best = -body.max_heel_rise;  // reaches, as checked above
+  double best = -body.limits.max_heel_rise;  // reaches, as checked above
   for (double sign : {1.0, -1.0}) {
     const double p = std::remainder(psi + sign * std::acos(k) - phi0, 2 * pi);
     if (p <= 0 && p > best) best = p;
@@ -121,15 +123,15 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
 double heel_rise_for_ankle(const Body& body, const StepGeometry& g, glm::dvec2 pelvis, double share) {
   auto too_bent = [&](double pitch) {
     const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, pitch), pitch);
-    return leg && leg->ankle > share * body.ankle.max;
+    return leg && leg->ankle > share * body.limits.ankle.max;
   };
   if (!too_bent(0.0)) return 0.0;
   constexpr double scan_step = 2 * degrees;
   double bent = 0.0, ok = 0.0;
   do {
     bent = ok;
-    ok = std::max(ok - scan_step, -body.max_heel_rise);
-  } while (too_bent(ok) && ok > -body.max_heel_rise);
+    ok = std::max(ok - scan_step, -body.limits.max_heel_rise);
+  } while (too_bent(ok) && ok > -body.limits.max_heel_rise);
   if (too_bent(ok)) return ok;
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (ok + bent);
@@ -167,7 +169,7 @@ glm::dvec2 pass_pelvis(const Body& body, const StepGeometry& g, double s) {
   const LegAngles a = pass_leading_angles(g, s);
   const double shank = -a.ankle;        // foot flat: pitch 0 = shank + ankle
   const double thigh = shank + a.knee;  // thigh = shank + knee
-  return g.leading_ankle - body.shank * down_along(shank) - body.thigh * down_along(thigh);
+  return g.leading_ankle - body.geometry.shank * down_along(shank) - body.geometry.thigh * down_along(thigh);
 }
 
 // Phase 3's swing curve is also laid in the pelvis's frame: the foot's path relative to the hip is what the
@@ -182,7 +184,8 @@ double pass_pitch_for(const Body& body, const StepGeometry& g, double s, const L
   // Between the keyframes the ankle dorsiflexes toward 80% of its range (a real foot pulls its toe up in
   // swing to clear the ground), most in mid-swing, and never beyond the range.
   const double between = lerp(g.trailing_ankle_kf3, g.trailing_ankle_next_kf1, s);
-  const double toe_up = std::max(0.0, 0.8 * body.ankle.max - between) * std::sin(3.14159265358979323846 * s);
+  const double toe_up =
+      std::max(0.0, 0.8 * body.limits.ankle.max - between) * std::sin(3.14159265358979323846 * s);
   return (flat.hip - flat.knee) + between + toe_up;
 }
 double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 pelvis, glm::dvec2 ankle) {
@@ -195,7 +198,7 @@ double pass_pitch(const Body& body, const StepGeometry& g, double s, glm::dvec2 
 // the ankle at the range's edge (from the leg solved with the foot flat).
 double flat_as_the_ankle_allows_for(const Body& body, const LegAngles& flat) {
   const double shank = flat.hip - flat.knee;
-  return shank + std::clamp(-shank, body.ankle.min, body.ankle.max);
+  return shank + std::clamp(-shank, body.limits.ankle.min, body.limits.ankle.max);
 }
 
 // The swinging foot at a sample of a swing search: the leg is solved once with the foot flat, `pitch_for`
@@ -298,7 +301,7 @@ std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Ph
 
 StepTiming step_timing(const Body& body, Foothold from, Foothold to) {
   const StepCase kind = classify_step(from, to);
-  const double total = std::max(std::abs(to.x - from.x) / body.speed, min_step_time) *
+  const double total = std::max(std::abs(to.x - from.x) / body.gait.speed, min_step_time) *
                        (1 + climb_slowdown * std::abs(to.height - from.height));
   StepTiming t;
   t.double_support = double_support_share(kind) * total;
@@ -334,7 +337,7 @@ PhaseClock phase_clock(const Body& body, const std::vector<double>& turns, doubl
     // Without turns (a phase that was not sampled), the preferred timing alone.
     const double turn = turns.size() == pieces_per_phase ? turns[static_cast<std::size_t>(i)] : 0.0;
     const double preferred = preferred_duration * (piece_edge(i + 1) - piece_edge(i));
-    clock.knots.push_back(clock.knots.back() + std::max(preferred, turn / body.max_joint_speed));
+    clock.knots.push_back(clock.knots.back() + std::max(preferred, turn / body.limits.max_joint_speed));
   }
   return clock;
 }
@@ -357,18 +360,18 @@ double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance)
   // horizontal segment at height 0 clears the terrain by minus that height). Ahead: a riser or block just in
   // front of the stance foot is passed high. Behind: where the stance foot has just stepped down past a stair
   // nose, the swing foot passes above the nose it comes from instead of having to drop right behind it.
-  const double ahead = stance.x + body.toe_length + 0.5 * body.foot_length();
-  const double behind = stance.x - body.heel_length - 0.5 * body.foot_length();
+  const double ahead = stance.x + body.geometry.toe_length + 0.5 * body.foot_length();
+  const double behind = stance.x - body.geometry.heel_length - 0.5 * body.foot_length();
   const double highest = -terrain.lowest_clearance({behind, 0.0}, {ahead, 0.0});
   // Over terrain higher than the stance surface (a riser, a block) the sole passes by the lift height plus
   // the swing clearance: the swing curve leaves keyframe 1 sagging a little before it rises.
   const double above = std::max(0.0, highest - stance.height);
-  return body.lift_height + above + (above > level_tolerance ? body.clearance : 0.0);
+  return body.gait.lift_height + above + (above > level_tolerance ? body.gait.clearance : 0.0);
 }
 
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {
-  const std::optional<double> h =
-      terrain.support_height(x - body.heel_length, x + body.toe_length, body.edge_margin);
+  const std::optional<double> h = terrain.support_height(x - body.geometry.heel_length,
+                                                         x + body.geometry.toe_length, body.gait.edge_margin);
   if (!h) return std::nullopt;
   return Foothold{x, *h};
 }
@@ -411,8 +414,7 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     }
     case Phase::start:
     case Phase::stop:
-      return Error{ErrorKind::invalid_argument, "step_pose takes the land, double_support or pass phase",
-                   "phase", std::nan(""), -1};
+      return Error::invalid_argument("phase", "step_pose takes the land, double_support or pass phase");
   }
   const Result<LegAngles> trailing = solve_leg(body, p.pelvis, p.trailing.ankle, p.trailing.pitch);
   if (!trailing) return trailing.error();
@@ -444,8 +446,8 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   g.to = to;
   g.kind = classify_step(from, to);
   g.double_support_share = double_support_share(g.kind);
-  g.trailing_ankle = {from.x, from.height + body.ankle_height};
-  g.leading_ankle = {to.x, to.height + body.ankle_height};
+  g.trailing_ankle = {from.x, from.height + body.geometry.ankle_height};
+  g.leading_ankle = {to.x, to.height + body.geometry.ankle_height};
   g.raised_beside_trailing = g.trailing_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, from)};
   g.raised_beside_leading = g.leading_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, to)};
   g.pelvis_kf1 = g.trailing_ankle + glm::dvec2{0, leg};
@@ -471,7 +473,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   const glm::dvec2 on_leading_arc{x3,
                                   g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
   if (g.kind == StepCase::up) {
-    g.trailing_pitch_kf3 = -body.max_heel_rise;
+    g.trailing_pitch_kf3 = -body.limits.max_heel_rise;
     const glm::dvec2 heel_up = rolled_ankle(body, g, g.trailing_pitch_kf3);
     const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
     if (std::abs(ahead) >= reach)

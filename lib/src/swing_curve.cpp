@@ -30,7 +30,7 @@ CubicBezier raised_curve(glm::dvec2 start, glm::dvec2 end, double raise, double 
 
 double required_clearance(const Body& body, double s) {
   constexpr double ramp = 0.3;
-  return body.clearance * std::clamp(std::min(s, 1 - s) / ramp, 0.0, 1.0);
+  return body.gait.clearance * std::clamp(std::min(s, 1 - s) / ramp, 0.0, 1.0);
 }
 
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double pitch) {
@@ -54,7 +54,7 @@ double clearance_shortfall(const Terrain& terrain, const Body& body, const Swing
   // Mostly no edge of a support surface lies under the sole: one requirement for all of it.
   const std::array<double, 4> edges{problem.leave_from, problem.leave_to, problem.land_from, problem.land_to};
   if (std::none_of(edges.begin(), edges.end(), [&](double e) { return e >= heel.x && e <= toe.x; })) {
-    return (over_support(0.5 * (heel.x + toe.x)) ? ramped : body.clearance) -
+    return (over_support(0.5 * (heel.x + toe.x)) ? ramped : body.gait.clearance) -
            terrain.lowest_clearance(heel, toe);
   }
   // Otherwise cut the sole at those edges and hold each piece to its own requirement.
@@ -65,7 +65,7 @@ double clearance_shortfall(const Terrain& terrain, const Body& body, const Swing
   for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
     const double x0 = std::max(cuts[i], heel.x), x1 = std::min(cuts[i + 1], toe.x);
     if (x1 < x0) continue;
-    const double need = over_support(0.5 * (x0 + x1)) ? ramped : body.clearance;
+    const double need = over_support(0.5 * (x0 + x1)) ? ramped : body.gait.clearance;
     worst = std::max(worst, need - terrain.lowest_clearance(at_x(heel, toe, x0), at_x(heel, toe, x1)));
   }
   return worst;
@@ -157,8 +157,7 @@ constexpr double coarse_raise_step =
 
 Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem) {
   if (!problem.candidate || !problem.ankle_at || !problem.foot) {
-    return Error{ErrorKind::invalid_argument, "the swing problem needs candidate, ankle_at and foot",
-                 "problem", std::nan(""), -1};
+    return Error::invalid_argument("problem", "the swing problem needs candidate, ankle_at and foot");
   }
   const double max_raise = body.leg_length();
   double hit_x = std::nan("");
@@ -191,7 +190,7 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
                   "no swing curve clears the terrain at x = %.3f m within the leg's reach (%s)", hit_x,
                   reach_reason.empty() ? "curve too high" : reach_reason.c_str());
   }
-  return Error{ErrorKind::infeasible, text, "", hit_x, -1};
+  return Error::infeasible(text).at_x(hit_x);
 }
 
 }  // namespace stride

@@ -70,12 +70,9 @@ namespace {
 
 Error feature_error(std::size_t index, const TerrainFeature& f, const std::string& field,
                     const std::string& what) {
-  Error e;
-  e.kind = ErrorKind::invalid_argument;
-  e.field = "terrain feature " + std::to_string(index + 1) + " (" + to_string(f.kind) + ")" +
-            (field.empty() ? "" : ": " + field);
-  e.message = e.field + " " + what;
-  return e;
+  const std::string name = "terrain feature " + std::to_string(index + 1) + " (" + to_string(f.kind) + ")" +
+                           (field.empty() ? "" : ": " + field);
+  return Error::invalid_argument(name, name + " " + what);
 }
 
 bool finite_in_range(double v) { return std::isfinite(v) && std::abs(v) <= max_terrain_extent; }
@@ -120,18 +117,16 @@ void append_polyline(std::vector<TerrainSegment>& out, const std::vector<glm::dv
 Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features, double start_x,
                                        double start_height) {
   if (features.empty()) {
-    return Error{ErrorKind::invalid_argument, "terrain has no features", "terrain", std::nan(""), -1};
+    return Error::invalid_argument("terrain", "terrain has no features");
   }
   if (features.size() > max_terrain_features) {
-    return Error{ErrorKind::invalid_argument,
-                 "terrain has " + std::to_string(features.size()) + " features; at most " +
-                     std::to_string(max_terrain_features) + " are allowed",
-                 "terrain", std::nan(""), -1};
+    return Error::invalid_argument("terrain", "terrain has " + std::to_string(features.size()) +
+                                                  " features; at most " +
+                                                  std::to_string(max_terrain_features) + " are allowed");
   }
   for (const auto& [v, name] : {std::pair{start_x, "start_x"}, std::pair{start_height, "start_height"}}) {
     if (!finite_in_range(v)) {
-      return Error{ErrorKind::invalid_argument, std::string("terrain ") + name + " " + range_problem(v), name,
-                   std::nan(""), -1};
+      return Error::invalid_argument(name, std::string("terrain ") + name + " " + range_problem(v));
     }
   }
   std::vector<TerrainSegment> segments;
@@ -142,12 +137,10 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
     const int index = static_cast<int>(i);
     if (!valid_kind(f.kind)) {
       // An enum value cast from an out-of-range int: name the feature by its number and the value.
-      Error e;
-      e.field = "terrain feature " + std::to_string(i + 1) + ": kind";
-      e.message = "terrain feature " + std::to_string(i + 1) + " has an invalid kind (" +
-                  std::to_string(static_cast<int>(f.kind)) +
-                  "; not flat, step, stairs, block, gap or profile)";
-      return e;
+      return Error::invalid_argument("terrain feature " + std::to_string(i + 1) + ": kind",
+                                     "terrain feature " + std::to_string(i + 1) + " has an invalid kind (" +
+                                         std::to_string(static_cast<int>(f.kind)) +
+                                         "; not flat, step, stairs, block, gap or profile)");
     }
     auto need_positive = [&](double v, const char* field) -> std::optional<Error> {
       if (!std::isfinite(v)) return feature_error(i, f, field, "must be a finite number");
@@ -242,37 +235,34 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
     }
   }
   if (segments.empty()) {
-    return Error{ErrorKind::invalid_argument, "terrain has no length (only steps)", "terrain", std::nan(""),
-                 -1};
+    return Error::invalid_argument("terrain", "terrain has no length (only steps)");
   }
   return Terrain(std::move(segments));
 }
 
 Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
   if (points.size() < 2) {
-    return Error{ErrorKind::invalid_argument, "terrain needs at least two points", "terrain", std::nan(""),
-                 -1};
+    return Error::invalid_argument("terrain", "terrain needs at least two points");
   }
   if (points.size() > max_terrain_segments) {
-    return Error{ErrorKind::invalid_argument, "terrain has too many points", "terrain", std::nan(""), -1};
+    return Error::invalid_argument("terrain", "terrain has too many points");
   }
   for (std::size_t k = 0; k < points.size(); ++k) {
     for (double v : {points[k].x, points[k].y}) {
       if (!finite_in_range(v)) {
-        return Error{ErrorKind::invalid_argument,
-                     "terrain point " + std::to_string(k + 1) + " " + range_problem(v), "terrain",
-                     std::nan(""), -1};
+        return Error::invalid_argument("terrain",
+                                       "terrain point " + std::to_string(k + 1) + " " + range_problem(v));
       }
     }
     if (k > 0 && points[k].x < points[k - 1].x) {
-      return Error{ErrorKind::invalid_argument, "terrain point " + std::to_string(k + 1) + ": x decreases",
-                   "terrain", points[k].x, -1};
+      return Error::invalid_argument("terrain", "terrain point " + std::to_string(k + 1) + ": x decreases")
+          .at_x(points[k].x);
     }
   }
   std::vector<TerrainSegment> segments;
   append_polyline(segments, {points.begin(), points.end()}, true, -1);
   if (segments.empty()) {
-    return Error{ErrorKind::invalid_argument, "terrain points span no length", "terrain", std::nan(""), -1};
+    return Error::invalid_argument("terrain", "terrain points span no length");
   }
   return Terrain(std::move(segments));
 }

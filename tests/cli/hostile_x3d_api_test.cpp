@@ -94,7 +94,7 @@ TEST(WorldReaderContract, FilesThatCannotBeReadAreIoErrors) {
   for (const fs::path& path : {dir / "missing.xml", dir}) {
     auto w = x3d::read_world_file(path.string());
     ASSERT_FALSE(w.ok()) << path;
-    EXPECT_EQ(w.error().field, "io") << path << ": " << w.error().message;
+    EXPECT_EQ(w.error().kind, ErrorKind::io) << path << ": " << w.error().message;
     EXPECT_NE(w.error().message.find(path.string()), std::string::npos) << w.error().message;
   }
 }
@@ -181,7 +181,7 @@ TEST(ExportContract, WriteSceneRefusesEmptyMotionBadBodyAndBadOptions) {
     EXPECT_EQ(x3d::write_scene(out, w.terrain, Motion{}, format, {}).error().kind,
               ErrorKind::invalid_argument);
     Motion bad_body = w.motion;
-    bad_body.body.thigh = nan_value;
+    bad_body.body.geometry.thigh = nan_value;
     EXPECT_EQ(x3d::write_scene(out, w.terrain, bad_body, format, {}).error().kind,
               ErrorKind::invalid_argument);
     x3d::ExportOptions bad_options;

@@ -91,9 +91,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     broken("empty terrain accepted");
 
   stride::Body body;
-  if (r.bit()) body.step_length = r.value(0.2, 1.0);
-  if (r.bit()) body.speed = r.value(0.5, 2.0);
-  if (r.bit()) body.lift_height = r.value(0.0, 0.1);
+  if (r.bit()) body.gait.step_length = r.value(0.2, 1.0);
+  if (r.bit()) body.gait.speed = r.value(0.5, 2.0);
+  if (r.bit()) body.gait.lift_height = r.value(0.0, 0.1);
 
   stride::PlannerSettings settings;
   settings.search = r.bit() ? stride::Search::optimal : stride::Search::paper;

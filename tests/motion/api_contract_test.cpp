@@ -264,33 +264,49 @@ TEST(TerrainContract, QueriesAtNonFiniteValuesAreDocumented) {
 // ---------------------------------------------------------------------------------------------------------------
 // Body (body.hpp): validate() gives one Error per broken rule, naming the field; every field must be finite.
 
-TEST(BodyContract, DefaultsAreValid) { EXPECT_TRUE(Body{}.validate().empty()); }
+TEST(BodyContract, DefaultsAreValid) { EXPECT_TRUE(Body{}.broken_rules().empty()); }
+
+TEST(BodyContract, ValidateIsOneStatusWithALinePerBrokenRule) {
+  EXPECT_TRUE(Body{}.validate().ok());
+  Body bad;
+  bad.geometry.thigh = 3;
+  bad.gait.speed = 9;
+  const std::vector<Error> rules = bad.broken_rules();
+  ASSERT_EQ(rules.size(), 2u);
+  const Status status = bad.validate();
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
+  EXPECT_EQ(status.error().field, "body.thigh");
+  EXPECT_EQ(status.error().message, rules[0].message + "\n" + rules[1].message);
+  EXPECT_EQ(rules[0].message, "body thigh is 3; it must be in [0.1, 2]");
+  EXPECT_EQ(rules[1].message, "body speed is 9; it must be in [0.1, 5]");
+}
 
 TEST(BodyContract, EveryFieldMustBeFinite) {
   struct Field {
     const char* name;
-    double Body::*member;
+    double& (*member)(Body&);  // the field in its group
   };
   const Field fields[] = {
-      {"thigh", &Body::thigh},
-      {"shank", &Body::shank},
-      {"ankle_height", &Body::ankle_height},
-      {"heel_length", &Body::heel_length},
-      {"toe_length", &Body::toe_length},
-      {"hip_width", &Body::hip_width},
-      {"max_heel_rise", &Body::max_heel_rise},
-      {"max_joint_speed", &Body::max_joint_speed},
-      {"step_length", &Body::step_length},
-      {"lift_height", &Body::lift_height},
-      {"speed", &Body::speed},
-      {"clearance", &Body::clearance},
-      {"edge_margin", &Body::edge_margin},
+      {"thigh", [](Body& b) -> double& { return b.geometry.thigh; }},
+      {"shank", [](Body& b) -> double& { return b.geometry.shank; }},
+      {"ankle_height", [](Body& b) -> double& { return b.geometry.ankle_height; }},
+      {"heel_length", [](Body& b) -> double& { return b.geometry.heel_length; }},
+      {"toe_length", [](Body& b) -> double& { return b.geometry.toe_length; }},
+      {"hip_width", [](Body& b) -> double& { return b.geometry.hip_width; }},
+      {"max_heel_rise", [](Body& b) -> double& { return b.limits.max_heel_rise; }},
+      {"max_joint_speed", [](Body& b) -> double& { return b.limits.max_joint_speed; }},
+      {"step_length", [](Body& b) -> double& { return b.gait.step_length; }},
+      {"lift_height", [](Body& b) -> double& { return b.gait.lift_height; }},
+      {"speed", [](Body& b) -> double& { return b.gait.speed; }},
+      {"clearance", [](Body& b) -> double& { return b.gait.clearance; }},
+      {"edge_margin", [](Body& b) -> double& { return b.gait.edge_margin; }},
   };
   for (const Field& f : fields) {
     for (double v : hostile_values) {
       Body body;
-      body.*(f.member) = v;
-      const std::vector<Error> errors = body.validate();
+      f.member(body) = v;
+      const std::vector<Error> errors = body.broken_rules();
       ASSERT_FALSE(errors.empty()) << f.name << " = " << v;
       bool named = false;
       for (const Error& e : errors) named = named || e.field.find(f.name) != std::string::npos;
@@ -301,23 +317,23 @@ TEST(BodyContract, EveryFieldMustBeFinite) {
   }
   for (double v : hostile_values) {
     Body body;
-    body.knee.max = v;
-    EXPECT_FALSE(body.validate().empty()) << "knee.max = " << v;
+    body.limits.knee.max = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "knee.max = " << v;
     body = Body{};
-    body.hip.min = v;
-    EXPECT_FALSE(body.validate().empty()) << "hip.min = " << v;
+    body.limits.hip.min = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "hip.min = " << v;
   }
 }
 
 TEST(BodyContract, ZeroAndNegativeSegmentsAreRefused) {
   for (double v : {0.0, -0.4, 0.05, 2.5}) {
     Body body;
-    body.thigh = v;
-    EXPECT_FALSE(body.validate().empty()) << "thigh " << v;
+    body.geometry.thigh = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "thigh " << v;
   }
   Body reversed;
-  reversed.knee = {0.0, -1.0};
-  EXPECT_FALSE(reversed.validate().empty());
+  reversed.limits.knee = {0.0, -1.0};
+  EXPECT_FALSE(reversed.broken_rules().empty());
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -369,8 +385,8 @@ TEST(LegIkContract, OutOfReachIsUnreachable) {
   auto far = solve_leg(body, {0, 0.9}, {0, 0.9 - body.leg_length() - 0.01}, 0);
   ASSERT_FALSE(far.ok());
   EXPECT_EQ(far.error().kind, ErrorKind::unreachable);
-  body.thigh = 0.5;
-  body.shank = 0.3;  // |thigh - shank| = 0.2: nearer than that cannot be reached
+  body.geometry.thigh = 0.5;
+  body.geometry.shank = 0.3;  // |thigh - shank| = 0.2: nearer than that cannot be reached
   auto near = solve_leg(body, {0, 0.9}, {0, 0.85}, 0);
   ASSERT_FALSE(near.ok());
   EXPECT_EQ(near.error().kind, ErrorKind::unreachable);
@@ -533,7 +549,7 @@ TEST(WalkContract, BadFootholdListsAreInvalidArgument) {
     EXPECT_EQ(m.error().step, 1) << v;
   }
   Body body;
-  body.thigh = nan_value;
+  body.geometry.thigh = nan_value;
   const double xs[] = {1.0, 1.6};
   EXPECT_EQ(walk(t, body, xs).error().kind, ErrorKind::invalid_argument);
 }
@@ -640,7 +656,7 @@ TEST(PlannerContract, PlanRouteRefusesBadArguments) {
   EXPECT_EQ(plan_route(t, Body{}, {}, Route{nan_value, 3}).error().kind, ErrorKind::invalid_argument);
   EXPECT_EQ(plan_route(t, Body{}, {}, Route{0.5, inf_value}).error().kind, ErrorKind::invalid_argument);
   Body bad_body;
-  bad_body.speed = -1;
+  bad_body.gait.speed = -1;
   EXPECT_EQ(plan_route(t, bad_body, {}, Route{0.5, 3}).error().kind, ErrorKind::invalid_argument);
   // No foot can stand at the start: off the terrain, or over a gap.
   EXPECT_EQ(plan_route(t, Body{}, {}, Route{-3, 3}).error().kind, ErrorKind::invalid_argument);
@@ -667,6 +683,44 @@ TEST(PlannerContract, CacheMadeForAnotherRouteIsRefused) {
             ErrorKind::invalid_argument);
   StepCache fits(t, Body{}, 0.5, 0.02);
   EXPECT_TRUE(plan_route(t, Body{}, {}, Route{0.5, 3}, fits).ok());
+}
+
+// rebind keeps the known steps exactly when the new body differs only in what synthesise_step does not read
+// (the gait's speed and step_length, the joint speed limit) and forgets them on any other change.
+TEST(PlannerContract, RebindKeepsStepsOnlyForTimingAndPreferredLength) {
+  const Terrain t = flat_terrain();
+  using Change = void (*)(Body&);
+  const std::pair<const char*, Change> kept[] = {
+      {"speed", [](Body& b) { b.gait.speed = 0.8; }},
+      {"step_length", [](Body& b) { b.gait.step_length = 0.5; }},
+      {"max_joint_speed", [](Body& b) { b.limits.max_joint_speed = 100 * degrees; }},
+  };
+  const std::pair<const char*, Change> forgotten[] = {
+      {"thigh", [](Body& b) { b.geometry.thigh = 0.43; }},
+      {"shank", [](Body& b) { b.geometry.shank = 0.43; }},
+      {"ankle_height", [](Body& b) { b.geometry.ankle_height = 0.07; }},
+      {"heel_length", [](Body& b) { b.geometry.heel_length = 0.06; }},
+      {"toe_length", [](Body& b) { b.geometry.toe_length = 0.18; }},
+      {"hip_width", [](Body& b) { b.geometry.hip_width = 0.2; }},
+      {"hip", [](Body& b) { b.limits.hip.max = 90 * degrees; }},
+      {"knee", [](Body& b) { b.limits.knee.max = 130 * degrees; }},
+      {"ankle", [](Body& b) { b.limits.ankle.min = -35 * degrees; }},
+      {"max_heel_rise", [](Body& b) { b.limits.max_heel_rise = 45 * degrees; }},
+      {"lift_height", [](Body& b) { b.gait.lift_height = 0.04; }},
+      {"clearance", [](Body& b) { b.gait.clearance = 0.03; }},
+      {"edge_margin", [](Body& b) { b.gait.edge_margin = 0.01; }},
+  };
+  auto known_after = [&](Change change) {
+    StepCache cache(t, Body{}, 0.5, 0.02);
+    EXPECT_TRUE(cache.feasible(0, 30));
+    EXPECT_EQ(cache.known_steps(), 1u);
+    Body body;
+    change(body);
+    cache.rebind(body);
+    return cache.known_steps();
+  };
+  for (const auto& [name, change] : kept) EXPECT_EQ(known_after(change), 1u) << name;
+  for (const auto& [name, change] : forgotten) EXPECT_EQ(known_after(change), 0u) << name;
 }
 
 // ---------------------------------------------------------------------------------------------------------------
@@ -841,7 +895,7 @@ TEST(LiveWalkerContract, BadCommandsAreRefusedAndQueueNothing) {
   // Nothing was queued: the walk goes on with the body it started with.
   auto first = walker->next_step();
   ASSERT_TRUE(first.ok()) << first.error().message;
-  EXPECT_DOUBLE_EQ(walker->body().speed, Body{}.speed);
+  EXPECT_DOUBLE_EQ(walker->body().gait.speed, Body{}.gait.speed);
 }
 
 TEST(LiveWalkerContract, AfterTheEndNextStepDoesNotCrash) {

@@ -26,7 +26,7 @@ TEST(PhaseClock, SlowTurnsKeepThePreferredTimingEvenInProgress) {
 
 TEST(PhaseClock, FastTurnsStretchOnlyTheirOwnPieces) {
   Body body;
-  body.max_joint_speed = 100 * degrees;
+  body.limits.max_joint_speed = 100 * degrees;
   std::vector<double> turns(pieces_per_phase, 0.0);
   turns[10] = 20 * degrees;  // needs 0.2 s at 100 deg/s
   const PhaseClock clock = phase_clock(body, turns, 0.3);
@@ -103,10 +103,10 @@ TEST(PhaseClock, NoJointTurnsFasterThanTheBodyAllowsOnStairs) {
     for (double fps : {30.0, 60.0}) {
       SCOPED_TRACE(::testing::Message() << speed << " deg/s at " << fps << " fps");
       Body body;
-      body.max_joint_speed = speed * degrees;
+      body.limits.max_joint_speed = speed * degrees;
       const Result<Motion> m = walk(terrain, body, holds, WalkOptions{fps});
       ASSERT_TRUE(m.ok()) << m.error().message;
-      EXPECT_LE(largest_frame_turn(*m), 1.2 * body.max_joint_speed / fps);
+      EXPECT_LE(largest_frame_turn(*m), 1.2 * body.limits.max_joint_speed / fps);
       // The per-frame checks hold 10 degrees a frame, which a body faster than 250 deg/s may pass at 30 fps.
       if (speed <= 250) {
         const std::vector<std::string> failures = testing::check_walk(terrain, *m);

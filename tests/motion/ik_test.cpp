@@ -15,7 +15,7 @@ TEST(LegIk, MatchesForwardKinematicsOverAGrid) {
   for (double dx = -0.8; dx <= 0.8; dx += 0.02) {
     for (double dz = -0.85; dz <= 0.0; dz += 0.02) {
       const double r = std::hypot(dx, dz);
-      if (r > body.leg_length() || r < std::abs(body.thigh - body.shank) + 1e-6) continue;
+      if (r > body.leg_length() || r < std::abs(body.geometry.thigh - body.geometry.shank) + 1e-6) continue;
       for (double pitch : {-0.5, 0.0, 0.3}) {
         const glm::dvec2 ankle = hip + glm::dvec2{dx, dz};
         const Result<LegAngles> a = solve_leg(body, hip, ankle, pitch);
@@ -67,12 +67,12 @@ TEST(LegIk, LimitsNameTheJoint) {
 }
 
 TEST(Body, DefaultsAreValidAndRulesNameTheField) {
-  EXPECT_TRUE(Body{}.validate().empty());
+  EXPECT_TRUE(Body{}.broken_rules().empty());
   Body bad;
-  bad.thigh = -1;
-  bad.speed = std::nan("");
-  bad.knee.min = -0.1;
-  const std::vector<Error> errors = bad.validate();
+  bad.geometry.thigh = -1;
+  bad.gait.speed = std::nan("");
+  bad.limits.knee.min = -0.1;
+  const std::vector<Error> errors = bad.broken_rules();
   ASSERT_GE(errors.size(), 3u);
   EXPECT_EQ(errors[0].field, "body.thigh");
   bool saw_speed = false, saw_knee = false;

@@ -47,7 +47,7 @@ TEST(Planner, StepRangeFollowsTheBody) {
   EXPECT_NEAR(r.min, 0.5 * body.foot_length(), 1e-12);
   EXPECT_NEAR(r.max, body.leg_length(), 1e-9);  // 2 L sin 30 deg
   Body tall = body;
-  tall.thigh = tall.shank = 0.6;
+  tall.geometry.thigh = tall.geometry.shank = 0.6;
   EXPECT_GT(step_range(tall).max, r.max);
 }
 
@@ -160,8 +160,9 @@ TEST(Planner, StepGeometryDoesNotDependOnSpeedOrStepLength) {
   // StepCache keeps steps across changes of speed and step_length on the strength of this.
   const Terrain terrain = flat_ground(5);
   Body a, b;
-  b.speed = 0.7;
-  b.step_length = 0.4;
+  b.gait.speed = 0.7;
+  b.gait.step_length = 0.4;
+  b.limits.max_joint_speed = 100 * degrees;  // the timing's, not the geometry's
   const Result<StepGeometry> ga = synthesise_step(terrain, a, {1.0, 0}, {1.6, 0});
   const Result<StepGeometry> gb = synthesise_step(terrain, b, {1.0, 0}, {1.6, 0});
   ASSERT_TRUE(ga.ok() && gb.ok());
@@ -194,7 +195,8 @@ TEST(Planner, OptimalSaysWhereTheWalkCannotGoOn) {
   ASSERT_FALSE(plan.ok());
   EXPECT_EQ(plan.error().kind, ErrorKind::no_plan);
   // The furthest foothold: the toe (and edge margin) just short of the gap's edge.
-  EXPECT_NEAR(plan.error().x, 2.0 - body.toe_length - body.edge_margin, 0.021) << plan.error().message;
+  EXPECT_NEAR(plan.error().x, 2.0 - body.geometry.toe_length - body.gait.edge_margin, 0.021)
+      << plan.error().message;
   EXPECT_NE(plan.error().message.find("cannot go on"), std::string::npos);
 }
 
@@ -211,8 +213,8 @@ TEST(Planner, StepsOverAGapAndLengthsFollowTheTerrain) {
     const double a = plan->footholds[i - 1].x, b = plan->footholds[i].x;
     if (a < 2.0 && b > 2.42) {
       ++spans;
-      EXPECT_GE(b - a, 0.42 + body.foot_length() + 2 * body.edge_margin - 1e-9);
-      EXPECT_GT(b - a, body.step_length);
+      EXPECT_GE(b - a, 0.42 + body.foot_length() + 2 * body.gait.edge_margin - 1e-9);
+      EXPECT_GT(b - a, body.gait.step_length);
     }
   }
   EXPECT_EQ(spans, 1);
@@ -268,15 +270,15 @@ TEST(LiveWalker, InputTakesEffectFromTheNextStepAndThePlanStaysFeasible) {
   input.lift_height = 0.06;
   input.goal = 5.0;
   ASSERT_TRUE(walker->command(input).ok());
-  EXPECT_EQ(walker->body().step_length, body.step_length);  // not yet
+  EXPECT_EQ(walker->body().gait.step_length, body.gait.step_length);  // not yet
   std::vector<LiveStep> later;
   while (!walker->done()) {
     const Result<LiveStep> step = walker->next_step();
     ASSERT_TRUE(step.ok()) << step.error().message;
     if (!step->finished) later.push_back(*step);
   }
-  EXPECT_EQ(walker->body().step_length, 0.45);
-  EXPECT_EQ(walker->body().lift_height, 0.06);
+  EXPECT_EQ(walker->body().gait.step_length, 0.45);
+  EXPECT_EQ(walker->body().gait.lift_height, 0.06);
   ASSERT_GE(later.size(), 3u);
   for (std::size_t i = 0; i + 1 < later.size(); ++i) {  // the last step may be cut short by the goal
     EXPECT_NEAR(later[i].to.x - later[i].from.x, 0.45, 0.06);
@@ -309,7 +311,7 @@ TEST(LiveWalker, TimedInputsInWalkRoute) {
     if (steps[i - 1].time > 2.5) after = std::max(after, duration / length);
   }
   EXPECT_GT(after, before * 1.3);
-  EXPECT_EQ(motion->body.speed, 0.7);
+  EXPECT_EQ(motion->body.gait.speed, 0.7);
 }
 
 TEST(LiveWalker, StuckWalkSaysWhere) {
@@ -358,7 +360,8 @@ TEST(Planner, StairsForceTheTread) {
       Terrain::from_features(std::vector{TerrainFeature::flat(2), TerrainFeature::stairs(5, rise, tread),
                                          TerrainFeature::flat(2)})
           .value();
-  const double slack = tread - body.foot_length() - 2 * body.edge_margin;  // where on a tread an ankle can be
+  const double slack =
+      tread - body.foot_length() - 2 * body.gait.edge_margin;  // where on a tread an ankle can be
   for (Search search : {Search::paper, Search::optimal}) {
     SCOPED_TRACE(to_string(search));
     const Result<Plan> plan = plan_route(stairs, body, settings_for(search), Route{0.3, 5.2});
@@ -371,7 +374,7 @@ TEST(Planner, StairsForceTheTread) {
       ++on_stairs;
       const double treads_climbed = std::round((b.height - a.height) / rise);
       EXPECT_NEAR(b.x - a.x, treads_climbed * tread, slack + 1e-9) << a.x << " -> " << b.x;
-      EXPECT_LT(b.x - a.x, body.step_length * (treads_climbed == 1 ? 0.7 : 1.3));
+      EXPECT_LT(b.x - a.x, body.gait.step_length * (treads_climbed == 1 ? 0.7 : 1.3));
     }
     EXPECT_GE(on_stairs, 1);
   }

@@ -20,7 +20,9 @@ struct Course {
 
 // Ankle x that puts a foot on the tread starting at x0 (tread 0.30 fits the default foot with its edge
 // margins).
-double on_tread(double x0, const Body& body) { return x0 + body.edge_margin + body.heel_length; }
+double on_tread(double x0, const Body& body) {
+  return x0 + body.gait.edge_margin + body.geometry.heel_length;
+}
 
 // Footholds spaced at most `step` along a flat piece from `from` (already a foothold) up to `last`.
 void walk_flat(std::vector<double>& holds, double from, double last, double step) {
@@ -33,7 +35,7 @@ Course stairs_course(int count, double rise, double tread) {
   Course c;
   c.features = {F::flat(2), F::stairs(count, rise, tread), F::flat(2)};
   c.footholds = {0.5};
-  const double before_stairs = 2 - body.edge_margin - body.toe_length;
+  const double before_stairs = 2 - body.gait.edge_margin - body.geometry.toe_length;
   walk_flat(c.footholds, 0.5, before_stairs, 0.65);
   for (int i = 0; i < count; ++i) c.footholds.push_back(on_tread(2 + tread * i, body));
   const double top = 2 + tread * count;
@@ -53,7 +55,7 @@ Course random_course(unsigned seed) {
   c.features.push_back(F::flat(1.2));
   c.footholds = {0.4};
   x = 1.2;
-  walk_flat(c.footholds, 0.4, x - body.edge_margin - body.toe_length, 0.65);
+  walk_flat(c.footholds, 0.4, x - body.gait.edge_margin - body.geometry.toe_length, 0.65);
   for (int piece = 0; piece < 5; ++piece) {
     const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
     if (kind == 0 || kind == 1) {  // stairs up or down
@@ -74,20 +76,20 @@ Course random_course(unsigned seed) {
       const double length = uniform(0.10, 0.20), height = uniform(0.05, 0.15);
       const double last = c.footholds.back();
       const double before = std::max(last + 0.3, x + 0.3);
-      c.features.push_back(F::flat(before - x + body.toe_length + 0.05));
+      c.features.push_back(F::flat(before - x + body.geometry.toe_length + 0.05));
       c.footholds.push_back(before);
-      x += before - x + body.toe_length + 0.05;
+      x += before - x + body.geometry.toe_length + 0.05;
       c.features.push_back(F::block(length, height));
       c.description += " block(" + std::to_string(length) + "," + std::to_string(height) + ")";
       x += length;
-      c.features.push_back(F::flat(0.05 + body.heel_length));
-      x += 0.05 + body.heel_length;
+      c.features.push_back(F::flat(0.05 + body.geometry.heel_length));
+      x += 0.05 + body.geometry.heel_length;
       // Land just past the block (heel 5 cm beyond it), then on along the flat that follows.
       c.footholds.push_back(x);
       const double landing = 1.0;
       c.features.push_back(F::flat(landing));
       x += landing;
-      walk_flat(c.footholds, c.footholds.back(), x - body.edge_margin - body.toe_length, 0.6);
+      walk_flat(c.footholds, c.footholds.back(), x - body.gait.edge_margin - body.geometry.toe_length, 0.6);
       continue;
     }
     const double landing = uniform(0.9, 1.6);
@@ -95,7 +97,7 @@ Course random_course(unsigned seed) {
     const double first = on_tread(x, body) + uniform(0.0, 0.1);
     if (first - c.footholds.back() > 0.05) c.footholds.push_back(first);
     x += landing;
-    walk_flat(c.footholds, c.footholds.back(), x - body.edge_margin - body.toe_length, 0.6);
+    walk_flat(c.footholds, c.footholds.back(), x - body.gait.edge_margin - body.geometry.toe_length, 0.6);
   }
   c.features.push_back(F::flat(1.0));
   return c;
@@ -246,7 +248,7 @@ TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
   const Body body;
   const Terrain terrain =
       Terrain::from_features(std::vector{F::flat(2), F::block(0.15, 0.15), F::flat(2)}).value();
-  const Foothold from{2 - 0.05 - body.toe_length, 0}, to{2.15 + 0.05 + body.heel_length, 0};
+  const Foothold from{2 - 0.05 - body.geometry.toe_length, 0}, to{2.15 + 0.05 + body.geometry.heel_length, 0};
   const Result<StepGeometry> g = synthesise_step(terrain, body, from, to);
   ASSERT_TRUE(g.ok()) << g.error().message;
   // Both curves had to rise above the straight chord to clear the block.
@@ -263,7 +265,7 @@ TEST(SwingCurve, FifteenCentimetreBlockIsClearedByRaisingTheControlPoints) {
         // The part of the sole above the block (clipped to its x range) keeps the full clearance.
         auto at = [&](double x) { return heel + (x - heel.x) / (toe.x - heel.x) * (toe - heel); };
         const glm::dvec2 a = at(std::max(heel.x, 2.0)), b = at(std::min(toe.x, 2.15));
-        EXPECT_GE(terrain.lowest_clearance(a, b), body.clearance - 1e-3) << to_string(phase) << " " << i;
+        EXPECT_GE(terrain.lowest_clearance(a, b), body.gait.clearance - 1e-3) << to_string(phase) << " " << i;
       }
     }
   }
@@ -308,7 +310,7 @@ TEST(Walk, UnsupportedFootholdsAndBadInputsAreReported) {
   const std::vector<double> fine{0.5, 1.1};
   EXPECT_EQ(walk(terrain, body, fine, bad_fps).error().field, "fps");
   Body bad_body;
-  bad_body.shank = std::nan("");
+  bad_body.geometry.shank = std::nan("");
   EXPECT_EQ(walk(terrain, bad_body, fine).error().field, "body.shank");
 }
 

@@ -265,7 +265,7 @@ double worst_foot_error(const testing::Walk& w, const ParsedScene& s, const std:
     const auto sites = site_positions(s, frame.time / s.cycle, &joints);
     for (const Foot foot : {Foot::left, Foot::right}) {
       const LegPoints p = frame_leg(body, frame, foot);
-      const double x = (foot == Foot::left ? 1 : -1) * body.hip_width / 2;
+      const double x = (foot == Foot::left ? 1 : -1) * body.geometry.hip_width / 2;
       const std::string side = foot == Foot::left ? "l_" : "r_";
       auto scene = [&](glm::dvec2 e) { return Vec{x, e.y, e.x}; };
       const double heel = length(sites.at(side + "calcaneus_posterior_pt") - scene(p.heel));
@@ -364,7 +364,7 @@ TEST(RoundTripSigns, EachJointTurnsTheWayTheEngineSays) {
   auto frame = [&](double t, double hip, double knee, double ankle) {
     Frame f;
     f.time = t;
-    f.pelvis = {1.0, body.leg_length() + body.ankle_height};
+    f.pelvis = {1.0, body.leg_length() + body.geometry.ankle_height};
     f.left = {hip, knee, ankle};
     f.right = {0, 0, 0};
     return f;

@@ -59,25 +59,25 @@ TEST(WorldReader, ReadsEveryField) {
   ASSERT_TRUE(result.ok()) << result.error().message;
   const World& w = *result;
   EXPECT_EQ(w.name, "every field");
-  EXPECT_DOUBLE_EQ(w.body.thigh, 0.45);
-  EXPECT_DOUBLE_EQ(w.body.shank, 0.44);
-  EXPECT_DOUBLE_EQ(w.body.ankle_height, 0.07);
-  EXPECT_DOUBLE_EQ(w.body.heel_length, 0.05);
-  EXPECT_DOUBLE_EQ(w.body.toe_length, 0.19);
-  EXPECT_DOUBLE_EQ(w.body.hip_width, 0.2);
-  EXPECT_DOUBLE_EQ(w.body.hip.min, -25 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.hip.max, 95 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.knee.min, 0);
-  EXPECT_DOUBLE_EQ(w.body.knee.max, 125 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.ankle.min, -35 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.ankle.max, 28 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.max_heel_rise, 30 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.max_joint_speed, 200 * degrees);
-  EXPECT_DOUBLE_EQ(w.body.step_length, 0.6);
-  EXPECT_DOUBLE_EQ(w.body.lift_height, 0.06);
-  EXPECT_DOUBLE_EQ(w.body.speed, 1.1);
-  EXPECT_DOUBLE_EQ(w.body.clearance, 0.03);
-  EXPECT_DOUBLE_EQ(w.body.edge_margin, 0.015);
+  EXPECT_DOUBLE_EQ(w.body.geometry.thigh, 0.45);
+  EXPECT_DOUBLE_EQ(w.body.geometry.shank, 0.44);
+  EXPECT_DOUBLE_EQ(w.body.geometry.ankle_height, 0.07);
+  EXPECT_DOUBLE_EQ(w.body.geometry.heel_length, 0.05);
+  EXPECT_DOUBLE_EQ(w.body.geometry.toe_length, 0.19);
+  EXPECT_DOUBLE_EQ(w.body.geometry.hip_width, 0.2);
+  EXPECT_DOUBLE_EQ(w.body.limits.hip.min, -25 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.hip.max, 95 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.knee.min, 0);
+  EXPECT_DOUBLE_EQ(w.body.limits.knee.max, 125 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.ankle.min, -35 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.ankle.max, 28 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.max_heel_rise, 30 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.limits.max_joint_speed, 200 * degrees);
+  EXPECT_DOUBLE_EQ(w.body.gait.step_length, 0.6);
+  EXPECT_DOUBLE_EQ(w.body.gait.lift_height, 0.06);
+  EXPECT_DOUBLE_EQ(w.body.gait.speed, 1.1);
+  EXPECT_DOUBLE_EQ(w.body.gait.clearance, 0.03);
+  EXPECT_DOUBLE_EQ(w.body.gait.edge_margin, 0.015);
   EXPECT_EQ(w.planner.search, Search::optimal);
   EXPECT_EQ(w.planner.lookahead, 4);
   EXPECT_DOUBLE_EQ(w.planner.resolution, 0.01);
@@ -126,7 +126,7 @@ TEST(WorldReader, DefaultsWhenAbsent) {
   EXPECT_DOUBLE_EQ(w->route.from, 0.3);
   EXPECT_DOUBLE_EQ(w->route.to, 3.7);
   const Body body;
-  EXPECT_EQ(w->body.step_length, body.step_length);
+  EXPECT_EQ(w->body.gait.step_length, body.gait.step_length);
   EXPECT_EQ(w->planner.lookahead, PlannerSettings{}.lookahead);
   EXPECT_EQ(w->walk.fps, 30);
 }
@@ -147,11 +147,11 @@ TEST(WorldWriter, RoundTripsEveryField) {
   EXPECT_EQ(write_world(*second), text);  // a fixed point
   const World &a = *first, &b = *second;
   EXPECT_EQ(a.name, b.name);
-  EXPECT_EQ(a.body.thigh, b.body.thigh);
-  EXPECT_NEAR(a.body.hip.min, b.body.hip.min, 1e-12);
-  EXPECT_NEAR(a.body.max_heel_rise, b.body.max_heel_rise, 1e-12);
-  EXPECT_NEAR(a.body.max_joint_speed, b.body.max_joint_speed, 1e-12);
-  EXPECT_EQ(a.body.edge_margin, b.body.edge_margin);
+  EXPECT_EQ(a.body.geometry.thigh, b.body.geometry.thigh);
+  EXPECT_NEAR(a.body.limits.hip.min, b.body.limits.hip.min, 1e-12);
+  EXPECT_NEAR(a.body.limits.max_heel_rise, b.body.limits.max_heel_rise, 1e-12);
+  EXPECT_NEAR(a.body.limits.max_joint_speed, b.body.limits.max_joint_speed, 1e-12);
+  EXPECT_EQ(a.body.gait.edge_margin, b.body.gait.edge_margin);
   EXPECT_EQ(a.planner.search, b.planner.search);
   EXPECT_EQ(a.planner.node_budget, b.planner.node_budget);
   EXPECT_EQ(a.planner.reuse_feasibility, b.planner.reuse_feasibility);
@@ -293,7 +293,7 @@ TEST(WorldReader, RefusesOversizedInput) {
 TEST(WorldReader, MissingFileIsAnIoError) {
   auto w = read_world_file("/nonexistent/world.xml");
   ASSERT_FALSE(w.ok());
-  EXPECT_EQ(w.error().field, "io");
+  EXPECT_EQ(w.error().kind, ErrorKind::io);
   EXPECT_NE(w.error().message.find("/nonexistent/world.xml"), std::string::npos);
 }
 
@@ -312,7 +312,7 @@ TEST(CheckWorld, BuildsTheTerrain) {
   ASSERT_TRUE(check_world(world).ok());
   ASSERT_TRUE(world.terrain.has_value());
   EXPECT_DOUBLE_EQ(world.terrain->end_x(), 4.8);
-  world.body.thigh = -1;
+  world.body.geometry.thigh = -1;
   auto status = check_world(world);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find("thigh"), std::string::npos);

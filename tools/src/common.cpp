@@ -54,14 +54,14 @@ void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std
       command
           ->add_option("--speed", overrides.speed,
                        "Preferred walking speed on level ground, m/s, 0.1..5 (default: " + defaults +
-                           number_text(body.speed) + ")")
+                           number_text(body.gait.speed) + ")")
           ->check(CLI::Range(0.1, 5.0))
           ->group(group);
   overrides.step_length_option =
       command
           ->add_option("--step-length", overrides.step_length,
                        "Preferred step length on level ground, m, 0.1..3 (default: " + defaults +
-                           number_text(body.step_length) + ")")
+                           number_text(body.gait.step_length) + ")")
           ->check(CLI::Range(0.1, 3.0))
           ->group(group);
 }
@@ -74,9 +74,9 @@ void apply_overrides(const WorldOverrides& overrides, x3d::World& world) {
   if (!overrides.search.empty()) {
     world.planner.search = overrides.search == "optimal" ? Search::optimal : Search::paper;
   }
-  if (overrides.speed_option && overrides.speed_option->count() > 0) world.body.speed = overrides.speed;
+  if (overrides.speed_option && overrides.speed_option->count() > 0) world.body.gait.speed = overrides.speed;
   if (overrides.step_length_option && overrides.step_length_option->count() > 0) {
-    world.body.step_length = overrides.step_length;
+    world.body.gait.step_length = overrides.step_length;
   }
 }
 
@@ -117,7 +117,7 @@ std::optional<x3d::World> load_world(const std::string& path, int& exit_code) {
   auto world = x3d::read_world_file(path);
   if (!world) {
     std::cerr << "stride: " << world.error().message << '\n';
-    exit_code = world.error().field == "io" ? exit_failure : exit_usage;
+    exit_code = world.error().kind == ErrorKind::io ? exit_failure : exit_usage;
     return std::nullopt;
   }
   return std::move(world).value();

@@ -139,8 +139,9 @@ std::string svg(const x3d::World& world, const Motion& motion, const PlotCommand
         text, sizeof text,
         "    <line class=\"foot %s\" x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
         "stroke-width=\"5\" stroke-linecap=\"round\"/><text x=\"%.1f\" y=\"%.1f\" fill=\"%s\">%zu</text>\n",
-        to_string(f.foot), c.x(f.hold.x - body.heel_length), c.y(z), c.x(f.hold.x + body.toe_length), c.y(z),
-        colour, c.x(f.hold.x), c.y(z) + (f.foot == Foot::left ? 16 : 27), colour, i);
+        to_string(f.foot), c.x(f.hold.x - body.geometry.heel_length), c.y(z),
+        c.x(f.hold.x + body.geometry.toe_length), c.y(z), colour, c.x(f.hold.x),
+        c.y(z) + (f.foot == Foot::left ? 16 : 27), colour, i);
     out << text;
   }
   out << "  </g>\n";

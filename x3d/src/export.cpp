@@ -17,7 +17,7 @@ namespace stride::x3d {
 
 namespace {
 Error invalid(std::string message, std::string field = {}) {
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+  return Error::invalid_argument(std::move(field), std::move(message));
 }
 bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() &&
@@ -125,7 +125,7 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
   // A fresh temporary name beside the target (same directory, so the rename is atomic).
   std::string pattern = path + ".stride-XXXXXX";
   const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) return invalid(path + ": cannot create a temporary file beside it", "path");
+  if (fd < 0) return Error::io(path, path + ": cannot create a temporary file beside it");
   // mkstemp makes the file private; give it the permissions a plain new file would have.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -136,15 +136,15 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) {
       std::remove(temporary.c_str());
-      return invalid(path + ": cannot open a temporary file beside it", "path");
+      return Error::io(path, path + ": cannot open a temporary file beside it");
     }
     auto status = write_scene(file, terrain, motion, format, options, stats);
     if (status) {
       file.flush();
-      if (!file) status = invalid("write failed", "path");
+      if (!file) status = Error::io(path, "write failed");
     }
     file.close();
-    if (status && file.fail()) status = invalid("write failed", "path");
+    if (status && file.fail()) status = Error::io(path, "write failed");
     if (!status) {
       std::remove(temporary.c_str());
       Error error = status.error();
@@ -154,7 +154,7 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     std::remove(temporary.c_str());
-    return invalid(path + ": cannot rename the temporary file '" + temporary + "' to it", "path");
+    return Error::io(path, path + ": cannot rename the temporary file '" + temporary + "' to it");
   }
   return Ok{};
 }

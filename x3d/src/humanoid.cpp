@@ -92,11 +92,11 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
   HumanoidModel h;
   h.names = names;
   const bool v1 = names == NameSet::iso19774_v1;
-  const double hip_y = body.ankle_height + body.shank + body.thigh;
+  const double hip_y = body.geometry.ankle_height + body.geometry.shank + body.geometry.thigh;
   h.hip_height = hip_y;
   const double s = hip_y / 0.912;  // scale of the H-Anim default figure
-  const double hw = body.hip_width / 2;
-  const double foot_joint_z = 0.45 * body.toe_length;
+  const double hw = body.geometry.hip_width / 2;
+  const double foot_joint_z = 0.45 * body.geometry.toe_length;
   const double foot_width = 0.09 * s;
 
   h.joints.resize(joint_count);
@@ -122,8 +122,9 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
     const glm::dvec3 colour = left ? left_colour : right_colour;
     const char* p = left ? "l_" : "r_";
     auto id = [&](JointId l, JointId r) { return left ? l : r; };
-    const glm::dvec3 hip{x, hip_y, 0}, knee{x, hip_y - body.thigh, 0}, ankle{x, body.ankle_height, 0};
-    const glm::dvec3 foot_joint{x, 0.5 * body.ankle_height, foot_joint_z};
+    const glm::dvec3 hip{x, hip_y, 0}, knee{x, hip_y - body.geometry.thigh, 0},
+        ankle{x, body.geometry.ankle_height, 0};
+    const glm::dvec3 foot_joint{x, 0.5 * body.geometry.ankle_height, foot_joint_z};
 
     JointModel& hip_joint = set(id(JointId::l_hip, JointId::r_hip), JointId::sacroiliac, hip, side);
     hip_joint.segment.name = std::string(p) + "thigh";
@@ -137,17 +138,19 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
     JointModel& ankle_joint = set(id(JointId::l_ankle, JointId::r_ankle), knee_joint.id, ankle, side);
     ankle_joint.segment.name = std::string(p) + (v1 ? "hindfoot" : "talus");
     ankle_joint.segment.shapes.push_back(sphere(ankle, 0.04 * s, colour));
-    ankle_joint.segment.shapes.push_back(box({x - foot_width / 2, 0, -body.heel_length},
-                                             {x + foot_width / 2, body.ankle_height, foot_joint_z}, colour));
+    ankle_joint.segment.shapes.push_back(box({x - foot_width / 2, 0, -body.geometry.heel_length},
+                                             {x + foot_width / 2, body.geometry.ankle_height, foot_joint_z},
+                                             colour));
     ankle_joint.segment.sites.push_back(
-        {std::string(p) + "calcaneus_posterior_pt", {x, 0, -body.heel_length}});
+        {std::string(p) + "calcaneus_posterior_pt", {x, 0, -body.geometry.heel_length}});
 
     JointModel& foot = set(id(JointId::l_foot, JointId::r_foot), ankle_joint.id, foot_joint, side);
     foot.segment.name = std::string(p) + (v1 ? "middistal" : "navicular");
-    foot.segment.shapes.push_back(box({x - foot_width / 2, 0, foot_joint_z},
-                                      {x + foot_width / 2, 0.6 * body.ankle_height, body.toe_length},
-                                      colour));
-    foot.segment.sites.push_back({std::string(p) + "tarsal_distal_phalanx_2_tip", {x, 0, body.toe_length}});
+    foot.segment.shapes.push_back(
+        box({x - foot_width / 2, 0, foot_joint_z},
+            {x + foot_width / 2, 0.6 * body.geometry.ankle_height, body.geometry.toe_length}, colour));
+    foot.segment.sites.push_back(
+        {std::string(p) + "tarsal_distal_phalanx_2_tip", {x, 0, body.geometry.toe_length}});
   }
 
   const glm::dvec3 vl5{0, hip_y + 0.13 * s, 0}, skullbase{0, 1.58 * s, 0};

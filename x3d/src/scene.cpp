@@ -14,7 +14,7 @@ const glm::dvec3 stone_b{0.50, 0.49, 0.46};
 const glm::dvec3 ground_colour{0.42, 0.55, 0.35};
 
 Error invalid(std::string message, std::string field = {}) {
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+  return Error::invalid_argument(std::move(field), std::move(message));
 }
 
 SceneShape box_between(glm::dvec3 low, glm::dvec3 high, glm::dvec3 colour) {
@@ -67,7 +67,7 @@ ViewpointModel look_at(std::string name, std::string description, glm::dvec3 pos
 
 Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const ExportOptions& options) {
   if (auto status = validate(options); !status) return status.error();
-  if (const auto errors = motion.body.validate(); !errors.empty()) return errors.front();
+  if (auto status = motion.body.validate(); !status) return status.error();
   if (motion.frames.empty()) return invalid("the motion has no frames", "motion");
   if (!(motion.duration > 0) || !std::isfinite(motion.duration)) {
     return invalid("the motion's duration must be positive", "motion.duration");
@@ -126,12 +126,12 @@ Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const Ex
   if (options.markers) {
     const Body& body = motion.body;
     for (const Footstep& step : motion.footsteps) {
-      const double x = (step.foot == Foot::left ? 1 : -1) * body.hip_width / 2;
+      const double x = (step.foot == Foot::left ? 1 : -1) * body.geometry.hip_width / 2;
       const glm::dvec3 colour =
           step.foot == Foot::left ? glm::dvec3{0.15, 0.35, 0.95} : glm::dvec3{0.95, 0.3, 0.1};
-      SceneShape m =
-          box_between({x - 0.06, step.hold.height + 0.001, step.hold.x - body.heel_length - 0.01},
-                      {x + 0.06, step.hold.height + 0.005, step.hold.x + body.toe_length + 0.01}, colour);
+      SceneShape m = box_between(
+          {x - 0.06, step.hold.height + 0.001, step.hold.x - body.geometry.heel_length - 0.01},
+          {x + 0.06, step.hold.height + 0.005, step.hold.x + body.geometry.toe_length + 0.01}, colour);
       m.transparency = 0.3;
       scene.markers.push_back(m);
     }

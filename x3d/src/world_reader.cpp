@@ -39,7 +39,7 @@ Error world_error(std::vector<std::string> problems, std::string field = "world"
     if (i) message += '\n';
     message += problems[i];
   }
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+  return Error::invalid_argument(std::move(field), std::move(message));
 }
 
 // Collects libxml2's errors as "FILE:LINE: message" (libxml2 would otherwise print them to stderr).
@@ -264,25 +264,25 @@ int doctype_line(const std::string& text) {
 }
 
 void read_body(ElementReader& r, Body& body) {
-  r.number("thigh", body.thigh);
-  r.number("shank", body.shank);
-  r.number("ankleHeight", body.ankle_height);
-  r.number("heelLength", body.heel_length);
-  r.number("toeLength", body.toe_length);
-  r.number("hipWidth", body.hip_width);
-  r.number("hipMin", body.hip.min, degrees);
-  r.number("hipMax", body.hip.max, degrees);
-  r.number("kneeMin", body.knee.min, degrees);
-  r.number("kneeMax", body.knee.max, degrees);
-  r.number("ankleMin", body.ankle.min, degrees);
-  r.number("ankleMax", body.ankle.max, degrees);
-  r.number("maxHeelRise", body.max_heel_rise, degrees);
-  r.number("maxJointSpeed", body.max_joint_speed, degrees);
-  r.number("stepLength", body.step_length);
-  r.number("liftHeight", body.lift_height);
-  r.number("speed", body.speed);
-  r.number("clearance", body.clearance);
-  r.number("edgeMargin", body.edge_margin);
+  r.number("thigh", body.geometry.thigh);
+  r.number("shank", body.geometry.shank);
+  r.number("ankleHeight", body.geometry.ankle_height);
+  r.number("heelLength", body.geometry.heel_length);
+  r.number("toeLength", body.geometry.toe_length);
+  r.number("hipWidth", body.geometry.hip_width);
+  r.number("hipMin", body.limits.hip.min, degrees);
+  r.number("hipMax", body.limits.hip.max, degrees);
+  r.number("kneeMin", body.limits.knee.min, degrees);
+  r.number("kneeMax", body.limits.knee.max, degrees);
+  r.number("ankleMin", body.limits.ankle.min, degrees);
+  r.number("ankleMax", body.limits.ankle.max, degrees);
+  r.number("maxHeelRise", body.limits.max_heel_rise, degrees);
+  r.number("maxJointSpeed", body.limits.max_joint_speed, degrees);
+  r.number("stepLength", body.gait.step_length);
+  r.number("liftHeight", body.gait.lift_height);
+  r.number("speed", body.gait.speed);
+  r.number("clearance", body.gait.clearance);
+  r.number("edgeMargin", body.gait.edge_margin);
 }
 
 void read_planner(ElementReader& r, const xmlNode* node, PlannerSettings& planner) {
@@ -483,9 +483,7 @@ Result<World> read_world_string(const std::string& text, const std::string& name
 Result<World> read_world_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    return Error{ErrorKind::invalid_argument,
-                 path + ": cannot open the world file (" + std::strerror(errno) + ")", "io", std::nan(""),
-                 -1};
+    return Error::io(path, path + ": cannot open the world file (" + std::strerror(errno) + ")");
   }
   std::string text;
   char buffer[65536];
@@ -498,7 +496,7 @@ Result<World> read_world_file(const std::string& path) {
     }
   }
   if (in.bad()) {
-    return Error{ErrorKind::invalid_argument, path + ": cannot read the world file", "io", std::nan(""), -1};
+    return Error::io(path, path + ": cannot read the world file");
   }
   return read_world_string(text, path);
 }

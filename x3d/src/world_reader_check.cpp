@@ -63,7 +63,7 @@ std::vector<std::string> check_engine_rules(World& world, const WorldLines& line
   auto at = [&](int line) { return where(file, line); };
 
   // Body.
-  for (const Error& e : world.body.validate()) {
+  for (const Error& e : world.body.broken_rules()) {
     problems.push_back(body_problem(at(lines.body ? lines.body : lines.world), "body", e));
   }
 
@@ -147,10 +147,10 @@ std::vector<std::string> check_engine_rules(World& world, const WorldLines& line
                          "input attribute 'at': inputs must be in time order (this one is earlier " +
                          "than the one before it)");
     }
-    if (input.speed) body.speed = *input.speed;
-    if (input.step_length) body.step_length = *input.step_length;
-    if (input.lift_height) body.lift_height = *input.lift_height;
-    for (const Error& e : body.validate()) problems.push_back(body_problem(at(line), "input", e));
+    if (input.speed) body.gait.speed = *input.speed;
+    if (input.step_length) body.gait.step_length = *input.step_length;
+    if (input.lift_height) body.gait.lift_height = *input.lift_height;
+    for (const Error& e : body.broken_rules()) problems.push_back(body_problem(at(line), "input", e));
     if (input.goal) {
       if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
         problems.push_back(at(line) + "input attribute 'goal': " + status.error().message);
@@ -172,7 +172,7 @@ Status check_world(World& world) {
   if (problems.empty()) return Ok{};
   std::string message;
   for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "\n" : "") + problems[i];
-  return Error{ErrorKind::invalid_argument, message, "world", std::nan(""), -1};
+  return Error::invalid_argument("world", message);
 }
 
 }  // namespace stride::x3d

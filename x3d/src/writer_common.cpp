@@ -115,13 +115,11 @@ HumanoidUses humanoid_uses(const HumanoidModel& h) {
   return uses;
 }
 
-Error write_error(std::string message) {
-  return Error{ErrorKind::invalid_argument, std::move(message), "", std::nan(""), -1};
-}
+Error write_error(std::string message) { return Error::invalid_argument("", std::move(message)); }
 
 stride::Status put(std::ostream& out, const std::string& text) {
   out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  if (!out) return write_error("the output stream failed");
+  if (!out) return Error::io("", "the output stream failed");
   return Ok{};
 }
 

@@ -9,12 +9,15 @@
 // preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
-//   hip   thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
-//         the pelvis stays upright, so this is also the hip joint angle.
-//   knee  flexion, positive when the shank folds back behind the thigh line; never negative (no
-//   hyperextension). ankle dorsiflexion, positive when the toe comes up toward the shank; negative is
-//   plantarflexion.
+//   hip    thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
+//          the pelvis stays upright, so this is also the hip joint angle.
+//   knee   flexion, positive when the shank folds back behind the thigh line; never negative (no
+//          hyperextension).
+//   ankle  dorsiflexion, positive when the toe comes up toward the shank; negative is plantarflexion.
 // So the absolute angles are: thigh = hip, shank = hip - knee, foot pitch = hip - knee + ankle.
+//
+// The fields come in three groups, so code that depends on one group can compare it with ==: the planner's
+// step cache keeps its steps while only the gait's speed or step length (or the joint speed limit) changes.
 
 #include <string>
 #include <vector>
@@ -30,19 +33,23 @@ struct JointRange {
   bool contains(double angle, double tolerance = 1e-9) const {
     return angle >= min - tolerance && angle <= max + tolerance;
   }
+  bool operator==(const JointRange&) const = default;
 };
 
-struct Body {
-  // Segment lengths, m.
+// Segment lengths, m.
+struct BodyGeometry {
   double thigh = 0.425;         // hip joint centre to knee joint centre
   double shank = 0.421;         // knee to ankle
   double ankle_height = 0.066;  // ankle above the sole with the foot flat
   double heel_length = 0.05;    // back of the heel behind the ankle, along the sole
   double toe_length = 0.19;     // toe tip ahead of the ankle, along the sole
   double hip_width = 0.18;      // between the hip joint centres (used by the scene, not the sagittal engine)
+  bool operator==(const BodyGeometry&) const = default;
+};
 
-  // Joint ranges of motion, radians (healthy adult ranges, trimmed toward what walking uses; the knee's is
-  // the AAOS normal flexion range, 0-135 deg, which a high step over a block just ahead of the feet uses).
+// Joint ranges of motion, radians (healthy adult ranges, trimmed toward what walking uses; the knee's is the
+// AAOS normal flexion range, 0-135 deg, which a high step over a block just ahead of the feet uses).
+struct JointLimits {
   JointRange hip{-30 * degrees, 100 * degrees};
   JointRange knee{0.0, 135 * degrees};
   JointRange ankle{-40 * degrees, 30 * degrees};
@@ -53,26 +60,50 @@ struct Body {
   // frames (8.3 on average over a phase's piece, and the margin covers the uneven turning within a piece).
   // A step that would turn faster takes longer where it must (step.hpp, PhaseClock).
   double max_joint_speed = 250 * degrees;
+  bool operator==(const JointLimits&) const = default;
+};
 
-  // Gait preferences.
+// Gait preferences.
+struct GaitPreferences {
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
   double clearance =
       0.02;  // least gap between the swing sole and the terrain away from take-off and landing, m
   double edge_margin = 0.005;  // a foot keeps this far from the edge of the surface it stands on, m
+  bool operator==(const GaitPreferences&) const = default;
+};
 
-  double leg_length() const { return thigh + shank; }  // hip to ankle, leg straight
-  double foot_length() const { return heel_length + toe_length; }
+struct Body {
+  BodyGeometry geometry;
+  JointLimits limits;
+  GaitPreferences gait;
 
-  // Rules (each broken rule is one Error, naming the field):
-  //   every field finite; thigh, shank in [0.1, 2] m; ankle_height in [0.01, 0.5] m; heel_length in [0, 0.5]
-  //   m; toe_length in (0, 0.6] m; hip_width in [0, 1] m; each joint range min < max, hip containing 0, knee
-  //   with min = 0 and max in (0, 170 deg], ankle containing 0; max_heel_rise in (0, 80 deg];
-  //   max_joint_speed in [30, 2000] deg/s; step_length in
-  //   [0.1, 1.6 * leg_length]; lift_height in [0, leg_length / 2]; speed in [0.1, 5] m/s; clearance in [0,
-  //   0.2] m; edge_margin in [0, 0.1] m.
-  std::vector<Error> validate() const;
+  double leg_length() const { return geometry.thigh + geometry.shank; }  // hip to ankle, leg straight
+  double foot_length() const { return geometry.heel_length + geometry.toe_length; }
+
+  // Rules (each broken rule is one Error, naming the field as "body.<name>", e.g. "body.thigh", "body.knee_max"):
+  //   every field finite;
+  //   thigh, shank        in [0.1, 2] m
+  //   ankle_height        in [0.01, 0.5] m
+  //   heel_length         in [0, 0.5] m
+  //   toe_length          in (0, 0.6] m
+  //   hip_width           in [0, 1] m
+  //   each joint range    min < max; hip containing 0; knee with min = 0 and max in (0, 170 deg];
+  //                       ankle containing 0
+  //   max_heel_rise       in (0, 80 deg]
+  //   max_joint_speed     in [30, 2000] deg/s
+  //   step_length         in [0.1, 1.6 * leg_length]
+  //   lift_height         in [0, leg_length / 2]
+  //   speed               in [0.1, 5] m/s
+  //   clearance           in [0, 0.2] m
+  //   edge_margin         in [0, 0.1] m
+  std::vector<Error> broken_rules() const;
+  // Ok, or one invalid_argument Error: its message has one line per broken rule (the messages of
+  // broken_rules(), in that order), its field is the first broken rule's.
+  Status validate() const;
+
+  bool operator==(const Body&) const = default;
 };
 
 }  // namespace stride

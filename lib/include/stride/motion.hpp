@@ -56,6 +56,7 @@ LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot);
 
 struct WalkOptions {
   double fps = 30;  // frames per second, in [1, 1000]
+  bool operator==(const WalkOptions&) const = default;
 };
 
 // Assembles a Motion one piece at a time: the start, steps, the stop. walk() uses it for a whole walk; the

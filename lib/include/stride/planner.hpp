@@ -25,7 +25,7 @@
 //     1e-9). A candidate whose foot is not fully on one level surface (foothold_at) is dropped before any
 //     step is synthesised.
 //   Target length and order (paper planner).  With r = goal - x metres still to go, the step aims at
-//     r / max(1, round(r / preferred)): the preferred length (body.step_length) stretched or shrunk so that
+//     r / max(1, round(r / preferred)): the preferred length (body.gait.step_length) stretched or shrunk so that
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
 //     tried by increasing |length - target|; on a tie the longer step first.
 //   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
@@ -84,6 +84,7 @@ struct CostWeights {
   double length_deviation = 2.0;  // per metre of |step length - preferred step length|
   double climb = 3.0;             // per metre of height climbed
   double drop = 1.5;              // per metre of height dropped
+  bool operator==(const CostWeights&) const = default;
 };
 
 struct PlannerSettings {
@@ -97,6 +98,7 @@ struct PlannerSettings {
   // ends for how many steps ahead). false: the paper's plain depth-first search, every step synthesised anew
   // each time it is met. The plans are the same either way; only the time differs.
   bool reuse_feasibility = true;
+  bool operator==(const PlannerSettings&) const = default;
 };
 
 // Where the walk starts (both feet standing, ankle x) and where it should end (ankle x of the last foothold
@@ -104,6 +106,7 @@ struct PlannerSettings {
 struct Route {
   double from = 0;
   double to = 0;
+  bool operator==(const Route&) const = default;
 };
 
 // A user's command while walking: from the first step that starts at or after `at` (s), the named values
@@ -111,6 +114,7 @@ struct Route {
 struct WalkInput {
   double at = 0;
   std::optional<double> speed, step_length, lift_height, goal;
+  bool operator==(const WalkInput&) const = default;
 };
 
 struct PlanStats {

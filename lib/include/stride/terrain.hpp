@@ -45,6 +45,8 @@ struct TerrainFeature {
   static TerrainFeature block(double length, double height);
   static TerrainFeature gap(double length);
   static TerrainFeature profile(std::vector<glm::dvec2> points);
+
+  bool operator==(const TerrainFeature&) const = default;
 };
 
 // The kind's name ("flat", "stairs"); "?" for a value that is not one of the kinds.

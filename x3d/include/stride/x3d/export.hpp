@@ -66,7 +66,8 @@ stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, co
                            Format format, const ExportOptions& options, ExportStats* stats = nullptr);
 
 // Writes to a temporary file beside `path` and renames it; on any failure nothing is left at `path` (an
-// existing file stays untouched). Error message names the path.
+// existing file stays untouched). Error message names the path; a file that cannot be created, written or
+// renamed is ErrorKind::io.
 stride::Status write_scene_file(const std::string& path, const stride::Terrain& terrain,
                                 const stride::Motion& motion, Format format, const ExportOptions& options,
                                 ExportStats* stats = nullptr);

@@ -58,7 +58,7 @@ struct World {
 };
 
 // Reads and checks a world file. Error kind invalid_argument (bad file or world) or, when the file cannot be
-// read, with field "io". The message has one line per problem, each "FILE:LINE: ...".
+// read, ErrorKind::io with the path as field. The message has one line per problem, each "FILE:LINE: ...".
 Result<World> read_world_file(const std::string& path);
 // The same for text in memory; `name_for_messages` stands for the file name in messages.
 Result<World> read_world_string(const std::string& text, const std::string& name_for_messages);
