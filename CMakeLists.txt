@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.25)
 project(stride VERSION 0.1.0 LANGUAGES CXX)
 
 # stride: plans and synthesises humanoid walking over uneven terrain and writes it as X3D / VRML97.
-# One target per top-level folder; dependencies point one way: tools -> x3d -> motion.
+# One target per top-level folder (and the world-file module in x3d/world); dependencies point one way:
+# tools -> x3d, world -> motion (the scene knows nothing of world files).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -49,6 +50,7 @@ find_package(LibXml2 REQUIRED)
 
 add_subdirectory(lib)
 add_subdirectory(x3d)
+add_subdirectory(x3d/world)
 add_subdirectory(tools)
 
 if(STRIDE_BUILD_TESTS)

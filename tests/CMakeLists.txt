@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 # Each test folder builds one executable; their tests are registered with ctest one by one.
-foreach(dir motion x3d cli fuzz)
+foreach(dir motion world x3d cli fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

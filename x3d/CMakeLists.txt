@@ -1,4 +1,4 @@
-# stride::x3d — file formats: world-file reader, H-Anim humanoid, scene, X3D / VRML97 / HTML writers.
+# stride::x3d — the scene: H-Anim humanoid, timelines, X3D / VRML97 / HTML writers (world files: x3d/world/).
 # Uses stride::motion and libxml2 (PRIVATE: nothing of libxml2 appears in the public headers).
 file(GLOB X3D_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 if(X3D_SOURCES)

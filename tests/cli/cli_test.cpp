@@ -18,7 +18,7 @@
 
 #include "../x3d/xml_support.hpp"
 #include "cli_support.hpp"
-#include "stride/x3d/world.hpp"
+#include "stride/world/world.hpp"
 
 namespace {
 
@@ -79,7 +79,7 @@ double last_foothold_x(const std::string& json) {
 }
 
 double route_to(const fs::path& world) {
-  auto w = stride::x3d::read_world_file(world.string());
+  auto w = stride::read_world_file(world.string());
   return w.ok() ? w->route.to : std::nan("");
 }
 
@@ -515,7 +515,7 @@ TEST(Stairs, WritesAWorldTheReaderAccepts) {
           quote(world.string()),
       dir);
   ASSERT_EQ(run.code, 0) << run.err;
-  auto w = stride::x3d::read_world_file(world.string());
+  auto w = stride::read_world_file(world.string());
   ASSERT_TRUE(w.ok()) << w.error().message;
   EXPECT_EQ(w->name, "two flights");
   EXPECT_EQ(w->planner.lookahead, 4);

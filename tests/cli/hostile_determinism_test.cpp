@@ -17,7 +17,7 @@
 #include <string>
 
 #include "cli_support.hpp"
-#include "stride/x3d/world.hpp"
+#include "stride/world/world.hpp"
 
 namespace {
 
@@ -52,11 +52,11 @@ class Determinism : public ::testing::TestWithParam<std::string> {};
 TEST_P(Determinism, SameWorldSameBytes) {
   const std::string name = GetParam();
   const fs::path first = fresh_dir(name + "-1"), second = fresh_dir(name + "-2");
-  auto source = stride::x3d::read_world_file((worlds_dir / (name + ".xml")).string());
+  auto source = stride::read_world_file((worlds_dir / (name + ".xml")).string());
   ASSERT_TRUE(source.ok()) << source.error().message;
   source->planner.time_budget = 3600;
   const fs::path world = first.parent_path() / (name + ".xml");
-  std::ofstream(world) << stride::x3d::write_world(*source);
+  std::ofstream(world) << stride::write_world(*source);
   const std::string env_first = "LC_ALL=C TZ=UTC",
                     env_second = "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8 TZ=Asia/Tokyo";
   for (const char* file : {"walk.x3d", "walk.wrl", "walk.html", "walk.xite.html"}) {

@@ -1,5 +1,5 @@
 // Fuzz target: the world reader (read_world_string) on any bytes. Beyond "no crash, no leak, no UB, no hang"
-// it checks what the reader promises (x3d/include/stride/x3d/world.hpp):
+// it checks what the reader promises (x3d/world/include/stride/world/world.hpp):
 //   - a failure is invalid_argument with a message that starts "fuzz.xml" (FILE:LINE: ...);
 //   - a success has its terrain built, the route inside it going forward, inputs in time order, and
 //     write_world() gives a document that reads back to a world that writes the same text again.
@@ -11,7 +11,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "stride/x3d/world.hpp"
+#include "stride/world/world.hpp"
 
 namespace {
 
@@ -25,7 +25,7 @@ namespace {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1u << 20)) return 0;  // the reader's own limit (16 MiB) is tested elsewhere; keep runs fast
   const std::string text(reinterpret_cast<const char*>(data), size);
-  auto world = stride::x3d::read_world_string(text, "fuzz.xml");
+  auto world = stride::read_world_string(text, "fuzz.xml");
   if (!world) {
     const stride::Error& e = world.error();
     if (e.kind != stride::ErrorKind::invalid_argument) broken("failure of the wrong kind", e.message);
@@ -43,9 +43,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (std::size_t i = 1; i < world->inputs.size(); ++i) {
     if (world->inputs[i].at < world->inputs[i - 1].at) broken("accepted inputs out of time order", text);
   }
-  const std::string written = stride::x3d::write_world(*world);
-  auto again = stride::x3d::read_world_string(written, "fuzz.xml");
+  const std::string written = stride::write_world(*world);
+  auto again = stride::read_world_string(written, "fuzz.xml");
   if (!again) broken("write_world wrote a world the reader refuses", again.error().message + "\n" + written);
-  if (stride::x3d::write_world(*again) != written) broken("write_world does not round-trip", written);
+  if (stride::write_world(*again) != written) broken("write_world does not round-trip", written);
   return 0;
 }

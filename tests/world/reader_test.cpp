@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "stride/x3d/world.hpp"
+#include "stride/world/world.hpp"
 
-namespace stride::x3d {
+namespace stride {
 namespace {
 
 std::string read_text(const std::filesystem::path& path) {
@@ -319,4 +319,4 @@ TEST(CheckWorld, BuildsTheTerrain) {
 }
 
 }  // namespace
-}  // namespace stride::x3d
+}  // namespace stride

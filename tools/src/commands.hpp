@@ -11,8 +11,8 @@
 #include <string>
 
 #include "stride/motion.hpp"
+#include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
-#include "stride/x3d/world.hpp"
 
 namespace stride::cli {
 
@@ -34,7 +34,7 @@ struct WorldOverrides {
 void add_world_overrides(CLI::App* command, WorldOverrides& overrides,
                          const std::string& group = "World overrides (each replaces the world file's value)",
                          const std::string& defaults = "the world's, else ");
-void apply_overrides(const WorldOverrides& overrides, x3d::World& world);
+void apply_overrides(const WorldOverrides& overrides, World& world);
 
 // Scene options of walk (and stairs when it writes a scene).
 struct SceneOptions {
@@ -58,7 +58,7 @@ inline constexpr const char* exit_codes_help =
     "A failed command never leaves a partial output file; an existing one stays as it was.";
 
 // Reads the world (printing the problems on failure); exit code in `exit_code` when it fails.
-std::optional<x3d::World> load_world(const std::string& path, int& exit_code);
+std::optional<World> load_world(const std::string& path, int& exit_code);
 
 struct TimedWalk {
   Motion motion;
@@ -66,11 +66,11 @@ struct TimedWalk {
 };
 // Plans and synthesises the world's walk; prints the reason on failure: no plan (exit 3, naming the x where
 // the walk is blocked), invalid settings (exit 2).
-std::optional<TimedWalk> walk_world(const x3d::World& world, int& exit_code);
+std::optional<TimedWalk> walk_world(const World& world, int& exit_code);
 
 // A world read from its file with the overrides applied, and its walk.
 struct WalkedWorld {
-  x3d::World world;
+  World world;
   TimedWalk walked;
 };
 // load_world, apply_overrides and walk_world in turn; nothing (and the exit code in `exit_code`) when one
@@ -80,7 +80,7 @@ std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOve
 
 // Writes a scene of the walk to `path` (format from `options.format` or the extension); prints why on
 // failure.
-int write_scene(const std::string& path, const x3d::World& world, const Motion& motion,
+int write_scene(const std::string& path, const World& world, const Motion& motion,
                 const SceneOptions& options);
 
 // Writes `text` to `path` by way of a temporary file and a rename: on failure nothing is left at `path` and

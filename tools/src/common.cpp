@@ -66,7 +66,7 @@ void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std
           ->group(group);
 }
 
-void apply_overrides(const WorldOverrides& overrides, x3d::World& world) {
+void apply_overrides(const WorldOverrides& overrides, World& world) {
   if (overrides.fps_option && overrides.fps_option->count() > 0) world.walk.fps = overrides.fps;
   if (!overrides.lookahead.empty()) {
     world.planner.lookahead = overrides.lookahead == "auto" ? 0 : std::stoi(overrides.lookahead);
@@ -113,8 +113,8 @@ void add_world_argument(CLI::App* command, std::string& world) {
       ->required();
 }
 
-std::optional<x3d::World> load_world(const std::string& path, int& exit_code) {
-  auto world = x3d::read_world_file(path);
+std::optional<World> load_world(const std::string& path, int& exit_code) {
+  auto world = read_world_file(path);
   if (!world) {
     std::cerr << "stride: " << world.error().message << '\n';
     exit_code = world.error().field == "io" ? exit_failure : exit_usage;
@@ -123,10 +123,10 @@ std::optional<x3d::World> load_world(const std::string& path, int& exit_code) {
   return std::move(world).value();
 }
 
-std::optional<TimedWalk> walk_world(const x3d::World& world, int& exit_code) {
+std::optional<TimedWalk> walk_world(const World& world, int& exit_code) {
   // Overrides may have changed settings the reader checked: check again (no lines: they came from options).
-  x3d::World checked = world;
-  if (auto status = x3d::check_world(checked); !status) {
+  World checked = world;
+  if (auto status = check_world(checked); !status) {
     std::cerr << "stride: with the options given, the world is not valid:\n"
               << status.error().message << '\n';
     exit_code = exit_usage;
@@ -167,7 +167,7 @@ std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOve
   return WalkedWorld{std::move(*world), std::move(*walked)};
 }
 
-int write_scene(const std::string& path, const x3d::World& world, const Motion& motion,
+int write_scene(const std::string& path, const World& world, const Motion& motion,
                 const SceneOptions& options) {
   std::optional<x3d::Format> format;
   if (!options.format.empty()) {

@@ -34,7 +34,7 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
-std::string table(const x3d::World& world, const TimedWalk& walked) {
+std::string table(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
   char line[160];
@@ -54,7 +54,7 @@ std::string table(const x3d::World& world, const TimedWalk& walked) {
   return out.str();
 }
 
-std::string json(const x3d::World& world, const TimedWalk& walked) {
+std::string json(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
   out.precision(10);

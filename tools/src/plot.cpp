@@ -54,7 +54,7 @@ class Canvas {
   double x_min_, z_max_, scale_;
 };
 
-std::string svg(const x3d::World& world, const Motion& motion, const PlotCommandOptions& options) {
+std::string svg(const World& world, const Motion& motion, const PlotCommandOptions& options) {
   const Terrain& terrain = *world.terrain;
   const Body& body = motion.body;
   double z_low = 1e9, z_high = -1e9;

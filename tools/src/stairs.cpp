@@ -29,8 +29,8 @@ struct StairsCommandOptions {
 
 // Lead-in flat, the flights (landings between them), for up-down a landing at the top and the flights down,
 // then a flat run-out; the route from 0.3 m in to 0.5 m before the end.
-x3d::World staircase(const StairsCommandOptions& o) {
-  x3d::World world;
+World staircase(const StairsCommandOptions& o) {
+  World world;
   const char* mode = o.up_down ? "up-down" : o.down ? "down" : "up";
   if (!o.name.empty()) {
     world.name = o.name;
@@ -64,15 +64,15 @@ x3d::World staircase(const StairsCommandOptions& o) {
 }
 
 int run_stairs(const StairsCommandOptions& options) {
-  x3d::World world = staircase(options);
-  if (auto status = x3d::check_world(world); !status) {
+  World world = staircase(options);
+  if (auto status = check_world(world); !status) {
     std::cerr << "stride: " << status.error().message << '\n';
     return exit_usage;
   }
   if (ends_with(options.output, ".xml")) {
     // Through the reader once, so a world the reader would refuse is never written.
-    const std::string text = x3d::write_world(world);
-    if (auto back = x3d::read_world_string(text, options.output); !back) {
+    const std::string text = write_world(world);
+    if (auto back = read_world_string(text, options.output); !back) {
       std::cerr << "stride: internal error, the generated world does not read back:\n"
                 << back.error().message << '\n';
       return exit_failure;

@@ -5,13 +5,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "internal.hpp"
 #include "stride/step.hpp"
-#include "stride/x3d/world.hpp"
-#include "world_reader_internal.hpp"
+#include "stride/world/world.hpp"
 
-namespace stride::x3d {
+namespace stride {
 
-namespace detail {
+namespace world_detail {
 
 namespace {
 
@@ -163,16 +163,16 @@ std::vector<std::string> check_engine_rules(World& world, const WorldLines& line
   return problems;
 }
 
-}  // namespace detail
+}  // namespace world_detail
 
 Status check_world(World& world) {
-  detail::WorldLines lines;
+  world_detail::WorldLines lines;
   lines.file = world.name.empty() ? std::string("world") : world.name;
-  auto problems = detail::check_engine_rules(world, lines);
+  auto problems = world_detail::check_engine_rules(world, lines);
   if (problems.empty()) return Ok{};
   std::string message;
   for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "\n" : "") + problems[i];
   return Error{ErrorKind::invalid_argument, message, "world", std::nan(""), -1};
 }
 
-}  // namespace stride::x3d
+}  // namespace stride

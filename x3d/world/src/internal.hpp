@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "stride/x3d/world.hpp"
+#include "stride/world/world.hpp"
 
-namespace stride::x3d::detail {
+namespace stride::world_detail {
 
 // Where each part of a world came from, for messages. Line 0: unknown (a world built in memory).
 struct WorldLines {
@@ -26,4 +26,4 @@ std::vector<std::string> check_engine_rules(World& world, const WorldLines& line
 // Shortest decimal text that reads back to the same double.
 std::string format_number(double value);
 
-}  // namespace stride::x3d::detail
+}  // namespace stride::world_detail

@@ -18,20 +18,20 @@
 #include <mutex>
 #include <string_view>
 
-#include "stride/x3d/world.hpp"
-#include "world_reader_internal.hpp"
+#include "internal.hpp"
+#include "stride/world/world.hpp"
 
-namespace stride::x3d {
+namespace stride {
 
-namespace detail {
+namespace world_detail {
 std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
 }
-}  // namespace detail
+}  // namespace world_detail
 
 namespace {
 
-using detail::where;
+using world_detail::where;
 
 Error world_error(std::vector<std::string> problems, std::string field = "world") {
   std::string message;
@@ -346,7 +346,7 @@ std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node
 Result<World> convert(const xmlNode* root, const std::string& file) {
   std::vector<std::string> problems;
   World world;
-  detail::WorldLines lines;
+  world_detail::WorldLines lines;
   lines.file = file;
   lines.world = line_of(root);
   world.name = attribute(root, "name").value_or(stem_of(file));
@@ -413,7 +413,7 @@ Result<World> convert(const xmlNode* root, const std::string& file) {
       if (!has_route_to) world.route.to = hi - margin;
     }
   }
-  problems = detail::check_engine_rules(world, lines);
+  problems = world_detail::check_engine_rules(world, lines);
   if (!problems.empty()) return world_error(std::move(problems));
   return world;
 }
@@ -503,4 +503,4 @@ Result<World> read_world_file(const std::string& path) {
   return read_world_string(text, path);
 }
 
-}  // namespace stride::x3d
+}  // namespace stride

@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <sstream>
 
-#include "stride/x3d/world.hpp"
-#include "world_reader_internal.hpp"
+#include "internal.hpp"
+#include "stride/world/world.hpp"
 
-namespace stride::x3d {
+namespace stride {
 
-namespace detail {
+namespace world_detail {
 
 std::string format_number(double value) {
   char text[64];
@@ -20,11 +20,11 @@ std::string format_number(double value) {
   return std::string(text, end);
 }
 
-}  // namespace detail
+}  // namespace world_detail
 
 namespace {
 
-using detail::format_number;
+using world_detail::format_number;
 
 // Degrees for the file: 12 significant digits, so 35 * degrees / degrees reads "35", not
 // "35.000000000000007".
@@ -182,4 +182,4 @@ std::string write_world(const World& world) {
   return out.str();
 }
 
-}  // namespace stride::x3d
+}  // namespace stride

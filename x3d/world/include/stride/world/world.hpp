@@ -38,7 +38,7 @@
 #include "stride/result.hpp"
 #include "stride/terrain.hpp"
 
-namespace stride::x3d {
+namespace stride {
 
 inline constexpr std::size_t max_world_bytes = 16u << 20;  // 16 MiB
 
@@ -73,4 +73,4 @@ Status check_world(World& world);
 // The schema (worlds/world.xsd), built into the library.
 const char* world_schema();
 
-}  // namespace stride::x3d
+}  // namespace stride

@@ -1,0 +1,9 @@
+# world_tests: the world-file module (stride::world): reading, writing, the schema and the engine's rules.
+file(GLOB WORLD_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(WORLD_TEST_SOURCES AND TARGET stride_world)
+  add_executable(world_tests ${WORLD_TEST_SOURCES})
+  target_link_libraries(world_tests PRIVATE stride::world stride::motion GTest::gtest GTest::gtest_main
+    stride_warnings)
+  target_compile_definitions(world_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS world)
+endif()

@@ -1,0 +1,153 @@
+// The stride::x3d API contract for bad arguments (x3d/include/stride/x3d/*.hpp): the exporter's option rules,
+// write_scene's refusals and write_scene_file's promise that a failure leaves nothing at the path and an
+// existing file untouched.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "stride/planner.hpp"
+#include "stride/x3d/export.hpp"
+#include "stride/x3d/scene.hpp"
+#include "stride/x3d/writers.hpp"
+#include "test_walks.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace stride;
+
+constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
+constexpr double inf_value = std::numeric_limits<double>::infinity();
+
+using stride::x3d::testing::fresh_dir;  // test_walks.hpp
+using stride::x3d::testing::read_all;
+
+struct Walked {
+  Terrain terrain;
+  Motion motion;
+};
+
+// 4 m of level ground walked by the planner from 0.3 to 3 m (what the world file
+// "<world><terrain><flat length="4"/></terrain><route from="0.3" to="3"/></world>" describes).
+Walked short_walk() {
+  const std::vector<TerrainFeature> features{TerrainFeature::flat(4)};
+  Terrain terrain = Terrain::from_features(features).value();
+  auto motion = walk_route(terrain, Body{}, PlannerSettings{}, Route{0.3, 3});
+  EXPECT_TRUE(motion.ok()) << motion.error().message;
+  return {terrain, *motion};
+}
+
+TEST(ExportContract, FormatFromPath) {
+  EXPECT_FALSE(x3d::format_from_path("").has_value());
+  EXPECT_FALSE(x3d::format_from_path("scene").has_value());
+  EXPECT_FALSE(x3d::format_from_path(".").has_value());
+  EXPECT_FALSE(x3d::format_from_path("scene.x3dv").has_value());
+  EXPECT_EQ(x3d::format_from_path("A.X3D"), x3d::Format::x3d);
+  EXPECT_EQ(x3d::format_from_path("a.WRL"), x3d::Format::vrml);
+  EXPECT_EQ(x3d::format_from_path("a.html"), x3d::Format::x3dom_html);
+  EXPECT_EQ(x3d::format_from_path("a.xite.html"), x3d::Format::xite_html);
+}
+
+TEST(ExportContract, OptionRules) {
+  EXPECT_TRUE(x3d::validate(x3d::ExportOptions{}).ok());
+  auto refused = [](auto change) {
+    x3d::ExportOptions o;
+    change(o);
+    auto status = x3d::validate(o);
+    if (!status.ok()) {
+      EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
+    }
+    return !status.ok();
+  };
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3d_version = "3.0"; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3d_version = ""; }));
+  for (double v : {nan_value, inf_value, -inf_value, 0.0, -1.0, 1e308}) {
+    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.joint_tolerance = v; })) << v;
+    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.foot_tolerance = v; })) << v;
+  }
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.joint_tolerance = 10.5; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.foot_tolerance = 0.11; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.title = "a\nb"; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.title = std::string("a\0b", 3); }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3dom_script = "x.js\"><script>"; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x_ite_script = "<x>"; }));
+  EXPECT_FALSE(refused([](x3d::ExportOptions& o) { o.joint_tolerance = 10; }));
+  EXPECT_FALSE(refused([](x3d::ExportOptions& o) { o.title = "caf\xc3\xa9 <&> \"walk\""; }));
+}
+
+TEST(ExportContract, WriteSceneRefusesEmptyMotionBadBodyAndBadOptions) {
+  const Walked w = short_walk();
+  for (x3d::Format format :
+       {x3d::Format::x3d, x3d::Format::vrml, x3d::Format::x3dom_html, x3d::Format::xite_html}) {
+    std::ostringstream out;
+    EXPECT_EQ(x3d::write_scene(out, w.terrain, Motion{}, format, {}).error().kind,
+              ErrorKind::invalid_argument);
+    Motion bad_body = w.motion;
+    bad_body.body.thigh = nan_value;
+    EXPECT_EQ(x3d::write_scene(out, w.terrain, bad_body, format, {}).error().kind,
+              ErrorKind::invalid_argument);
+    x3d::ExportOptions bad_options;
+    bad_options.joint_tolerance = nan_value;
+    EXPECT_EQ(x3d::write_scene(out, w.terrain, w.motion, format, bad_options).error().kind,
+              ErrorKind::invalid_argument);
+    EXPECT_FALSE(x3d::build_scene(w.terrain, Motion{}, {}).ok());
+    std::ostringstream good;
+    EXPECT_TRUE(x3d::write_scene(good, w.terrain, w.motion, format, {}).ok()) << x3d::to_string(format);
+    EXPECT_GT(good.str().size(), 1000u);
+  }
+}
+
+TEST(ExportContract, WriteSceneReportsAFailedStream) {
+  const Walked w = short_walk();
+  std::ostringstream out;
+  out.setstate(std::ios::badbit);
+  EXPECT_FALSE(x3d::write_scene(out, w.terrain, w.motion, x3d::Format::vrml, {}).ok());
+  EXPECT_FALSE(x3d::write_scene(out, w.terrain, w.motion, x3d::Format::x3d, {}).ok());
+}
+
+TEST(ExportContract, WriteSceneFileLeavesNothingOnFailure) {
+  const Walked w = short_walk();
+  const fs::path dir = fresh_dir("api-files");
+  const fs::path existing = dir / "existing.x3d";
+  { std::ofstream(existing) << "precious"; }
+  x3d::ExportOptions bad;
+  bad.foot_tolerance = -1;
+  // Bad options onto an existing file; empty motion; a directory; a missing directory; a parent that is a
+  // file.
+  EXPECT_FALSE(x3d::write_scene_file(existing.string(), w.terrain, w.motion, x3d::Format::x3d, bad).ok());
+  EXPECT_FALSE(x3d::write_scene_file(existing.string(), w.terrain, Motion{}, x3d::Format::x3d, {}).ok());
+  fs::create_directory(dir / "a-dir.x3d");
+  for (const fs::path& path : {dir / "a-dir.x3d", dir / "missing" / "o.x3d", existing / "o.x3d"}) {
+    auto status = x3d::write_scene_file(path.string(), w.terrain, w.motion, x3d::Format::x3d, {});
+    ASSERT_FALSE(status.ok()) << path;
+    EXPECT_NE(status.error().message.find(path.string()), std::string::npos) << status.error().message;
+  }
+  EXPECT_EQ(read_all(existing), "precious");
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"a-dir.x3d", "existing.x3d"}));
+  EXPECT_TRUE(fs::is_empty(dir / "a-dir.x3d"));
+  // And a success replaces the file whole.
+  ASSERT_TRUE(x3d::write_scene_file(existing.string(), w.terrain, w.motion, x3d::Format::vrml, {}).ok());
+  EXPECT_EQ(read_all(existing).rfind("#VRML V2.0", 0), 0u);
+  fs::remove_all(dir);
+}
+
+TEST(ExportContract, FormatNumberNeverWritesMinusZero) {
+  EXPECT_EQ(x3d::format_number(-0.0, 3), "0");
+  EXPECT_EQ(x3d::format_number(-0.0001, 3), "0");
+  EXPECT_EQ(x3d::format_number(0.25, 3), "0.25");
+  // Not documented for NaN and infinities: must not crash.
+  (void)x3d::format_number(nan_value, 3);
+  (void)x3d::format_number(inf_value, 3);
+}
+
+}  // namespace
