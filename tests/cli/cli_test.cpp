@@ -80,7 +80,7 @@ double last_foothold_x(const std::string& json) {
 
 double route_to(const fs::path& world) {
   auto w = stride::read_world_file(world.string());
-  return w.ok() ? w->route.to : std::nan("");
+  return w.ok() ? w->world().route.to : std::nan("");
 }
 
 // The planner's goal tolerance: the last foothold is at or beyond `to` (planner.hpp); allow one grid step
@@ -517,14 +517,14 @@ TEST(Stairs, WritesAWorldTheReaderAccepts) {
   ASSERT_EQ(run.code, 0) << run.err;
   auto w = stride::read_world_file(world.string());
   ASSERT_TRUE(w.ok()) << w.error().message;
-  EXPECT_EQ(w->name, "two flights");
-  EXPECT_EQ(w->planner.lookahead, 4);
-  EXPECT_DOUBLE_EQ(w->width, 2);
+  EXPECT_EQ(w->world().name, "two flights");
+  EXPECT_EQ(w->world().planner.lookahead, 4);
+  EXPECT_DOUBLE_EQ(w->world().width, 2);
   int flights = 0;
-  for (const auto& f : w->features) flights += f.kind == stride::TerrainFeature::Kind::stairs;
+  for (const auto& f : w->world().features) flights += f.kind == stride::TerrainFeature::Kind::stairs;
   EXPECT_EQ(flights, 4);
   // Up 2 x 4 x 0.17 and down again.
-  EXPECT_NEAR(w->terrain->height_at(w->terrain->end_x()), 0.0, 1e-9);
+  EXPECT_NEAR(w->terrain().height_at(w->terrain().end_x()), 0.0, 1e-9);
   if (have_program("xmllint")) {
     const std::string command = "xmllint --noout --nonet --schema " +
                                 quote((worlds_dir / "world.xsd").string()) + " " + quote(world.string()) +

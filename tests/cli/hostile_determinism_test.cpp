@@ -54,9 +54,10 @@ TEST_P(Determinism, SameWorldSameBytes) {
   const fs::path first = fresh_dir(name + "-1"), second = fresh_dir(name + "-2");
   auto source = stride::read_world_file((worlds_dir / (name + ".xml")).string());
   ASSERT_TRUE(source.ok()) << source.error().message;
-  source->planner.time_budget = 3600;
+  stride::World timeless = source->world();
+  timeless.planner.time_budget = 3600;
   const fs::path world = first.parent_path() / (name + ".xml");
-  std::ofstream(world) << stride::write_world(*source);
+  std::ofstream(world) << stride::write_world(timeless);
   const std::string env_first = "LC_ALL=C TZ=UTC",
                     env_second = "LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8 TZ=Asia/Tokyo";
   for (const char* file : {"walk.x3d", "walk.wrl", "walk.html", "walk.xite.html"}) {

@@ -1,7 +1,7 @@
 // Fuzz target: the world reader (read_world_string) on any bytes. Beyond "no crash, no leak, no UB, no hang"
 // it checks what the reader promises (x3d/world/include/stride/world/world.hpp):
 //   - a failure is invalid_argument with a message that starts "fuzz.xml" (FILE:LINE: ...);
-//   - a success has its terrain built, the route inside it going forward, inputs in time order, and
+//   - a success comes with its terrain (LoadedWorld), the route inside it going forward, inputs in time order, and
 //     write_world() gives a document that reads back to a world that writes the same text again.
 // Any broken promise aborts (a crash for libFuzzer).
 
@@ -25,9 +25,9 @@ namespace {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > (1u << 20)) return 0;  // the reader's own limit (16 MiB) is tested elsewhere; keep runs fast
   const std::string text(reinterpret_cast<const char*>(data), size);
-  auto world = stride::read_world_string(text, "fuzz.xml");
-  if (!world) {
-    const stride::Error& e = world.error();
+  auto loaded = stride::read_world_string(text, "fuzz.xml");
+  if (!loaded) {
+    const stride::Error& e = loaded.error();
     if (e.kind != stride::ErrorKind::invalid_argument) broken("failure of the wrong kind", e.message);
     if (e.message.empty()) broken("failure without a message", text);
     // The message starts with the file's name. (Not every line does: a few of libxml2's own messages run
@@ -35,8 +35,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (e.message.compare(0, 8, "fuzz.xml") != 0) broken("message without the file", e.message);
     return 0;
   }
-  if (!world->terrain) broken("accepted world without a terrain", text);
-  const stride::Terrain& terrain = *world->terrain;
+  const stride::World* world = &loaded->world();
+  const stride::Terrain& terrain = loaded->terrain();
   if (!(world->route.from < world->route.to)) broken("accepted route that does not go forward", text);
   if (world->route.from < terrain.start_x() || world->route.to > terrain.end_x())
     broken("accepted route outside the terrain", text);
@@ -46,6 +46,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string written = stride::write_world(*world);
   auto again = stride::read_world_string(written, "fuzz.xml");
   if (!again) broken("write_world wrote a world the reader refuses", again.error().message + "\n" + written);
-  if (stride::write_world(*again) != written) broken("write_world does not round-trip", written);
+  if (stride::write_world(again->world()) != written) broken("write_world does not round-trip", written);
   return 0;
 }

@@ -1,5 +1,5 @@
 // The stride::world API contract for bad arguments (x3d/world/include/stride/world/world.hpp): the world
-// reader's limits and errors, check_world's refusals of a world built in memory, and write_world's round trip
+// reader's limits and errors, load_world's refusals of a world built in memory, and write_world's round trip
 // of every shipped world.
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -70,24 +70,25 @@ TEST(WorldReaderContract, FilesThatCannotBeReadAreIoErrors) {
   }
 }
 
-TEST(WorldReaderContract, CheckWorldRefusesABadWorldBuiltInMemory) {
-  World empty;
-  EXPECT_FALSE(check_world(empty).ok());
-  EXPECT_FALSE(empty.terrain.has_value());
+TEST(WorldReaderContract, LoadWorldRefusesABadWorldBuiltInMemory) {
+  auto empty = load_world(World{});
+  ASSERT_FALSE(empty.ok());
+  EXPECT_EQ(empty.error().kind, ErrorKind::invalid_argument);
+  EXPECT_EQ(empty.error().message.rfind("world: ", 0), 0u) << empty.error().message;  // no name: "world"
   World world;
   world.features = {TerrainFeature::flat(4)};
   world.route = {0.3, 3};
-  EXPECT_TRUE(check_world(world).ok());
+  EXPECT_TRUE(load_world(world).ok());
   for (double v : {nan_value, inf_value, 0.0, -1.0, 1e308}) {
     World bad = world;
     bad.width = v;
-    EXPECT_FALSE(check_world(bad).ok()) << "width " << v;
+    EXPECT_FALSE(load_world(bad).ok()) << "width " << v;
     bad = world;
     bad.walk.fps = v;
-    EXPECT_FALSE(check_world(bad).ok()) << "fps " << v;
+    EXPECT_FALSE(load_world(bad).ok()) << "fps " << v;
     bad = world;
     bad.route.to = v;
-    EXPECT_FALSE(check_world(bad).ok()) << "route.to " << v;
+    EXPECT_FALSE(load_world(bad).ok()) << "route.to " << v;
   }
 }
 
@@ -96,10 +97,10 @@ TEST(WorldReaderContract, ShippedWorldsRoundTripThroughWriteWorld) {
     if (entry.path().extension() != ".xml") continue;
     auto w = read_world_file(entry.path().string());
     ASSERT_TRUE(w.ok()) << w.error().message;
-    const std::string written = write_world(*w);
+    const std::string written = write_world(w->world());
     auto again = read_world_string(written, "again.xml");
     ASSERT_TRUE(again.ok()) << entry.path() << ": " << again.error().message << "\n" << written;
-    EXPECT_EQ(write_world(*again), written) << entry.path();
+    EXPECT_EQ(write_world(again->world()), written) << entry.path();
   }
 }
 

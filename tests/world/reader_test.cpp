@@ -57,7 +57,7 @@ TEST(WorldSchema, BuiltInMatchesFile) {
 TEST(WorldReader, ReadsEveryField) {
   auto result = read_world_string(every_field, "every.xml");
   ASSERT_TRUE(result.ok()) << result.error().message;
-  const World& w = *result;
+  const World& w = result->world();
   EXPECT_EQ(w.name, "every field");
   EXPECT_DOUBLE_EQ(w.body.thigh, 0.45);
   EXPECT_DOUBLE_EQ(w.body.shank, 0.44);
@@ -114,38 +114,37 @@ TEST(WorldReader, ReadsEveryField) {
   EXPECT_DOUBLE_EQ(*w.inputs[1].step_length, 0.55);
   EXPECT_DOUBLE_EQ(*w.inputs[1].lift_height, 0.04);
   EXPECT_DOUBLE_EQ(*w.inputs[1].goal, 5);
-  ASSERT_TRUE(w.terrain.has_value());
-  EXPECT_DOUBLE_EQ(w.terrain->start_x(), -1);
-  EXPECT_NEAR(w.terrain->height_at(1.9), 0.5 + 3 * 0.17, 1e-12);  // on the top tread
+  EXPECT_DOUBLE_EQ(result->terrain().start_x(), -1);
+  EXPECT_NEAR(result->terrain().height_at(1.9), 0.5 + 3 * 0.17, 1e-12);  // on the top tread
 }
 
 TEST(WorldReader, DefaultsWhenAbsent) {
   auto w = read_world_string(R"(<world><terrain><flat length="4"/></terrain></world>)", "dir/plain.xml");
   ASSERT_TRUE(w.ok()) << w.error().message;
-  EXPECT_EQ(w->name, "plain");  // the file's stem
-  EXPECT_DOUBLE_EQ(w->route.from, 0.3);
-  EXPECT_DOUBLE_EQ(w->route.to, 3.7);
+  EXPECT_EQ(w->world().name, "plain");  // the file's stem
+  EXPECT_DOUBLE_EQ(w->world().route.from, 0.3);
+  EXPECT_DOUBLE_EQ(w->world().route.to, 3.7);
   const Body body;
-  EXPECT_EQ(w->body.step_length, body.step_length);
-  EXPECT_EQ(w->planner.lookahead, PlannerSettings{}.lookahead);
-  EXPECT_EQ(w->walk.fps, 30);
+  EXPECT_EQ(w->world().body.step_length, body.step_length);
+  EXPECT_EQ(w->world().planner.lookahead, PlannerSettings{}.lookahead);
+  EXPECT_EQ(w->world().walk.fps, 30);
 }
 
 TEST(WorldReader, LookaheadAuto) {
   auto w = read_world_string(
       R"(<world><planner lookahead="auto"/><terrain><flat length="4"/></terrain></world>)", "auto.xml");
   ASSERT_TRUE(w.ok()) << w.error().message;
-  EXPECT_EQ(w->planner.lookahead, 0);
+  EXPECT_EQ(w->world().planner.lookahead, 0);
 }
 
 TEST(WorldWriter, RoundTripsEveryField) {
   auto first = read_world_string(every_field, "every.xml");
   ASSERT_TRUE(first.ok()) << first.error().message;
-  const std::string text = write_world(*first);
+  const std::string text = write_world(first->world());
   auto second = read_world_string(text, "written.xml");
   ASSERT_TRUE(second.ok()) << second.error().message << "\n" << text;
-  EXPECT_EQ(write_world(*second), text);  // a fixed point
-  const World &a = *first, &b = *second;
+  EXPECT_EQ(write_world(second->world()), text);  // a fixed point
+  const World &a = first->world(), &b = second->world();
   EXPECT_EQ(a.name, b.name);
   EXPECT_EQ(a.body.thigh, b.body.thigh);
   EXPECT_NEAR(a.body.hip.min, b.body.hip.min, 1e-12);
@@ -181,7 +180,7 @@ TEST(WorldWriter, WritesOnlyWhatDiffersFromDefaults) {
   EXPECT_EQ(text.find("<planner"), std::string::npos) << text;
   auto back = read_world_string(text, "w.xml");
   ASSERT_TRUE(back.ok()) << back.error().message << "\n" << text;
-  EXPECT_EQ(back->name, world.name);
+  EXPECT_EQ(back->world().name, world.name);
 }
 
 TEST(WorldReader, EveryShippedWorldReads) {
@@ -304,18 +303,20 @@ TEST(WorldReader, OutOfRangeNumberIsNamed) {
   EXPECT_NE(w.error().message.find("length"), std::string::npos) << w.error().message;
 }
 
-TEST(CheckWorld, BuildsTheTerrain) {
+TEST(LoadWorld, BuildsTheTerrain) {
   World world;
   world.name = "built";
   world.features = {TerrainFeature::flat(2), TerrainFeature::stairs(2, 0.1, 0.4), TerrainFeature::flat(2)};
   world.route = {0.3, 4.0};
-  ASSERT_TRUE(check_world(world).ok());
-  ASSERT_TRUE(world.terrain.has_value());
-  EXPECT_DOUBLE_EQ(world.terrain->end_x(), 4.8);
+  auto loaded = load_world(world);
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  EXPECT_DOUBLE_EQ(loaded->terrain().end_x(), 4.8);
+  EXPECT_EQ(loaded->world().features.size(), 3u);
   world.body.thigh = -1;
-  auto status = check_world(world);
-  ASSERT_FALSE(status.ok());
-  EXPECT_NE(status.error().message.find("thigh"), std::string::npos);
+  auto refused = load_world(world);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("thigh"), std::string::npos);
+  EXPECT_EQ(refused.error().message.rfind("built: body attribute 'thigh'", 0), 0u) << refused.error().message;
 }
 
 }  // namespace

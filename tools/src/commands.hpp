@@ -57,8 +57,8 @@ inline constexpr const char* exit_codes_help =
     "3 no feasible plan (the message names the x where the walk is blocked); 1 anything else (I/O).\n"
     "A failed command never leaves a partial output file; an existing one stays as it was.";
 
-// Reads the world (printing the problems on failure); exit code in `exit_code` when it fails.
-std::optional<World> load_world(const std::string& path, int& exit_code);
+// Reads and checks the world file (printing the problems on failure); exit code in `exit_code` when it fails.
+std::optional<LoadedWorld> open_world(const std::string& path, int& exit_code);
 
 struct TimedWalk {
   Motion motion;
@@ -66,21 +66,21 @@ struct TimedWalk {
 };
 // Plans and synthesises the world's walk; prints the reason on failure: no plan (exit 3, naming the x where
 // the walk is blocked), invalid settings (exit 2).
-std::optional<TimedWalk> walk_world(const World& world, int& exit_code);
+std::optional<TimedWalk> walk_world(const LoadedWorld& loaded, int& exit_code);
 
-// A world read from its file with the overrides applied, and its walk.
+// A world read from its file with the overrides applied (and checked again with them), and its walk.
 struct WalkedWorld {
-  World world;
+  LoadedWorld loaded;
   TimedWalk walked;
 };
-// load_world, apply_overrides and walk_world in turn; nothing (and the exit code in `exit_code`) when one
-// fails, having printed why.
+// open_world, apply_overrides (then load_world, which checks the changed world) and walk_world in turn;
+// nothing (and the exit code in `exit_code`) when one fails, having printed why.
 std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOverrides& overrides,
                                          int& exit_code);
 
 // Writes a scene of the walk to `path` (format from `options.format` or the extension); prints why on
 // failure.
-int write_scene(const std::string& path, const World& world, const Motion& motion,
+int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion& motion,
                 const SceneOptions& options);
 
 // Writes `text` to `path` by way of a temporary file and a rename: on failure nothing is left at `path` and

@@ -113,28 +113,21 @@ void add_world_argument(CLI::App* command, std::string& world) {
       ->required();
 }
 
-std::optional<World> load_world(const std::string& path, int& exit_code) {
-  auto world = read_world_file(path);
-  if (!world) {
-    std::cerr << "stride: " << world.error().message << '\n';
-    exit_code = world.error().field == "io" ? exit_failure : exit_usage;
+std::optional<LoadedWorld> open_world(const std::string& path, int& exit_code) {
+  auto loaded = read_world_file(path);
+  if (!loaded) {
+    std::cerr << "stride: " << loaded.error().message << '\n';
+    exit_code = loaded.error().field == "io" ? exit_failure : exit_usage;
     return std::nullopt;
   }
-  return std::move(world).value();
+  return std::move(loaded).value();
 }
 
-std::optional<TimedWalk> walk_world(const World& world, int& exit_code) {
-  // Overrides may have changed settings the reader checked: check again (no lines: they came from options).
-  World checked = world;
-  if (auto status = check_world(checked); !status) {
-    std::cerr << "stride: with the options given, the world is not valid:\n"
-              << status.error().message << '\n';
-    exit_code = exit_usage;
-    return std::nullopt;
-  }
+std::optional<TimedWalk> walk_world(const LoadedWorld& loaded, int& exit_code) {
+  const World& world = loaded.world();
   const auto start = std::chrono::steady_clock::now();
-  auto motion = walk_route(*checked.terrain, checked.body, checked.planner, checked.route, checked.inputs,
-                           checked.walk);
+  auto motion =
+      walk_route(loaded.terrain(), world.body, world.planner, world.route, world.inputs, world.walk);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!motion) {
     const Error& e = motion.error();
@@ -159,16 +152,26 @@ std::optional<TimedWalk> walk_world(const World& world, int& exit_code) {
 
 std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOverrides& overrides,
                                          int& exit_code) {
-  auto world = load_world(path, exit_code);
-  if (!world) return std::nullopt;
-  apply_overrides(overrides, *world);
-  auto walked = walk_world(*world, exit_code);
+  auto read = open_world(path, exit_code);
+  if (!read) return std::nullopt;
+  // Overrides may change settings the reader checked: check again (no lines: they came from options).
+  World world = read->world();
+  apply_overrides(overrides, world);
+  auto loaded = load_world(std::move(world));
+  if (!loaded) {
+    std::cerr << "stride: with the options given, the world is not valid:\n"
+              << loaded.error().message << '\n';
+    exit_code = exit_usage;
+    return std::nullopt;
+  }
+  auto walked = walk_world(*loaded, exit_code);
   if (!walked) return std::nullopt;
-  return WalkedWorld{std::move(*world), std::move(*walked)};
+  return WalkedWorld{std::move(loaded).value(), std::move(*walked)};
 }
 
-int write_scene(const std::string& path, const World& world, const Motion& motion,
+int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion& motion,
                 const SceneOptions& options) {
+  const World& world = loaded.world();
   std::optional<x3d::Format> format;
   if (!options.format.empty()) {
     if (options.format == "x3d") format = x3d::Format::x3d;
@@ -196,8 +199,7 @@ int write_scene(const std::string& path, const World& world, const Motion& motio
     std::cerr << "stride: scene option " << status.error().field << ": " << status.error().message << '\n';
     return exit_usage;
   }
-  const Terrain& terrain = *world.terrain;
-  if (auto status = x3d::write_scene_file(path, terrain, motion, *format, exporter); !status) {
+  if (auto status = x3d::write_scene_file(path, loaded.terrain(), motion, *format, exporter); !status) {
     std::cerr << "stride: " << status.error().message << '\n';
     return exit_failure;
   }

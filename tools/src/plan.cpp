@@ -79,7 +79,8 @@ int run_plan(const PlanCommandOptions& options) {
   int exit_code = exit_ok;
   auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
-  std::cout << (options.json ? json(walked->world, walked->walked) : table(walked->world, walked->walked));
+  std::cout << (options.json ? json(walked->loaded.world(), walked->walked)
+                             : table(walked->loaded.world(), walked->walked));
   std::cout.flush();
   return std::cout ? exit_ok : exit_failure;
 }

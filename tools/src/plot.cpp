@@ -54,8 +54,9 @@ class Canvas {
   double x_min_, z_max_, scale_;
 };
 
-std::string svg(const World& world, const Motion& motion, const PlotCommandOptions& options) {
-  const Terrain& terrain = *world.terrain;
+std::string svg(const LoadedWorld& loaded, const Motion& motion, const PlotCommandOptions& options) {
+  const World& world = loaded.world();
+  const Terrain& terrain = loaded.terrain();
   const Body& body = motion.body;
   double z_low = 1e9, z_high = -1e9;
   for (const TerrainSegment& s : terrain.segments()) {
@@ -175,13 +176,14 @@ int run_plot(const PlotCommandOptions& options) {
   auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
   const Motion& motion = walked->walked.motion;
-  if (auto problem = write_file_atomically(options.output, svg(walked->world, motion, options));
+  if (auto problem = write_file_atomically(options.output, svg(walked->loaded, motion, options));
       !problem.empty()) {
     std::cerr << "stride: " << problem << '\n';
     return exit_failure;
   }
-  std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", walked->world.name.c_str(), step_count(motion),
-              motion.duration, format_seconds(walked->walked.seconds).c_str(), options.output.c_str());
+  std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", walked->loaded.world().name.c_str(),
+              step_count(motion), motion.duration, format_seconds(walked->walked.seconds).c_str(),
+              options.output.c_str());
   return exit_ok;
 }
 

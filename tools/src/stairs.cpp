@@ -64,11 +64,12 @@ World staircase(const StairsCommandOptions& o) {
 }
 
 int run_stairs(const StairsCommandOptions& options) {
-  World world = staircase(options);
-  if (auto status = check_world(world); !status) {
-    std::cerr << "stride: " << status.error().message << '\n';
+  auto loaded = load_world(staircase(options));
+  if (!loaded) {
+    std::cerr << "stride: " << loaded.error().message << '\n';
     return exit_usage;
   }
+  const World& world = loaded->world();
   if (ends_with(options.output, ".xml")) {
     // Through the reader once, so a world the reader would refuse is never written.
     const std::string text = write_world(world);
@@ -92,9 +93,9 @@ int run_stairs(const StairsCommandOptions& options) {
     return exit_usage;
   }
   int exit_code = exit_ok;
-  auto walked = walk_world(world, exit_code);
+  auto walked = walk_world(*loaded, exit_code);
   if (!walked) return exit_code;
-  if (int code = write_scene(options.output, world, walked->motion, options.scene); code != exit_ok)
+  if (int code = write_scene(options.output, *loaded, walked->motion, options.scene); code != exit_ok)
     return code;
   std::printf("%s: %zu steps, %.2f s of walking, planned in %s -> %s\n", world.name.c_str(),
               step_count(walked->motion), walked->motion.duration, format_seconds(walked->seconds).c_str(),

@@ -22,12 +22,12 @@ int run_walk(const WalkCommandOptions& options) {
   auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
   const Motion& motion = walked->walked.motion;
-  if (int code = write_scene(options.output, walked->world, motion, options.scene); code != exit_ok)
+  if (int code = write_scene(options.output, walked->loaded, motion, options.scene); code != exit_ok)
     return code;
   if (!options.quiet) {
     const double end_x = motion.footsteps.empty() ? 0.0 : motion.footsteps.back().hold.x;
     std::printf("%s: %zu steps, %.2f s of walking to x = %.2f m, planned in %s -> %s\n",
-                walked->world.name.c_str(), step_count(motion), motion.duration, end_x,
+                walked->loaded.world().name.c_str(), step_count(motion), motion.duration, end_x,
                 format_seconds(walked->walked.seconds).c_str(), options.output.c_str());
   }
   return exit_ok;

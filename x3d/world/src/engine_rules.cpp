@@ -1,9 +1,10 @@
 // The engine's rules applied to a world read from a file, each broken rule reported with the file, the line
-// of the element it concerns and the world-file name of the field.
+// of the element it concerns and the world-file name of the field; and load_world for worlds built in memory.
 
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "internal.hpp"
 #include "stride/step.hpp"
@@ -55,124 +56,136 @@ std::string body_problem(const std::string& prefix, const std::string& element, 
   return message;
 }
 
-}  // namespace
+// The problems of one check, each already "FILE:LINE: ...".
+using Problems = std::vector<std::string>;
 
-std::vector<std::string> check_engine_rules(World& world, const WorldLines& lines) {
-  std::vector<std::string> problems;
-  const std::string& file = lines.file;
-  auto at = [&](int line) { return where(file, line); };
+// The line of the element a message is about, or the <world> line when that element is absent.
+int line_or_world(int line, const WorldLines& lines) { return line ? line : lines.world; }
 
-  // Body.
-  for (const Error& e : world.body.validate()) {
-    problems.push_back(body_problem(at(lines.body ? lines.body : lines.world), "body", e));
+// The terrain's problem, on the line of the feature it names ("terrain feature 3 ...") when there is one.
+std::string terrain_problem(const Error& e, const WorldLines& lines) {
+  int line = lines.terrain;
+  const std::string marker = "terrain feature ";
+  if (e.field.starts_with(marker)) {
+    const std::size_t index = static_cast<std::size_t>(std::atoi(e.field.c_str() + marker.size()));
+    if (index >= 1 && index <= lines.features.size()) line = lines.features[index - 1];
   }
+  return where(lines.file, line) + e.message;
+}
 
-  // Terrain.
-  world.terrain.reset();
-  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
-  if (!terrain) {
-    const Error& e = terrain.error();
-    int line = lines.terrain;
-    const std::string marker = "terrain feature ";
-    if (e.field.starts_with(marker)) {
-      const std::size_t index = static_cast<std::size_t>(std::atoi(e.field.c_str() + marker.size()));
-      if (index >= 1 && index <= lines.features.size()) line = lines.features[index - 1];
-    }
-    problems.push_back(at(line) + e.message);
-  } else {
-    world.terrain = std::move(*terrain);
-  }
+void check_settings(const World& world, const WorldLines& lines, Problems& problems) {
   if (!std::isfinite(world.width) || world.width <= 0 || world.width > 100) {
-    problems.push_back(at(lines.terrain) + "terrain attribute 'width': must be in (0, 100] m");
+    problems.push_back(where(lines.file, lines.terrain) + "terrain attribute 'width': must be in (0, 100] m");
   }
-
-  // Planner and motion.
   if (auto status = validate(world.planner); !status) {
     const Error& e = status.error();
     const bool weight = e.field.find("weights") != std::string::npos;
-    const int line = weight && lines.weights ? lines.weights : lines.planner ? lines.planner : lines.world;
-    problems.push_back(at(line) + (weight ? "weights" : "planner") + " attribute '" + attribute_for(e.field) +
-                       "': " + e.message);
+    const int line = weight && lines.weights ? lines.weights : line_or_world(lines.planner, lines);
+    problems.push_back(where(lines.file, line) + (weight ? "weights" : "planner") + " attribute '" +
+                       attribute_for(e.field) + "': " + e.message);
   }
   if (!std::isfinite(world.walk.fps) || world.walk.fps < 1 || world.walk.fps > 1000) {
     char text[64];
     std::snprintf(text, sizeof text, "%g", world.walk.fps);
-    problems.push_back(at(lines.motion ? lines.motion : lines.world) + "motion attribute 'fps': is " + text +
-                       "; it must be in [1, 1000] frames per second");
+    problems.push_back(where(lines.file, line_or_world(lines.motion, lines)) + "motion attribute 'fps': is " +
+                       text + "; it must be in [1, 1000] frames per second");
   }
+}
 
-  // Route: valid by the planner's rules, inside the terrain, and the start standable.
-  const int route_line = lines.route ? lines.route : lines.world;
+// Valid by the planner's rules, inside the terrain, and the start standable (that last only when nothing
+// else is wrong: it needs a valid body). `terrain` is null when the terrain did not build.
+void check_route(const World& world, const Terrain* terrain, const WorldLines& lines, Problems& problems) {
+  const std::string at = where(lines.file, line_or_world(lines.route, lines));
+  char text[200];
   if (auto status = validate(world.route); !status) {
-    problems.push_back(at(route_line) + "route attribute '" + attribute_for(status.error().field) +
+    problems.push_back(at + "route attribute '" + attribute_for(status.error().field) +
                        "': " + status.error().message);
-  } else if (!world.terrain && lines.route == 0) {
+  } else if (!terrain && lines.route == 0) {
     // The terrain did not build, so the route's defaults could not be set: nothing more to say about it.
   } else if (world.route.to <= world.route.from) {
-    char text[160];
     std::snprintf(text, sizeof text,
                   "route attribute 'to': %g must be ahead of 'from' (%g): walks go forward, +x",
                   world.route.to, world.route.from);
-    problems.push_back(at(route_line) + text);
-  } else if (world.terrain) {
-    const double lo = world.terrain->start_x(), hi = world.terrain->end_x();
-    char text[200];
+    problems.push_back(at + text);
+  } else if (terrain) {
+    const double lo = terrain->start_x(), hi = terrain->end_x();
     if (world.route.from < lo || world.route.from > hi) {
       std::snprintf(text, sizeof text, "route attribute 'from': %g is outside the terrain [%g, %g]",
                     world.route.from, lo, hi);
-      problems.push_back(at(route_line) + text);
+      problems.push_back(at + text);
     } else if (world.route.to < lo || world.route.to > hi) {
       std::snprintf(text, sizeof text, "route attribute 'to': %g is outside the terrain [%g, %g]",
                     world.route.to, lo, hi);
-      problems.push_back(at(route_line) + text);
-    } else if (problems.empty() && !foothold_at(*world.terrain, world.body, world.route.from)) {
+      problems.push_back(at + text);
+    } else if (problems.empty() && !foothold_at(*terrain, world.body, world.route.from)) {
       std::snprintf(
           text, sizeof text,
           "route attribute 'from': the feet cannot stand at x = %g (the sole, with the edge margin, "
           "is not wholly on one level surface)",
           world.route.from);
-      problems.push_back(at(route_line) + text);
+      problems.push_back(at + text);
     }
   }
+}
 
-  // Inputs: in time order, and each leaves a valid body.
+// In time order, and each leaves a valid body.
+void check_inputs(const World& world, const Terrain* terrain, const WorldLines& lines, Problems& problems) {
   Body body = world.body;
   for (std::size_t i = 0; i < world.inputs.size(); ++i) {
     const WalkInput& input = world.inputs[i];
-    const int line = i < lines.inputs.size() ? lines.inputs[i] : lines.world;
+    const std::string at = where(lines.file, i < lines.inputs.size() ? lines.inputs[i] : lines.world);
     if (!std::isfinite(input.at) || input.at < 0) {
-      problems.push_back(at(line) + "input attribute 'at': must be a time >= 0 s");
+      problems.push_back(at + "input attribute 'at': must be a time >= 0 s");
     } else if (i > 0 && input.at < world.inputs[i - 1].at) {
-      problems.push_back(at(line) +
-                         "input attribute 'at': inputs must be in time order (this one is earlier " +
+      problems.push_back(at + "input attribute 'at': inputs must be in time order (this one is earlier " +
                          "than the one before it)");
     }
     if (input.speed) body.speed = *input.speed;
     if (input.step_length) body.step_length = *input.step_length;
     if (input.lift_height) body.lift_height = *input.lift_height;
-    for (const Error& e : body.validate()) problems.push_back(body_problem(at(line), "input", e));
+    for (const Error& e : body.validate()) problems.push_back(body_problem(at, "input", e));
     if (input.goal) {
       if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
-        problems.push_back(at(line) + "input attribute 'goal': " + status.error().message);
-      } else if (world.terrain &&
-                 (*input.goal < world.terrain->start_x() || *input.goal > world.terrain->end_x())) {
-        problems.push_back(at(line) + "input attribute 'goal': outside the terrain");
+        problems.push_back(at + "input attribute 'goal': " + status.error().message);
+      } else if (terrain && (*input.goal < terrain->start_x() || *input.goal > terrain->end_x())) {
+        problems.push_back(at + "input attribute 'goal': outside the terrain");
       }
     }
   }
-  return problems;
+}
+
+}  // namespace
+
+Error world_error(const std::vector<std::string>& problems, std::string field) {
+  std::string message;
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    if (i) message += '\n';
+    message += problems[i];
+  }
+  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+}
+
+Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, const WorldLines& lines) {
+  Problems problems;
+  for (const Error& e : world.body.validate()) {
+    problems.push_back(body_problem(where(lines.file, line_or_world(lines.body, lines)), "body", e));
+  }
+  if (!terrain) problems.push_back(terrain_problem(terrain.error(), lines));
+  const Terrain* built = terrain ? &*terrain : nullptr;
+  check_settings(world, lines, problems);
+  check_route(world, built, lines, problems);
+  check_inputs(world, built, lines, problems);
+  if (!problems.empty()) return world_error(problems);
+  return Access::make(std::move(world), std::move(terrain).value());
 }
 
 }  // namespace world_detail
 
-Status check_world(World& world) {
+Result<LoadedWorld> load_world(World world) {
   world_detail::WorldLines lines;
   lines.file = world.name.empty() ? std::string("world") : world.name;
-  auto problems = world_detail::check_engine_rules(world, lines);
-  if (problems.empty()) return Ok{};
-  std::string message;
-  for (std::size_t i = 0; i < problems.size(); ++i) message += (i ? "\n" : "") + problems[i];
-  return Error{ErrorKind::invalid_argument, message, "world", std::nan(""), -1};
+  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
+  return world_detail::check_engine_rules(std::move(world), std::move(terrain), lines);
 }
 
 }  // namespace stride

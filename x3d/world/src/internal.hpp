@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the world reader's source files (world_reader*.cpp); not part of the public API.
+// Shared by the world module's source files (x3d/world/src/); not part of the public API.
 
 #include <string>
 #include <vector>
@@ -16,12 +16,23 @@ struct WorldLines {
   std::vector<int> inputs;    // one per input
 };
 
+// The one way a LoadedWorld is made: by check_engine_rules, once every rule holds.
+struct Access {
+  static LoadedWorld make(World world, Terrain terrain) {
+    return LoadedWorld(std::move(world), std::move(terrain));
+  }
+};
+
 // "FILE:LINE: " (or "FILE: " when the line is unknown).
 std::string where(const std::string& file, int line);
 
-// Builds world.terrain and checks the world by the engine's rules; one message per problem, each naming the
-// file, the line and the field (by its world-file attribute name).
-std::vector<std::string> check_engine_rules(World& world, const WorldLines& lines);
+// One invalid_argument Error whose message has one line per problem.
+Error world_error(const std::vector<std::string>& problems, std::string field = "world");
+
+// Checks the world by the engine's rules, given its terrain as built from its features (or why that failed):
+// the checked world, or one message per problem, each naming the file, the line and the field (by its
+// world-file attribute name).
+Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, const WorldLines& lines);
 
 // Shortest decimal text that reads back to the same double.
 std::string format_number(double value);

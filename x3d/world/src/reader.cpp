@@ -32,15 +32,7 @@ std::string where(const std::string& file, int line) {
 namespace {
 
 using world_detail::where;
-
-Error world_error(std::vector<std::string> problems, std::string field = "world") {
-  std::string message;
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    if (i) message += '\n';
-    message += problems[i];
-  }
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
-}
+using world_detail::world_error;
 
 // Collects libxml2's errors as "FILE:LINE: message" (libxml2 would otherwise print them to stderr).
 struct ErrorCollector {
@@ -309,41 +301,43 @@ void read_planner(ElementReader& r, const xmlNode* node, PlannerSettings& planne
   }
 }
 
+// One terrain feature, made by TerrainFeature's own constructors (Terrain::from_features checks the values).
 std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node) {
   const std::string kind = element_name(node);
-  TerrainFeature f;
+  double length = 0, rise = 0, tread = 0, height = 0;
   if (kind == "flat") {
-    f.kind = TerrainFeature::Kind::flat;
-    r.number("length", f.length);
-  } else if (kind == "step") {
-    f.kind = TerrainFeature::Kind::step;
-    r.number("rise", f.rise);
-  } else if (kind == "stairs") {
-    f.kind = TerrainFeature::Kind::stairs;
+    r.number("length", length);
+    return TerrainFeature::flat(length);
+  }
+  if (kind == "step") {
+    r.number("rise", rise);
+    return TerrainFeature::step(rise);
+  }
+  if (kind == "stairs") {
     long long count = 0;
     r.integer("count", count, 1, 10000);
-    f.count = static_cast<int>(count);
-    r.number("rise", f.rise);
-    r.number("tread", f.tread);
-  } else if (kind == "block") {
-    f.kind = TerrainFeature::Kind::block;
-    r.number("length", f.length);
-    r.number("height", f.height);
-  } else if (kind == "gap") {
-    f.kind = TerrainFeature::Kind::gap;
-    r.number("length", f.length);
-  } else if (kind == "profile") {
-    f.kind = TerrainFeature::Kind::profile;
+    r.number("rise", rise);
+    r.number("tread", tread);
+    return TerrainFeature::stairs(static_cast<int>(count), rise, tread);
+  }
+  if (kind == "block") {
+    r.number("length", length);
+    r.number("height", height);
+    return TerrainFeature::block(length, height);
+  }
+  if (kind == "gap") {
+    r.number("length", length);
+    return TerrainFeature::gap(length);
+  }
+  if (kind == "profile") {
     auto points = r.points("points");
     if (!points) return std::nullopt;
-    f.points = std::move(*points);
-  } else {
-    return std::nullopt;  // the schema allows no other
+    return TerrainFeature::profile(std::move(*points));
   }
-  return f;
+  return std::nullopt;  // the schema allows no other
 }
 
-Result<World> convert(const xmlNode* root, const std::string& file) {
+Result<LoadedWorld> convert(const xmlNode* root, const std::string& file) {
   std::vector<std::string> problems;
   World world;
   world_detail::WorldLines lines;
@@ -403,24 +397,21 @@ Result<World> convert(const xmlNode* root, const std::string& file) {
       lines.inputs.push_back(r.line());
     }
   }
-  if (!problems.empty()) return world_error(std::move(problems));
-  // Route defaults need the terrain's extent: build it first (check_engine_rules builds it again, cheaply).
-  if (!has_route_from || !has_route_to) {
-    if (auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height)) {
-      const double lo = terrain->start_x(), hi = terrain->end_x();
-      const double margin = std::min(0.3, (hi - lo) / 4);
-      if (!has_route_from) world.route.from = lo + margin;
-      if (!has_route_to) world.route.to = hi - margin;
-    }
+  if (!problems.empty()) return world_error(problems);
+  // Route defaults need the terrain's extent: build it before the checks, which take it as built.
+  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
+  if (terrain) {
+    const double lo = terrain->start_x(), hi = terrain->end_x();
+    const double margin = std::min(0.3, (hi - lo) / 4);
+    if (!has_route_from) world.route.from = lo + margin;
+    if (!has_route_to) world.route.to = hi - margin;
   }
-  problems = world_detail::check_engine_rules(world, lines);
-  if (!problems.empty()) return world_error(std::move(problems));
-  return world;
+  return world_detail::check_engine_rules(std::move(world), std::move(terrain), lines);
 }
 
 }  // namespace
 
-Result<World> read_world_string(const std::string& text, const std::string& name_for_messages) {
+Result<LoadedWorld> read_world_string(const std::string& text, const std::string& name_for_messages) {
   const std::string& file = name_for_messages;
   if (text.size() > max_world_bytes) {
     return world_error({where(file, 0) + "the file is " + std::to_string(text.size()) +
@@ -447,7 +438,7 @@ Result<World> read_world_string(const std::string& text, const std::string& name
   if (!doc || !collector.problems.empty()) {
     if (collector.problems.empty())
       collector.problems.push_back(where(file, 0) + "not a well-formed XML document");
-    return world_error(std::move(collector.problems));
+    return world_error(collector.problems);
   }
   if (doc->intSubset != nullptr || doc->extSubset != nullptr) {
     return world_error({where(file, 1) + "DOCTYPE declarations are not allowed in world files"});
@@ -473,14 +464,14 @@ Result<World> read_world_string(const std::string& text, const std::string& name
   const int valid = xmlSchemaValidateDoc(validator.get(), doc.get());
   if (valid != 0 || !collector.problems.empty()) {
     if (collector.problems.empty()) collector.problems.push_back(where(file, 0) + "does not match world.xsd");
-    return world_error(std::move(collector.problems));
+    return world_error(collector.problems);
   }
   const xmlNode* root = xmlDocGetRootElement(doc.get());
   if (root == nullptr) return world_error({where(file, 0) + "the document is empty"});
   return convert(root, file);
 }
 
-Result<World> read_world_file(const std::string& path) {
+Result<LoadedWorld> read_world_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return Error{ErrorKind::invalid_argument,

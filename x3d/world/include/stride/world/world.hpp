@@ -1,10 +1,10 @@
 #pragma once
-// World files: a walk described in XML (worlds/*.xml, schema worlds/world.xsd) — the terrain, the body, the
-// planner, the route and the user's commands while walking.
+// World files (stride::world): a walk described in XML (worlds/*.xml, schema worlds/world.xsd) — the terrain,
+// the body, the planner, the route and the user's commands while walking.
 //
 //   <world name="staircase">
-//     <body thigh="0.425" stepLength="0.65" maxHeelRise="35"/>    every Body field, camelCase, angles in
-//     degrees <planner lookahead="3" search="paper">                      every PlannerSettings field
+//     <body thigh="0.425" stepLength="0.65" maxHeelRise="35"/>    every Body field, camelCase, angles in degrees
+//     <planner lookahead="3" search="paper">                      every PlannerSettings field
 //       <weights perStep="1" lengthDeviation="2" climb="3" drop="1.5"/>
 //     </planner>
 //     <motion fps="30"/>                                          WalkOptions
@@ -27,8 +27,10 @@
 //
 // Safety: the parser never loads external entities, DTDs or anything from the network, refuses any DOCTYPE
 // (so no entity expansion), and refuses input over max_world_bytes.
+//
+// This module knows world files only; the scene (stride::x3d) is made from a Terrain and a Motion and knows
+// nothing of them.
 
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,7 @@ namespace stride {
 
 inline constexpr std::size_t max_world_bytes = 16u << 20;  // 16 MiB
 
+// What a world file says, as plain data (not yet checked: see LoadedWorld).
 struct World {
   std::string name;
   std::vector<TerrainFeature> features;  // in order along the walk
@@ -53,22 +56,40 @@ struct World {
   WalkOptions walk;
   Route route;
   std::vector<WalkInput> inputs;  // ordered by `at`
-  // Built from `features` by the reader (and by check_world); empty until then.
-  std::optional<Terrain> terrain;
 };
 
-// Reads and checks a world file. Error kind invalid_argument (bad file or world) or, when the file cannot be
-// read, with field "io". The message has one line per problem, each "FILE:LINE: ...".
-Result<World> read_world_file(const std::string& path);
+namespace world_detail {
+struct Access;
+}
+
+// A world that passed every check, with the Terrain built from its features. Only the readers and
+// load_world make one, so there is no half-checked or half-built world: to change a field, copy world(),
+// change it and load_world() the copy.
+class LoadedWorld {
+ public:
+  const World& world() const { return world_; }
+  const Terrain& terrain() const { return terrain_; }
+
+ private:
+  friend struct world_detail::Access;
+  LoadedWorld(World world, Terrain terrain) : world_(std::move(world)), terrain_(std::move(terrain)) {}
+  World world_;
+  Terrain terrain_;
+};
+
+// Reads and checks a world file. Error kind invalid_argument (bad file or world; one line per problem, each
+// "FILE:LINE: ...") or io (the file cannot be read; the message names the path).
+Result<LoadedWorld> read_world_file(const std::string& path);
 // The same for text in memory; `name_for_messages` stands for the file name in messages.
-Result<World> read_world_string(const std::string& text, const std::string& name_for_messages);
+Result<LoadedWorld> read_world_string(const std::string& text, const std::string& name_for_messages);
+
+// Checks a world built in memory (a generated one, or one changed after reading) by the engine's rules and
+// builds its terrain. Messages have no lines and begin with the world's name ("world" when it has none).
+Result<LoadedWorld> load_world(World world);
 
 // Writes the world as a world file (a document read_world_string accepts and reads back to the same world).
 // Body, planner and motion fields equal to their defaults are left out.
 std::string write_world(const World& world);
-
-// Builds world.terrain from the features and checks the world by the engine's rules (messages without lines).
-Status check_world(World& world);
 
 // The schema (worlds/world.xsd), built into the library.
 const char* world_schema();
