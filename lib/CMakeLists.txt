@@ -1,6 +1,8 @@
 # stride::motion — the motion engine: terrain, body, leg IK, keyframes, swing curves, footstep planner.
 # C++ standard library and GLM only; no file I/O.
-file(GLOB MOTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The footstep planner's sources live in src/planner/ (its internal header beside them).
+file(GLOB MOTION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/src/planner/*.cpp)
 add_library(stride_motion ${MOTION_SOURCES})
 add_library(stride::motion ALIAS stride_motion)
 set_target_properties(stride_motion PROPERTIES EXPORT_NAME motion OUTPUT_NAME stride_motion)

@@ -4,8 +4,7 @@
 //     StepCache as the planners for each step's feasibility, so a course's steps are synthesised once for all
 //     five searches (StepCacheAgreesWithTheEngine checks the cache against synthesise_step itself).
 //   - The cost-optimal planner must reach the goal on every course where one does, and report no way (naming
-//   the
-//     furthest reachable foothold, the same one the exhaustive search finds) on the rest.
+//     the furthest reachable foothold, the same one the exhaustive search finds) on the rest.
 //   - The paper's planner with n = 1, 3, 5 runs on the same courses; its success rates are printed; it never
 //     succeeds where no way exists.
 //   - Every successful plan is synthesised with walk() and the walk must pass check_walk.
@@ -100,93 +99,111 @@ TEST(PlannerCourses, StepCacheAgreesWithTheEngine) {
   EXPECT_GT(feasible, 0);
 }
 
-TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasured) {
-  const Body body;
-  testing::CourseGenerator generator(20240611);
+constexpr int lookaheads[3] = {1, 3, 5};
+
+// What the course test counts over all courses.
+struct Tally {
   int ways = 0, optimal_ok = 0;
   int paper_ok[3] = {0, 0, 0};
-  const int lookaheads[3] = {1, 3, 5};
   int walks = 0, walk_failures = 0;
   std::size_t syntheses = 0;
   std::map<std::string, int> failing_kinds;
   double exhaustive_seconds = 0, planner_seconds = 0;
+};
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// One course: the exhaustive search's verdict, the optimal planner against it, the paper planner for each n,
+// and every distinct plan walked and checked frame by frame.
+void run_course(const testing::Course& course, const Body& body, Tally& tally) {
+  const Terrain terrain = Terrain::from_features(course.features).value();
+  const Route route{course.from, course.to};
+  StepCache cache(terrain, body, route.from, test_resolution);
+  const auto t0 = std::chrono::steady_clock::now();
+  const Exhaustive truth = exhaustive_search(terrain, body, route, test_resolution, cache);
+  tally.exhaustive_seconds += seconds_since(t0);
+  tally.syntheses += truth.syntheses;
+  tally.ways += truth.reachable;
+
   std::set<std::vector<double>> walked;  // plans already walked on this course
-  for (int i = 0; i < course_count; ++i) {
-    const testing::Course course = generator.next(i % 10 == 9 ? 2 : 1);
-    const Terrain terrain = Terrain::from_features(course.features).value();
-    const Route route{course.from, course.to};
-    SCOPED_TRACE("course " + std::to_string(i) + ": " + course.description);
-    StepCache cache(terrain, body, route.from, test_resolution);
-    const auto t0 = std::chrono::steady_clock::now();
-    const Exhaustive truth = exhaustive_search(terrain, body, route, test_resolution, cache);
-    const auto t1 = std::chrono::steady_clock::now();
-    exhaustive_seconds += std::chrono::duration<double>(t1 - t0).count();
-    syntheses += truth.syntheses;
-    ways += truth.reachable;
+  auto check_walk_of = [&](const Plan& plan, const char* who) {
+    std::vector<double> xs;
+    for (const Foothold& f : plan.footholds) xs.push_back(f.x);
+    if (!walked.insert(xs).second) return;
+    const Result<Motion> motion = walk(terrain, body, xs);
+    ASSERT_TRUE(motion.ok()) << who << ": " << motion.error().message;
+    ++tally.walks;
+    const auto failures = testing::check_walk(terrain, *motion);
+    if (!failures.empty()) {
+      ++tally.walk_failures;
+      ++tally.failing_kinds[course.description.substr(0, course.description.find(' '))];
+    }
+    EXPECT_TRUE(failures.empty()) << who << " walk fails check_walk:\n" << testing::join(failures);
+  };
 
-    PlannerSettings settings;
-    settings.resolution = test_resolution;
-    auto check_walk_of = [&](const Plan& plan, const char* who) {
-      std::vector<double> xs;
-      for (const Foothold& f : plan.footholds) xs.push_back(f.x);
-      if (!walked.insert(xs).second) return;
-      const Result<Motion> motion = walk(terrain, body, xs);
-      ASSERT_TRUE(motion.ok()) << who << ": " << motion.error().message;
-      ++walks;
-      const auto failures = testing::check_walk(terrain, *motion);
-      if (!failures.empty()) {
-        ++walk_failures;
-        ++failing_kinds[course.description.substr(0, course.description.find(' '))];
-      }
-      EXPECT_TRUE(failures.empty()) << who << " walk fails check_walk:\n" << testing::join(failures);
-    };
-
-    walked.clear();
-    settings.search = Search::optimal;
-    const auto t2 = std::chrono::steady_clock::now();
-    const Result<Plan> optimal = plan_route(terrain, body, settings, route, cache);
-    planner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
-    if (truth.reachable) {
-      EXPECT_TRUE(optimal.ok()) << optimal.error().message;
-    } else {
-      ASSERT_FALSE(optimal.ok());
-      EXPECT_EQ(optimal.error().kind, ErrorKind::no_plan);
-      EXPECT_NEAR(optimal.error().x, truth.furthest, 1e-9) << optimal.error().message;
-    }
-    if (optimal.ok()) {
-      ++optimal_ok;
-      check_walk_of(*optimal, "optimal");
-    }
-    settings.search = Search::paper;
-    for (int n = 0; n < 3; ++n) {
-      settings.lookahead = lookaheads[n];
-      const auto t3 = std::chrono::steady_clock::now();
-      const Result<Plan> paper = plan_route(terrain, body, settings, route, cache);
-      planner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t3).count();
-      if (!paper.ok()) {
-        EXPECT_EQ(paper.error().kind, ErrorKind::no_plan);
-        continue;
-      }
-      EXPECT_TRUE(truth.reachable);
-      ++paper_ok[n];
-      check_walk_of(*paper, "paper");
-    }
+  PlannerSettings settings;
+  settings.resolution = test_resolution;
+  settings.search = Search::optimal;
+  const auto t2 = std::chrono::steady_clock::now();
+  const Result<Plan> optimal = plan_route(terrain, body, settings, route, cache);
+  tally.planner_seconds += seconds_since(t2);
+  if (truth.reachable) {
+    EXPECT_TRUE(optimal.ok()) << optimal.error().message;
+  } else {
+    ASSERT_FALSE(optimal.ok());
+    EXPECT_EQ(optimal.error().kind, ErrorKind::no_plan);
+    EXPECT_NEAR(optimal.error().x, truth.furthest, 1e-9) << optimal.error().message;
   }
+  if (optimal.ok()) {
+    ++tally.optimal_ok;
+    check_walk_of(*optimal, "optimal");
+  }
+  settings.search = Search::paper;
+  for (int n = 0; n < 3; ++n) {
+    settings.lookahead = lookaheads[n];
+    const auto t3 = std::chrono::steady_clock::now();
+    const Result<Plan> paper = plan_route(terrain, body, settings, route, cache);
+    tally.planner_seconds += seconds_since(t3);
+    if (!paper.ok()) {
+      EXPECT_EQ(paper.error().kind, ErrorKind::no_plan);
+      continue;
+    }
+    EXPECT_TRUE(truth.reachable);
+    ++tally.paper_ok[n];
+    check_walk_of(*paper, "paper");
+  }
+}
+
+void print_tally(const Tally& t) {
   std::printf("[ courses  ] %d courses, a way exists on %d (exhaustive search, %zu steps asked)\n",
-              course_count, ways, syntheses);
+              course_count, t.ways, t.syntheses);
   std::printf(
       "[ time     ] exhaustive search %.1f s, planners %.1f s (all four, sharing one StepCache per course)\n",
-      exhaustive_seconds, planner_seconds);
-  std::printf("[ optimal  ] reached the goal on %d of %d\n", optimal_ok, ways);
+      t.exhaustive_seconds, t.planner_seconds);
+  std::printf("[ optimal  ] reached the goal on %d of %d\n", t.optimal_ok, t.ways);
   for (int n = 0; n < 3; ++n) {
-    std::printf("[ paper n=%d] reached the goal on %d of %d (%.1f%%)\n", lookaheads[n], paper_ok[n], ways,
-                ways ? 100.0 * paper_ok[n] / ways : 0.0);
+    std::printf("[ paper n=%d] reached the goal on %d of %d (%.1f%%)\n", lookaheads[n], t.paper_ok[n], t.ways,
+                t.ways ? 100.0 * t.paper_ok[n] / t.ways : 0.0);
   }
-  std::printf("[ walks    ] %d synthesised, %d fail check_walk", walks, walk_failures);
-  for (const auto& [kind, count] : failing_kinds) std::printf(" (%s first: %d)", kind.c_str(), count);
+  std::printf("[ walks    ] %d synthesised, %d fail check_walk", t.walks, t.walk_failures);
+  for (const auto& [kind, count] : t.failing_kinds) std::printf(" (%s first: %d)", kind.c_str(), count);
   std::printf("\n");
-  EXPECT_EQ(optimal_ok, ways);
-  EXPECT_GT(walks, 0);
+}
+
+TEST(PlannerCourses, OptimalFindsAWayWhereverOneExistsAndThePaperPlannerIsMeasured) {
+  const Body body;
+  testing::CourseGenerator generator(20240611);
+  Tally tally;
+  for (int i = 0; i < course_count; ++i) {
+    const testing::Course course = generator.next(i % 10 == 9 ? 2 : 1);
+    SCOPED_TRACE("course " + std::to_string(i) + ": " + course.description);
+    run_course(course, body, tally);
+  }
+  print_tally(tally);
+  EXPECT_EQ(tally.optimal_ok, tally.ways);
+  EXPECT_GT(tally.walks, 0);
 }
 
 }  // namespace

@@ -7,10 +7,9 @@
 // to) pair and kept (StepCache).
 //
 //   Search::paper    the paper's planner: candidates for the next step in order of closeness to the target
-//   step
-//                    length, n steps ahead depth first, backing up to step i-1 when step i has no feasible
-//                    foothold; the first feasible n-step plan is taken, its first step committed, and
-//                    planning starts again from there.
+//                    step length, n steps ahead depth first, backing up to step i-1 when step i has no
+//                    feasible foothold; the first feasible n-step plan is taken, its first step committed,
+//                    and planning starts again from there.
 //   Search::optimal  beyond the paper (its §6 future work): the plan of least cost to the goal over the whole
 //                    route, each step's feasibility computed once and reused. Finds a way wherever one exists
 //                    among the candidates, and says so, naming the x where the walk cannot go on, where none
@@ -29,42 +28,33 @@
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
 //     tried by increasing |length - target|; on a tie the longer step first.
 //   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
-//   rounded
-//     to the grid, or anywhere beyond it when no foot can stand there). A route whose start already reaches
-//     the goal has no steps.
+//     rounded to the grid, or anywhere beyond it when no foot can stand there). A route whose start already
+//     reaches the goal has no steps.
 //   Automatic look-ahead (lookahead 0, automatic_lookahead()).  Counted again before every committed step:
-//   the
-//     terrain breaks (ends of level surfaces: risers, block sides, gap edges, slopes) within 3 preferred step
-//     lengths ahead of the standing foot. None: smooth ground, n = 5; one or two: n = 3; three or more: rough
-//     ground, n = 2 (the paper: 2-3 usually, 4-5 on flat ground, fewer on rough).
+//     the terrain breaks (ends of level surfaces: risers, block sides, gap edges, slopes) within 3 preferred
+//     step lengths ahead of the standing foot. None: smooth ground, n = 5; one or two: n = 3; three or more:
+//     rough ground, n = 2 (the paper: 2-3 usually, 4-5 on flat ground, fewer on rough).
 //   Cost (optimal planner).  Each step costs weights.per_step + weights.length_deviation * |length -
-//   preferred|
-//     + weights.climb * max(0, rise) + weights.drop * max(0, -rise), rise being the height change of the
-//     foot. The plan minimises the sum over the route (A* with an admissible, consistent estimate from steps
-//     and length deviation alone, so the result is a least-cost plan among the candidates).
+//     preferred| + weights.climb * max(0, rise) + weights.drop * max(0, -rise), rise being the height change
+//     of the foot. The plan minimises the sum over the route (A* with an admissible, consistent estimate from
+//     steps and length deviation alone, so the result is a least-cost plan among the candidates).
 //   Budgets.  Every planning call (one committed step of the paper planner, the whole route of the optimal
-//   one)
-//     stops after node_budget search nodes or time_budget seconds and fails with ErrorKind::no_plan saying
-//     which ran out. Paper planner: a node is one visit of a foothold in the depth-first search. Optimal: one
-//     foothold taken off the open list. The optimal search only considers footholds from route.from to one
-//     longest step beyond the goal, so it ends even with an unlimited budget. The clock is read at every
-//     node and after every step synthesis (a paper-planner node may synthesise tens of candidate steps), so
-//     a time budget is overrun by at most about one synthesise_step call: measured (api_contract_test,
-//     PlannerBudget.OneMillisecondBudget..., release build, loaded 2-core machine) a 1 ms budget ends after
-//     7.4 ms with either search, the longest single step synthesis on that terrain (a step at a 1 m wall)
-//     taking 9.8 ms (a flat step takes under 0.1 ms, README). Before, with the clock read every 16 nodes,
-//     it ended after 3 s (paper) and 0.3 s (optimal). The search a time budget ends depends on the machine's
-//     speed; for reproducible plans use a node budget and a generous time budget.
+//     one) stops after node_budget search nodes or time_budget seconds and fails with ErrorKind::no_plan
+//     saying which ran out. Paper planner: a node is one visit of a foothold in the depth-first search.
+//     Optimal: one foothold taken off the open list. The optimal search only considers footholds from
+//     route.from to one longest step beyond the goal, so it ends even with an unlimited budget. The clock is
+//     read at every node and after every step synthesis (a paper-planner node may synthesise tens of
+//     candidate steps), so a time budget is overrun by at most about one synthesise_step call (README,
+//     Footstep planner, has the measurements). The search a time budget ends depends on the machine's speed;
+//     for reproducible plans use a node budget and a generous time budget.
 //   Stuck.  When no plan exists the planners fail with ErrorKind::no_plan, Error::x the x where the walk
-//   cannot
-//     go on: for the paper planner the foothold it stands on (it committed to it), for the optimal one the
-//     furthest foothold reachable from the start.
+//     cannot go on: for the paper planner the foothold it stands on (it committed to it), for the optimal one
+//     the furthest foothold reachable from the start.
 
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 #include "stride/body.hpp"
@@ -133,10 +123,9 @@ Status validate(const Route& route);
 
 // The step lengths candidates are drawn from, m, and why:
 //   min = min(0.5 * foot length, preferred): shorter steps are shuffles, not steps.
-//   max = max(2 * leg length * sin(|hip.min|), preferred), at most 1.6 * leg length: at keyframe 2 of a flat
-//   or
-//     upward step the trailing leg is straight, the pelvis halfway; a longer step would need the trailing hip
-//     extended beyond its limit (2 * 0.846 * sin 30 deg = 0.846 m for the default body).
+//   max = max(2 * leg length * sin(|hip.min|), preferred), at most 1.6 * leg length: at keyframe 2 of a
+//     flat or upward step the trailing leg is straight, the pelvis halfway; a longer step would need the
+//     trailing hip extended beyond its limit (2 * 0.846 * sin 30 deg = 0.846 m for the default body).
 struct StepRange {
   double min = 0, max = 0;
 };
@@ -151,15 +140,20 @@ double step_cost(const CostWeights& weights, const Body& body, Foothold from, Fo
 // Feasibility of the steps between grid footholds (x = origin + k * resolution), each computed at most once
 // and kept with its geometry (so a walk along a plan synthesises nothing again). Holds a pointer to the
 // terrain, which must outlive it. The geometry of a step does not depend on the body's speed or step_length,
-// so changing those keeps the cache; any other change of the body empties it (rebind).
+// so changing those keeps the cache; any other change of the body empties it (rebind). Its state is private
+// (as LiveWalker's): moving a cache is cheap, copying it is not offered.
 class StepCache {
  public:
   StepCache(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse = true);
+  StepCache(StepCache&&) noexcept;
+  StepCache& operator=(StepCache&&) noexcept;
+  ~StepCache();
+
   // For plan_route: made for this terrain, origin, resolution and reuse, with a body of the same step
   // geometry.
   bool fits(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse) const;
 
-  double x(std::int64_t k) const { return origin_ + static_cast<double>(k) * resolution_; }
+  double x(std::int64_t k) const;  // the x of grid point k, m
   // Where a foot at grid point k stands, or nothing (foothold_at, cached).
   std::optional<Foothold> foothold(std::int64_t k);
   // Whether the step from grid point `from` to `to` is feasible (synthesise_step succeeds; both feet
@@ -174,25 +168,16 @@ class StepCache {
   // Adopts a new body: keeps what is known when only speed or step_length changed, forgets it otherwise.
   void rebind(const Body& body);
 
-  const Terrain& terrain() const { return *terrain_; }
-  const Body& body() const { return body_; }
-  double origin() const { return origin_; }
-  double resolution() const { return resolution_; }
-  std::size_t syntheses() const { return syntheses_; }  // synthesise_step calls so far
-  std::size_t known_steps() const { return steps_.size(); }
+  const Terrain& terrain() const;
+  const Body& body() const;
+  double origin() const;
+  double resolution() const;
+  std::size_t syntheses() const;    // synthesise_step calls so far
+  std::size_t known_steps() const;  // steps whose geometry (or infeasibility) is kept
 
  private:
-  const Terrain* terrain_;
-  Body body_;
-  double origin_, resolution_;
-  bool reuse_;
-  std::size_t syntheses_ = 0;
-  std::unordered_map<std::int64_t, std::optional<Foothold>> holds_;
-  std::unordered_map<std::uint64_t, std::optional<StepGeometry>> steps_;
-  std::unordered_map<std::uint64_t, bool> known_;       // feasibility of (from, to) pairs
-  std::unordered_map<std::int64_t, bool> open_ground_;  // feasibility on open level ground, by length
-  bool on_open_ground(std::int64_t from, std::int64_t to);
-  std::optional<StepGeometry> scratch_;
+  struct State;
+  std::unique_ptr<State> state_;
 };
 
 // Plans the footholds from route.from to route.to. Fails with ErrorKind::no_plan and the x where the walk is

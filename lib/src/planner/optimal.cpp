@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <queue>
 
-#include "planner_internal.hpp"
+#include "internal.hpp"
 
 namespace stride::detail {
 
@@ -41,6 +41,24 @@ struct Later {
     return a.g < b.g;  // ties: the one further along first
   }
 };
+
+// The optimal search found no way to the goal: the budget ran out, or none exists; x_far is the furthest
+// foothold it reached.
+Error no_way(const Budget& budget, double goal, double x_far) {
+  char text[240];
+  if (budget.exhausted()) {
+    std::snprintf(text, sizeof text,
+                  "the optimal planner ran out of its %s; the furthest foothold reached was x = %.3f m",
+                  budget.why().c_str(), x_far);
+  } else {
+    std::snprintf(
+        text, sizeof text,
+        "no way to the goal at x = %.3f m among the candidate footholds: the walk cannot go on beyond "
+        "x = %.3f m",
+        goal, x_far);
+  }
+  return no_plan(text, x_far);
+}
 
 }  // namespace
 
@@ -99,22 +117,7 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
       open.push({g + h(c), g, c, e.node});
     }
   }
-  char text[240];
-  const double x_far = cache.x(furthest);
-  if (reached < 0) {
-    if (budget.exhausted()) {
-      std::snprintf(text, sizeof text,
-                    "the optimal planner ran out of its %s; the furthest foothold reached was x = %.3f m",
-                    budget.why().c_str(), x_far);
-    } else {
-      std::snprintf(
-          text, sizeof text,
-          "no way to the goal at x = %.3f m among the candidate footholds: the walk cannot go on beyond "
-          "x = %.3f m",
-          goal, x_far);
-    }
-    return no_plan(text, x_far);
-  }
+  if (reached < 0) return no_way(budget, goal, cache.x(furthest));
   std::vector<std::int64_t> path;
   for (std::int64_t k = reached; k >= 0; k = parent[slot(k)]) path.push_back(k);
   std::reverse(path.begin(), path.end());

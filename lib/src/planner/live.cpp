@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner_internal.hpp"
+#include "internal.hpp"
 
 namespace stride {
 

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "planner_internal.hpp"
+#include "internal.hpp"
 
 namespace stride::detail {
 

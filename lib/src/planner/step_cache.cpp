@@ -1,0 +1,135 @@
+// StepCache: the feasibility of steps between grid footholds, each synthesised at most once.
+#include <unordered_map>
+#include <utility>
+
+#include "internal.hpp"
+
+namespace stride {
+
+namespace {
+bool same_range(const JointRange& a, const JointRange& b) { return a.min == b.min && a.max == b.max; }
+// Everything of the body that synthesise_step reads (all but speed and step_length).
+bool same_step_geometry(const Body& a, const Body& b) {
+  return a.thigh == b.thigh && a.shank == b.shank && a.ankle_height == b.ankle_height &&
+         a.heel_length == b.heel_length && a.toe_length == b.toe_length && a.hip_width == b.hip_width &&
+         same_range(a.hip, b.hip) && same_range(a.knee, b.knee) && same_range(a.ankle, b.ankle) &&
+         a.max_heel_rise == b.max_heel_rise && a.lift_height == b.lift_height && a.clearance == b.clearance &&
+         a.edge_margin == b.edge_margin;
+}
+std::uint64_t pair_key(std::int64_t from, std::int64_t to) {
+  return (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(to & 0xffffffff);
+}
+}  // namespace
+
+struct StepCache::State {
+  State(const Terrain& t, const Body& b, double o, double r, bool reuse_steps)
+      : terrain(&t), body(b), origin(o), resolution(r), reuse(reuse_steps) {}
+  const Terrain* terrain;
+  Body body;
+  double origin, resolution;
+  bool reuse;
+  std::size_t syntheses = 0;
+  std::unordered_map<std::int64_t, std::optional<Foothold>> holds;
+  std::unordered_map<std::uint64_t, std::optional<StepGeometry>> steps;
+  std::unordered_map<std::uint64_t, bool> known;       // feasibility of (from, to) pairs
+  std::unordered_map<std::int64_t, bool> open_ground;  // feasibility on open level ground, by length
+  std::optional<StepGeometry> scratch;                 // without reuse: the last step asked for
+
+  double x(std::int64_t k) const { return origin + static_cast<double>(k) * resolution; }
+};
+
+StepCache::StepCache(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse)
+    : state_(std::make_unique<State>(terrain, body, origin, resolution, reuse)) {}
+StepCache::StepCache(StepCache&&) noexcept = default;
+StepCache& StepCache::operator=(StepCache&&) noexcept = default;
+StepCache::~StepCache() = default;
+
+double StepCache::x(std::int64_t k) const { return state_->x(k); }
+const Terrain& StepCache::terrain() const { return *state_->terrain; }
+const Body& StepCache::body() const { return state_->body; }
+double StepCache::origin() const { return state_->origin; }
+double StepCache::resolution() const { return state_->resolution; }
+std::size_t StepCache::syntheses() const { return state_->syntheses; }
+std::size_t StepCache::known_steps() const { return state_->steps.size(); }
+
+std::optional<Foothold> StepCache::foothold(std::int64_t k) {
+  State& s = *state_;
+  if (!s.reuse) return foothold_at(*s.terrain, s.body, s.x(k));
+  auto [it, inserted] = s.holds.try_emplace(k);
+  if (inserted) it->second = foothold_at(*s.terrain, s.body, s.x(k));
+  return it->second;
+}
+
+const StepGeometry* StepCache::step(std::int64_t from, std::int64_t to) {
+  State& s = *state_;
+  auto compute = [&]() -> std::optional<StepGeometry> {
+    const std::optional<Foothold> a = foothold(from), b = foothold(to);
+    if (!a || !b || to <= from) return std::nullopt;
+    ++s.syntheses;
+    Result<StepGeometry> g = synthesise_step(*s.terrain, s.body, *a, *b);
+    if (!g) return std::nullopt;
+    return std::move(g).value();
+  };
+  if (!s.reuse) {
+    s.scratch = compute();
+    return s.scratch ? &*s.scratch : nullptr;
+  }
+  auto [it, inserted] = s.steps.try_emplace(pair_key(from, to));
+  if (inserted) {
+    it->second = compute();
+    s.known[pair_key(from, to)] = it->second.has_value();
+  }
+  return it->second ? &*it->second : nullptr;
+}
+
+bool StepCache::fits(const Terrain& terrain, const Body& body, double origin, double resolution,
+                     bool reuse) const {
+  const State& s = *state_;
+  return &terrain == s.terrain && same_step_geometry(body, s.body) &&
+         body.heel_length == s.body.heel_length && origin == s.origin && resolution == s.resolution &&
+         reuse == s.reuse;
+}
+
+namespace {
+// One level surface from one leg-plus-foot length behind the trailing ankle to as far beyond the leading one
+// (StepCache::feasible).
+bool on_open_ground(const Terrain& terrain, const Body& body, double from_x, double to_x, double height) {
+  const double reach = body.leg_length() + body.foot_length();
+  const std::optional<double> h = terrain.support_height(from_x - reach, to_x + reach, 0.0);
+  return h && *h == height;
+}
+}  // namespace
+
+bool StepCache::feasible(std::int64_t from, std::int64_t to) {
+  State& s = *state_;
+  if (!s.reuse) return step(from, to) != nullptr;
+  const std::uint64_t key = pair_key(from, to);
+  if (auto it = s.known.find(key); it != s.known.end()) return it->second;
+  bool ok = false;
+  const std::optional<Foothold> a = foothold(from);
+  if (to > from && a && on_open_ground(*s.terrain, s.body, s.x(from), s.x(to), a->height)) {
+    auto [it, inserted] = s.open_ground.try_emplace(to - from, false);
+    if (inserted) it->second = step(from, to) != nullptr;
+    ok = it->second;
+  } else {
+    ok = step(from, to) != nullptr;
+  }
+  s.known[key] = ok;
+  return ok;
+}
+
+void StepCache::rebind(const Body& body) {
+  State& s = *state_;
+  if (!same_step_geometry(body, s.body)) {
+    s.steps.clear();
+    s.known.clear();
+    s.open_ground.clear();
+  }
+  if (body.heel_length != s.body.heel_length || body.toe_length != s.body.toe_length ||
+      body.edge_margin != s.body.edge_margin) {
+    s.holds.clear();
+  }
+  s.body = body;
+}
+
+}  // namespace stride
