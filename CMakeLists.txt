@@ -49,6 +49,7 @@ find_package(glm REQUIRED)
 find_package(LibXml2 REQUIRED)
 
 add_subdirectory(lib)
+add_subdirectory(x3d/files)
 add_subdirectory(x3d)
 add_subdirectory(x3d/world)
 add_subdirectory(tools)

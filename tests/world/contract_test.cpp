@@ -104,4 +104,23 @@ TEST(WorldReaderContract, ShippedWorldsRoundTripThroughWriteWorld) {
   }
 }
 
+TEST(WorldWriterContract, WriteWorldFileWritesWhatReadWorldFileReadsBackOrNothing) {
+  const fs::path dir = fresh_dir("write");
+  World world;
+  world.name = "written";
+  world.features = {TerrainFeature::flat(3), TerrainFeature::step(0.1), TerrainFeature::flat(2)};
+  world.route = {0.3, 4.5};
+  const fs::path path = dir / "w.xml";
+  ASSERT_TRUE(write_world_file(path.string(), world).ok());
+  auto back = read_world_file(path.string());
+  ASSERT_TRUE(back.ok()) << back.error().message;
+  EXPECT_EQ(write_world(back->world()), write_world(world));
+  const fs::path missing = dir / "missing" / "w.xml";
+  auto refused = write_world_file(missing.string(), world);
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.error().field, "io");
+  EXPECT_EQ(refused.error().message.rfind(missing.string() + ": ", 0), 0u) << refused.error().message;
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+}
+
 }  // namespace

@@ -83,10 +83,6 @@ std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOve
 int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion& motion,
                 const SceneOptions& options);
 
-// Writes `text` to `path` by way of a temporary file and a rename: on failure nothing is left at `path` and
-// an existing file there stays as it was. Returns an empty string, or what went wrong.
-std::string write_file_atomically(const std::string& path, const std::string& text);
-
 // Steps of a walk: footholds after the two standing feet, the closing one not counted.
 std::size_t step_count(const Motion& motion);
 

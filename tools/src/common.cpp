@@ -1,13 +1,10 @@
 // What the subcommands share: world loading, overrides, walking with timing, atomic writes, messages.
 
-#include <unistd.h>
-
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
@@ -204,28 +201,6 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
     return exit_failure;
   }
   return exit_ok;
-}
-
-std::string write_file_atomically(const std::string& path, const std::string& text) {
-  if (path.empty()) return "the output path is empty";
-  const std::string temporary = path + ".tmp-stride-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) return path + ": cannot create " + temporary + " (" + std::strerror(errno) + ")";
-    out << text;
-    out.flush();
-    out.close();
-    if (out.fail()) {
-      std::remove(temporary.c_str());
-      return path + ": cannot write " + temporary;
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return path + ": cannot rename " + temporary + " to it (" + reason + ")";
-  }
-  return {};
 }
 
 std::size_t step_count(const Motion& motion) {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "stride/files/files.hpp"
 
 namespace stride::cli {
 
@@ -176,9 +177,9 @@ int run_plot(const PlotCommandOptions& options) {
   auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
   const Motion& motion = walked->walked.motion;
-  if (auto problem = write_file_atomically(options.output, svg(walked->loaded, motion, options));
-      !problem.empty()) {
-    std::cerr << "stride: " << problem << '\n';
+  if (auto status = files::write_file_atomically(options.output, svg(walked->loaded, motion, options));
+      !status) {
+    std::cerr << "stride: " << status.error().message << '\n';
     return exit_failure;
   }
   std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", walked->loaded.world().name.c_str(),

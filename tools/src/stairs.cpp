@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "stride/files/files.hpp"
 
 namespace stride::cli {
 
@@ -78,8 +79,8 @@ int run_stairs(const StairsCommandOptions& options) {
                 << back.error().message << '\n';
       return exit_failure;
     }
-    if (auto problem = write_file_atomically(options.output, text); !problem.empty()) {
-      std::cerr << "stride: " << problem << '\n';
+    if (auto status = files::write_file_atomically(options.output, text); !status) {
+      std::cerr << "stride: " << status.error().message << '\n';
       return exit_failure;
     }
     std::printf("%s: %zu terrain features, route %.2f -> %.2f m -> %s\n", world.name.c_str(),

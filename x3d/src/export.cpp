@@ -1,15 +1,12 @@
 #include "stride/x3d/export.hpp"
 
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <sstream>
 
+#include "stride/files/files.hpp"
 #include "stride/x3d/scene.hpp"
 #include "stride/x3d/writers.hpp"
 
@@ -122,41 +119,14 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
                                 const stride::Motion& motion, Format format, const ExportOptions& options,
                                 ExportStats* stats) {
   if (path.empty()) return invalid("output path is empty", "path");
-  // A fresh temporary name beside the target (same directory, so the rename is atomic).
-  std::string pattern = path + ".stride-XXXXXX";
-  const int fd = ::mkstemp(pattern.data());
-  if (fd < 0) return invalid(path + ": cannot create a temporary file beside it", "path");
-  // mkstemp makes the file private; give it the permissions a plain new file would have.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
-  ::close(fd);
-  const std::string temporary = pattern;
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) {
-      std::remove(temporary.c_str());
-      return invalid(path + ": cannot open a temporary file beside it", "path");
-    }
-    auto status = write_scene(file, terrain, motion, format, options, stats);
-    if (status) {
-      file.flush();
-      if (!file) status = invalid("write failed", "path");
-    }
-    file.close();
-    if (status && file.fail()) status = invalid("write failed", "path");
-    if (!status) {
-      std::remove(temporary.c_str());
-      Error error = status.error();
-      error.message = path + ": " + error.message;
-      return error;
-    }
+  // The whole scene first, then one atomic write (stride::files): a failure leaves nothing at `path`.
+  std::ostringstream text;
+  if (auto status = write_scene(text, terrain, motion, format, options, stats); !status) {
+    Error error = status.error();
+    error.message = path + ": " + error.message;
+    return error;
   }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return invalid(path + ": cannot rename the temporary file '" + temporary + "' to it", "path");
-  }
-  return Ok{};
+  return files::write_file_atomically(path, text.str());
 }
 
 }  // namespace stride::x3d

@@ -7,6 +7,7 @@ add_library(stride::world ALIAS stride_world)
 set_target_properties(stride_world PROPERTIES EXPORT_NAME world OUTPUT_NAME stride_world)
 target_include_directories(stride_world PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(stride_world PUBLIC stride::motion PRIVATE LibXml2::LibXml2 stride_warnings)
+target_compile_features(stride_world PUBLIC cxx_std_20)
+target_link_libraries(stride_world PUBLIC stride::motion PRIVATE stride::files LibXml2::LibXml2 stride_warnings)
 install(TARGETS stride_world EXPORT strideTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

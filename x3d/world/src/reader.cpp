@@ -9,16 +9,15 @@
 #include <libxml/xmlversion.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <memory>
 #include <mutex>
 #include <string_view>
 
 #include "internal.hpp"
+#include "stride/files/files.hpp"
 #include "stride/world/world.hpp"
 
 namespace stride {
@@ -472,26 +471,9 @@ Result<LoadedWorld> read_world_string(const std::string& text, const std::string
 }
 
 Result<LoadedWorld> read_world_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    return Error{ErrorKind::invalid_argument,
-                 path + ": cannot open the world file (" + std::strerror(errno) + ")", "io", std::nan(""),
-                 -1};
-  }
-  std::string text;
-  char buffer[65536];
-  while (in) {
-    in.read(buffer, sizeof buffer);
-    text.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (text.size() > max_world_bytes) {
-      return world_error({where(path, 0) + "the file is larger than " + std::to_string(max_world_bytes) +
-                          " bytes, the most a world file may be"});
-    }
-  }
-  if (in.bad()) {
-    return Error{ErrorKind::invalid_argument, path + ": cannot read the world file", "io", std::nan(""), -1};
-  }
-  return read_world_string(text, path);
+  auto text = files::read_file(path, max_world_bytes, "world file");
+  if (!text) return text.error();
+  return read_world_string(*text, path);
 }
 
 }  // namespace stride

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "internal.hpp"
+#include "stride/files/files.hpp"
 #include "stride/world/world.hpp"
 
 namespace stride {
@@ -180,6 +181,10 @@ std::string write_world(const World& world) {
   }
   out << "</world>\n";
   return out.str();
+}
+
+Status write_world_file(const std::string& path, const World& world) {
+  return files::write_file_atomically(path, write_world(world));
 }
 
 }  // namespace stride

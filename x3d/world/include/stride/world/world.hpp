@@ -90,6 +90,9 @@ Result<LoadedWorld> load_world(World world);
 // Writes the world as a world file (a document read_world_string accepts and reads back to the same world).
 // Body, planner and motion fields equal to their defaults are left out.
 std::string write_world(const World& world);
+// The same into a file, atomically (stride::files): on failure (kind io, naming the path) nothing is left at
+// `path` and an existing file stays as it was.
+Status write_world_file(const std::string& path, const World& world);
 
 // The schema (worlds/world.xsd), built into the library.
 const char* world_schema();

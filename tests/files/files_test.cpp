@@ -1,0 +1,109 @@
+// stride::files (x3d/files/include/stride/files/files.hpp): the bounded read and the atomic writer. A failed
+// write leaves nothing behind and an existing file as it was; a read never takes more than its bound.
+#include "stride/files/files.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace stride;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("stride-files-" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> names_in(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(WriteFileAtomically, WritesEveryByteAndReplacesAnExistingFileWhole) {
+  const fs::path dir = fresh_dir("write");
+  const fs::path path = dir / "out.txt";
+  std::string bytes(200000, 'a');
+  bytes[7] = '\0';  // binary content goes through as it is
+  ASSERT_TRUE(files::write_file_atomically(path.string(), bytes).ok());
+  EXPECT_EQ(read_all(path), bytes);
+  ASSERT_TRUE(files::write_file_atomically(path.string(), "short").ok());
+  EXPECT_EQ(read_all(path), "short");
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.txt"});  // no temporary file left
+}
+
+TEST(WriteFileAtomically, GivesTheFileThePermissionsOfANewFile) {
+  const fs::path dir = fresh_dir("mode");
+  const mode_t mask = ::umask(022);
+  ASSERT_TRUE(files::write_file_atomically((dir / "f").string(), "x").ok());
+  ::umask(mask);
+  struct stat info {};
+  ASSERT_EQ(::stat((dir / "f").c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 0777, 0644u);  // not mkstemp's private 0600
+}
+
+TEST(WriteFileAtomically, AFailureLeavesNothingAndTheExistingFileAsItWas) {
+  const fs::path dir = fresh_dir("fail");
+  const fs::path existing = dir / "existing.txt";
+  { std::ofstream(existing) << "precious"; }
+  fs::create_directory(dir / "a-dir");
+  for (const fs::path& path : {dir / "a-dir", dir / "missing" / "o.txt", existing / "o.txt"}) {
+    auto status = files::write_file_atomically(path.string(), "new");
+    ASSERT_FALSE(status.ok()) << path;
+    EXPECT_EQ(status.error().field, "io") << status.error().message;
+    EXPECT_EQ(status.error().message.rfind(path.string() + ": cannot ", 0), 0u) << status.error().message;
+  }
+  EXPECT_FALSE(files::write_file_atomically("", "new").ok());
+  EXPECT_EQ(read_all(existing), "precious");
+  EXPECT_EQ(names_in(dir), (std::vector<std::string>{"a-dir", "existing.txt"}));
+  EXPECT_TRUE(fs::is_empty(dir / "a-dir"));
+}
+
+TEST(ReadFile, ReadsUpToTheBoundAndRefusesMore) {
+  const fs::path dir = fresh_dir("read");
+  const fs::path path = dir / "f.xml";
+  { std::ofstream(path, std::ios::binary) << std::string(100, 'x'); }
+  auto whole = files::read_file(path.string(), 100, "world file");
+  ASSERT_TRUE(whole.ok()) << whole.error().message;
+  EXPECT_EQ(whole->size(), 100u);
+  auto over = files::read_file(path.string(), 99, "world file");
+  ASSERT_FALSE(over.ok());
+  EXPECT_EQ(over.error().kind, ErrorKind::invalid_argument);
+  EXPECT_EQ(over.error().message,
+            path.string() + ": the file is larger than 99 bytes, the most a world file may be");
+}
+
+TEST(ReadFile, MissingFilesAndDirectoriesAreIoErrorsNamingThePath) {
+  const fs::path dir = fresh_dir("read-fail");
+  auto missing = files::read_file((dir / "missing.xml").string(), 100, "world file");
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().field, "io");
+  EXPECT_EQ(
+      missing.error().message.rfind((dir / "missing.xml").string() + ": cannot open the world file (", 0), 0u)
+      << missing.error().message;
+  auto directory = files::read_file(dir.string(), 100, "world file");
+  ASSERT_FALSE(directory.ok());
+  EXPECT_EQ(directory.error().field, "io");
+  EXPECT_EQ(directory.error().message, dir.string() + ": cannot read the world file");
+}
+
+}  // namespace
