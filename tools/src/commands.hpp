@@ -18,6 +18,12 @@ namespace stride::cli {
 
 enum Exit : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_no_plan = 3 };
 
+// The one place an error becomes an exit code: the file system failed (io) 1; the user's file, options or
+// world (invalid_argument) 2; no way on (no_plan, infeasible, unreachable) 3.
+int exit_code_for(const Error& error);
+// Prints "stride: MESSAGE" to stderr and returns exit_code_for(error).
+int report(const Error& error);
+
 // Options every command that walks a world accepts; each overrides the world's value when given.
 struct WorldOverrides {
   double fps = 30;

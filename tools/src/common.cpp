@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "stride/files/number_text.hpp"
 #include "stride/planner.hpp"
 
 namespace stride::cli {
@@ -15,13 +16,28 @@ namespace stride::cli {
 namespace {
 
 // "1.25": a default for --help.
-std::string number_text(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
+std::string number_text(double value) { return files::general(value); }
 
 }  // namespace
+
+int exit_code_for(const Error& error) {
+  if (error.field == "io")
+    return exit_failure;  // stride::files marks I/O failures so (ErrorKind::io to come)
+  switch (error.kind) {
+    case ErrorKind::invalid_argument:
+      return exit_usage;
+    case ErrorKind::unreachable:
+    case ErrorKind::infeasible:
+    case ErrorKind::no_plan:
+      return exit_no_plan;
+  }
+  return exit_failure;
+}
+
+int report(const Error& error) {
+  std::cerr << "stride: " << error.message << '\n';
+  return exit_code_for(error);
+}
 
 void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std::string& group,
                          const std::string& defaults) {
@@ -113,8 +129,7 @@ void add_world_argument(CLI::App* command, std::string& world) {
 std::optional<LoadedWorld> open_world(const std::string& path, int& exit_code) {
   auto loaded = read_world_file(path);
   if (!loaded) {
-    std::cerr << "stride: " << loaded.error().message << '\n';
-    exit_code = loaded.error().field == "io" ? exit_failure : exit_usage;
+    exit_code = report(loaded.error());
     return std::nullopt;
   }
   return std::move(loaded).value();
@@ -129,16 +144,13 @@ std::optional<TimedWalk> walk_world(const LoadedWorld& loaded, int& exit_code) {
   if (!motion) {
     const Error& e = motion.error();
     std::string message = "stride: " + world.name + ": ";
-    if (e.kind == ErrorKind::invalid_argument) {
-      exit_code = exit_usage;
+    exit_code = exit_code_for(e);
+    if (exit_code != exit_no_plan) {
       message += e.message;
     } else {
-      exit_code = exit_no_plan;
       message += "no feasible plan: " + e.message;
       if (std::isfinite(e.x) && e.message.find("x = ") == std::string::npos) {
-        char where[64];
-        std::snprintf(where, sizeof where, " (blocked at x = %.3f m)", e.x);
-        message += where;
+        message += " (blocked at x = " + files::fixed(e.x, 3) + " m)";
       }
     }
     std::cerr << message << '\n';
@@ -197,8 +209,7 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
     return exit_usage;
   }
   if (auto status = x3d::write_scene_file(path, loaded.terrain(), motion, *format, exporter); !status) {
-    std::cerr << "stride: " << status.error().message << '\n';
-    return exit_failure;
+    return report(status.error());
   }
   return exit_ok;
 }
@@ -219,13 +230,7 @@ bool ends_with(const std::string& text, const std::string& suffix) {
 }
 
 std::string format_seconds(double seconds) {
-  char text[64];
-  if (seconds < 1.0) {
-    std::snprintf(text, sizeof text, "%.1f ms", seconds * 1000.0);
-  } else {
-    std::snprintf(text, sizeof text, "%.2f s", seconds);
-  }
-  return text;
+  return seconds < 1.0 ? files::fixed(seconds * 1000.0, 1) + " ms" : files::fixed(seconds, 2) + " s";
 }
 
 std::string lookahead_text(const PlannerSettings& planner) {

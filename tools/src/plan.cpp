@@ -1,11 +1,11 @@
 // stride plan WORLD: the footsteps of the world's walk as a table (or JSON with --json).
 
-#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
 #include "commands.hpp"
+#include "stride/files/number_text.hpp"
 
 namespace stride::cli {
 
@@ -24,9 +24,10 @@ std::string json_string(const std::string& text) {
       out += '\\';
       out += c;
     } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-      out += escaped;
+      const char* hex = "0123456789abcdef";
+      out += "\\u00";
+      out += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
+      out += hex[static_cast<unsigned char>(c) & 0xf];
     } else {
       out += c;
     }
@@ -37,19 +38,24 @@ std::string json_string(const std::string& text) {
 std::string table(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
-  char line[160];
   out << world.name << ": " << step_count(motion) << " steps, " << motion.duration << " s, planned in "
       << format_seconds(walked.seconds) << " (" << to_string(world.planner.search) << " search, lookahead "
       << lookahead_text(world.planner) << ")\n";
-  std::snprintf(line, sizeof line, "%4s  %-5s  %8s  %8s  %8s  %7s  %s\n", "#", "foot", "x [m]", "height",
-                "step [m]", "time [s]", "case");
-  out << line;
+  const auto column = [](std::size_t width, const std::string& text) {
+    return std::string(text.size() < width ? width - text.size() : 0, ' ') + text;  // right-aligned
+  };
+  const auto left = [](std::size_t width, const std::string& text) {
+    return text + std::string(text.size() < width ? width - text.size() : 0, ' ');
+  };
+  out << column(4, "#") << "  " << left(5, "foot") << "  " << column(8, "x [m]") << "  "
+      << column(8, "height") << "  " << column(8, "step [m]") << "  " << column(7, "time [s]") << "  case\n";
   for (std::size_t i = 0; i < motion.footsteps.size(); ++i) {
     const Footstep& f = motion.footsteps[i];
     const char* kind = footstep_case(motion, i);
-    std::snprintf(line, sizeof line, "%4zu  %-5s  %8.3f  %8.3f  %8.3f  %8.3f  %s\n", i, to_string(f.foot),
-                  f.hold.x, f.hold.height, f.length, f.time, kind);
-    out << line;
+    out << column(4, std::to_string(i)) << "  " << left(5, to_string(f.foot)) << "  "
+        << column(8, files::fixed(f.hold.x, 3)) << "  " << column(8, files::fixed(f.hold.height, 3)) << "  "
+        << column(8, files::fixed(f.length, 3)) << "  " << column(8, files::fixed(f.time, 3)) << "  " << kind
+        << '\n';
   }
   return out.str();
 }

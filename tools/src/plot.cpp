@@ -6,10 +6,12 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <ostream>
 #include <sstream>
 
 #include "commands.hpp"
 #include "stride/files/files.hpp"
+#include "stride/files/number_text.hpp"
 
 namespace stride::cli {
 
@@ -40,130 +42,148 @@ std::string escape(const std::string& text) {
   return out;
 }
 
+// Engine (x, z) to SVG pixels: x to the right from x_min, z up from the top edge at z_max.
 class Canvas {
  public:
   Canvas(double x_min, double z_max, double scale) : x_min_(x_min), z_max_(z_max), scale_(scale) {}
   double x(double engine_x) const { return (engine_x - x_min_) * scale_; }
   double y(double engine_z) const { return (z_max_ - engine_z) * scale_; }
-  std::string point(glm::dvec2 p) const {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.1f,%.1f", x(p.x), y(p.y));
-    return text;
-  }
+  std::string point(glm::dvec2 p) const { return px(x(p.x)) + "," + px(y(p.y)); }
+  // A pixel coordinate as SVG gets it: one decimal.
+  static std::string px(double value) { return files::fixed(value, 1); }
 
  private:
   double x_min_, z_max_, scale_;
 };
 
-std::string svg(const LoadedWorld& loaded, const Motion& motion, const PlotCommandOptions& options) {
-  const World& world = loaded.world();
-  const Terrain& terrain = loaded.terrain();
-  const Body& body = motion.body;
-  double z_low = 1e9, z_high = -1e9;
+// What the drawing spans, engine frame, m.
+struct Extent {
+  double z_low = 1e9, z_high = -1e9;  // lowest and highest solid ground (z_high: or pelvis)
+  double x_min = 0, x_max = 0;        // the terrain's ends with a margin
+  double z_base = 0;                  // bottom of the drawn ground (gap pits are cut off here)
+  double z_top = 0;                   // top of the picture, with room for the title
+};
+
+Extent extent_of(const Terrain& terrain, const Motion& motion) {
+  Extent e;
   for (const TerrainSegment& s : terrain.segments()) {
     if (!s.solid) continue;
-    z_low = std::min({z_low, s.z0, s.z1});
-    z_high = std::max({z_high, s.z0, s.z1});
+    e.z_low = std::min({e.z_low, s.z0, s.z1});
+    e.z_high = std::max({e.z_high, s.z0, s.z1});
   }
-  for (const Frame& f : motion.frames) z_high = std::max(z_high, f.pelvis.y);
+  for (const Frame& f : motion.frames) e.z_high = std::max(e.z_high, f.pelvis.y);
   const double margin = 0.25;
-  const double x_min = terrain.start_x() - margin, x_max = terrain.end_x() + margin;
-  const double z_base = z_low - 0.3;   // bottom of the drawn ground (gap pits are cut off here)
-  const double z_top = z_high + 0.45;  // room for the title
-  const Canvas c(x_min, z_top, options.scale);
-  const double width = (x_max - x_min) * options.scale, height = (z_top - z_base + 0.15) * options.scale;
+  e.x_min = terrain.start_x() - margin;
+  e.x_max = terrain.end_x() + margin;
+  e.z_base = e.z_low - 0.3;
+  e.z_top = e.z_high + 0.45;
+  return e;
+}
 
-  std::ostringstream out;
-  char text[256];
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  std::snprintf(
-      text, sizeof text,
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" viewBox=\"0 0 %.0f %.0f\" "
-      "font-family=\"sans-serif\">\n",
-      width, height, width, height);
-  out << text;
-  out << "  <title>" << escape(world.name) << " (stride plot)</title>\n";
-  out << "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-
-  // Terrain: the profile as a filled shape down to z_base; gaps are pits cut off at z_base.
+// The profile as a filled shape down to z_base; gaps are pits cut off at z_base.
+void draw_terrain(std::ostream& out, const Canvas& c, const Terrain& terrain, const Extent& e) {
+  using P = Canvas;
   out << "  <g id=\"terrain\">\n    <polygon fill=\"#d9d3c3\" stroke=\"#4a4a4a\" stroke-width=\"1.5\" "
          "points=\"";
-  out << c.point({terrain.start_x(), z_base});
+  out << c.point({terrain.start_x(), e.z_base});
   for (const TerrainSegment& s : terrain.segments()) {
-    out << ' ' << c.point({s.x0, std::max(s.z0, z_base)}) << ' ' << c.point({s.x1, std::max(s.z1, z_base)});
+    out << ' ' << c.point({s.x0, std::max(s.z0, e.z_base)}) << ' '
+        << c.point({s.x1, std::max(s.z1, e.z_base)});
   }
-  out << ' ' << c.point({terrain.end_x(), z_base}) << "\"/>\n";
+  out << ' ' << c.point({terrain.end_x(), e.z_base}) << "\"/>\n";
   for (const TerrainSegment& s : terrain.segments()) {
     if (s.solid) continue;
-    std::snprintf(
-        text, sizeof text,
-        "    <rect class=\"gap\" x=\"%.1f\" y=\"%.1f\" width=\"%.1f\" height=\"%.1f\" fill=\"white\"/>\n",
-        c.x(s.x0), c.y(z_high + 0.1), c.x(s.x1) - c.x(s.x0), c.y(z_base) - c.y(z_high + 0.1));
-    out << text;
+    out << "    <rect class=\"gap\" x=\"" << P::px(c.x(s.x0)) << "\" y=\"" << P::px(c.y(e.z_high + 0.1))
+        << "\" width=\"" << P::px(c.x(s.x1) - c.x(s.x0)) << "\" height=\""
+        << P::px(c.y(e.z_base) - c.y(e.z_high + 0.1)) << "\" fill=\"white\"/>\n";
   }
   out << "  </g>\n";
+}
 
-  // Axis: a tick and label every metre.
+// A tick and label every metre.
+void draw_axis(std::ostream& out, const Canvas& c, const Terrain& terrain, const Extent& e) {
+  using P = Canvas;
   out << "  <g id=\"axis\" font-size=\"11\" fill=\"#333\">\n";
   for (double m = std::ceil(terrain.start_x()); m <= terrain.end_x() + 1e-9; m += 1.0) {
-    std::snprintf(text, sizeof text,
-                  "    <line x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"#333\"/>"
-                  "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%g m</text>\n",
-                  c.x(m), c.y(z_base), c.x(m), c.y(z_base) + 5, c.x(m), c.y(z_base) + 17, m);
-    out << text;
+    out << "    <line x1=\"" << P::px(c.x(m)) << "\" y1=\"" << P::px(c.y(e.z_base)) << "\" x2=\""
+        << P::px(c.x(m)) << "\" y2=\"" << P::px(c.y(e.z_base) + 5) << "\" stroke=\"#333\"/><text x=\""
+        << P::px(c.x(m)) << "\" y=\"" << P::px(c.y(e.z_base) + 17) << "\" text-anchor=\"middle\">"
+        << files::general(m) << " m</text>\n";
   }
   out << "  </g>\n";
+}
 
-  // Stick figures every k frames (and the last), right leg behind in orange, left in blue.
-  const int every =
-      options.every > 0 ? options.every : std::max(1, static_cast<int>(std::lround(motion.fps / 5)));
+// Stick figures every `every` frames (and the last), right leg behind in orange, left in blue.
+void draw_figures(std::ostream& out, const Canvas& c, const Motion& motion, int every) {
   out << "  <g id=\"figures\" fill=\"none\" stroke-width=\"1.2\" stroke-linejoin=\"round\" "
          "opacity=\"0.55\">\n";
   for (std::size_t i = 0; i < motion.frames.size(); ++i) {
     if (i % static_cast<std::size_t>(every) != 0 && i + 1 != motion.frames.size()) continue;
     const Frame& frame = motion.frames[i];
     for (Foot foot : {Foot::right, Foot::left}) {
-      const LegPoints p = frame_leg(body, frame, foot);
+      const LegPoints p = frame_leg(motion.body, frame, foot);
       out << "    <polyline stroke=\"" << (foot == Foot::left ? "#1f5fbf" : "#d9822b") << "\" points=\""
           << c.point(p.hip) << ' ' << c.point(p.knee) << ' ' << c.point(p.ankle) << ' ' << c.point(p.heel)
           << ' ' << c.point(p.toe) << ' ' << c.point(p.ankle) << "\"/>\n";
     }
   }
   out << "  </g>\n";
+}
 
-  // Footsteps: the sole of each foot set down, numbered.
+// The sole of each foot set down, numbered.
+void draw_footsteps(std::ostream& out, const Canvas& c, const Motion& motion) {
+  using P = Canvas;
+  const Body& body = motion.body;
   out << "  <g id=\"footsteps\" font-size=\"10\" text-anchor=\"middle\">\n";
   for (std::size_t i = 0; i < motion.footsteps.size(); ++i) {
     const Footstep& f = motion.footsteps[i];
     const char* colour = f.foot == Foot::left ? "#1f5fbf" : "#d9822b";
     const double z = f.hold.height + 0.012;
-    std::snprintf(
-        text, sizeof text,
-        "    <line class=\"foot %s\" x1=\"%.1f\" y1=\"%.1f\" x2=\"%.1f\" y2=\"%.1f\" stroke=\"%s\" "
-        "stroke-width=\"5\" stroke-linecap=\"round\"/><text x=\"%.1f\" y=\"%.1f\" fill=\"%s\">%zu</text>\n",
-        to_string(f.foot), c.x(f.hold.x - body.heel_length), c.y(z), c.x(f.hold.x + body.toe_length), c.y(z),
-        colour, c.x(f.hold.x), c.y(z) + (f.foot == Foot::left ? 16 : 27), colour, i);
-    out << text;
+    out << "    <line class=\"foot " << to_string(f.foot) << "\" x1=\""
+        << P::px(c.x(f.hold.x - body.heel_length)) << "\" y1=\"" << P::px(c.y(z)) << "\" x2=\""
+        << P::px(c.x(f.hold.x + body.toe_length)) << "\" y2=\"" << P::px(c.y(z)) << "\" stroke=\"" << colour
+        << "\" stroke-width=\"5\" stroke-linecap=\"round\"/><text x=\"" << P::px(c.x(f.hold.x)) << "\" y=\""
+        << P::px(c.y(z) + (f.foot == Foot::left ? 16 : 27)) << "\" fill=\"" << colour << "\">" << i
+        << "</text>\n";
   }
   out << "  </g>\n";
+}
 
-  // Pelvis path.
+// The pelvis path, the title and the legend.
+void draw_pelvis_and_title(std::ostream& out, const Canvas& c, const World& world, const Motion& motion,
+                           int every) {
   out << "  <polyline id=\"pelvis-path\" fill=\"none\" stroke=\"#c0182a\" stroke-width=\"2\" points=\"";
   for (std::size_t i = 0; i < motion.frames.size(); ++i)
     out << (i ? " " : "") << c.point(motion.frames[i].pelvis);
   out << "\"/>\n";
-
-  // Title and legend.
-  std::snprintf(
-      text, sizeof text,
-      "  <text x=\"10\" y=\"20\" font-size=\"15\">%s: %zu steps, %.2f s, %s search, lookahead %s</text>\n",
-      escape(world.name).c_str(), step_count(motion), motion.duration, to_string(world.planner.search),
-      lookahead_text(world.planner).c_str());
-  out << text;
+  out << "  <text x=\"10\" y=\"20\" font-size=\"15\">" << escape(world.name) << ": " << step_count(motion)
+      << " steps, " << files::fixed(motion.duration, 2) << " s, " << to_string(world.planner.search)
+      << " search, lookahead " << lookahead_text(world.planner) << "</text>\n";
   out << "  <text x=\"10\" y=\"38\" font-size=\"12\"><tspan fill=\"#c0182a\">pelvis path</tspan>  "
          "<tspan fill=\"#1f5fbf\">left leg / foot</tspan>  <tspan fill=\"#d9822b\">right leg / foot</tspan>  "
          "figure every "
       << every << " frames</text>\n";
+}
+
+std::string svg(const LoadedWorld& loaded, const Motion& motion, const PlotCommandOptions& options) {
+  const Terrain& terrain = loaded.terrain();
+  const Extent e = extent_of(terrain, motion);
+  const Canvas c(e.x_min, e.z_top, options.scale);
+  const std::string width = files::fixed((e.x_max - e.x_min) * options.scale, 0);
+  const std::string height = files::fixed((e.z_top - e.z_base + 0.15) * options.scale, 0);
+  std::ostringstream out;
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" viewBox=\"0 0 " << width << ' ' << height << "\" font-family=\"sans-serif\">\n";
+  out << "  <title>" << escape(loaded.world().name) << " (stride plot)</title>\n";
+  out << "  <rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  draw_terrain(out, c, terrain, e);
+  draw_axis(out, c, terrain, e);
+  const int every =
+      options.every > 0 ? options.every : std::max(1, static_cast<int>(std::lround(motion.fps / 5)));
+  draw_figures(out, c, motion, every);
+  draw_footsteps(out, c, motion);
+  draw_pelvis_and_title(out, c, loaded.world(), motion, every);
   out << "</svg>\n";
   return out.str();
 }
@@ -179,8 +199,7 @@ int run_plot(const PlotCommandOptions& options) {
   const Motion& motion = walked->walked.motion;
   if (auto status = files::write_file_atomically(options.output, svg(walked->loaded, motion, options));
       !status) {
-    std::cerr << "stride: " << status.error().message << '\n';
-    return exit_failure;
+    return report(status.error());
   }
   std::printf("%s: %zu steps, %.2f s, planned in %s -> %s\n", walked->loaded.world().name.c_str(),
               step_count(motion), motion.duration, format_seconds(walked->walked.seconds).c_str(),

@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "stride/files/files.hpp"
+#include "stride/files/number_text.hpp"
 
 namespace stride::cli {
 
@@ -36,10 +37,9 @@ World staircase(const StairsCommandOptions& o) {
   if (!o.name.empty()) {
     world.name = o.name;
   } else {
-    char name[128];
-    std::snprintf(name, sizeof name, "stairs-%s-%dx%d-rise%.3g-tread%.3g", mode, o.flights, o.count, o.rise,
-                  o.tread);
-    world.name = name;
+    world.name = std::string("stairs-") + mode + "-" + std::to_string(o.flights) + "x" +
+                 std::to_string(o.count) + "-rise" + files::general(o.rise, 3) + "-tread" +
+                 files::general(o.tread, 3);
   }
   world.width = o.width;
   world.features.push_back(TerrainFeature::flat(o.lead));
@@ -67,8 +67,7 @@ World staircase(const StairsCommandOptions& o) {
 int run_stairs(const StairsCommandOptions& options) {
   auto loaded = load_world(staircase(options));
   if (!loaded) {
-    std::cerr << "stride: " << loaded.error().message << '\n';
-    return exit_usage;
+    return report(loaded.error());
   }
   const World& world = loaded->world();
   if (ends_with(options.output, ".xml")) {
@@ -80,8 +79,7 @@ int run_stairs(const StairsCommandOptions& options) {
       return exit_failure;
     }
     if (auto status = files::write_file_atomically(options.output, text); !status) {
-      std::cerr << "stride: " << status.error().message << '\n';
-      return exit_failure;
+      return report(status.error());
     }
     std::printf("%s: %zu terrain features, route %.2f -> %.2f m -> %s\n", world.name.c_str(),
                 world.features.size(), world.route.from, world.route.to, options.output.c_str());

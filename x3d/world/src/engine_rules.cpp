@@ -3,10 +3,10 @@
 
 #include <cctype>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 #include "internal.hpp"
+#include "stride/files/number_text.hpp"
 #include "stride/step.hpp"
 #include "stride/world/world.hpp"
 
@@ -48,7 +48,7 @@ std::string attribute_for(const std::string& engine_field) {
 std::string body_problem(const std::string& prefix, const std::string& element, const Error& e) {
   std::string field = e.field;
   if (auto dot = field.rfind('.'); dot != std::string::npos) field = field.substr(dot + 1);
-  std::string message = prefix + element + " attribute '" + attribute_for(e.field) + "': " + e.message;
+  std::string message = prefix + attribute_problem(element, attribute_for(e.field), e.message);
   if (is_angle(field) && message.find(" is ") != std::string::npos &&
       message.find_first_of("0123456789", message.find(" is ")) != std::string::npos) {
     message += " (the engine states angles in radians; the world file takes degrees)";
@@ -75,55 +75,53 @@ std::string terrain_problem(const Error& e, const WorldLines& lines) {
 
 void check_settings(const World& world, const WorldLines& lines, Problems& problems) {
   if (!std::isfinite(world.width) || world.width <= 0 || world.width > 100) {
-    problems.push_back(where(lines.file, lines.terrain) + "terrain attribute 'width': must be in (0, 100] m");
+    problems.push_back(where(lines.file, lines.terrain) +
+                       attribute_problem("terrain", "width", "must be in (0, 100] m"));
   }
   if (auto status = validate(world.planner); !status) {
     const Error& e = status.error();
     const bool weight = e.field.find("weights") != std::string::npos;
     const int line = weight && lines.weights ? lines.weights : line_or_world(lines.planner, lines);
-    problems.push_back(where(lines.file, line) + (weight ? "weights" : "planner") + " attribute '" +
-                       attribute_for(e.field) + "': " + e.message);
+    problems.push_back(where(lines.file, line) +
+                       attribute_problem(weight ? "weights" : "planner", attribute_for(e.field), e.message));
   }
   if (!std::isfinite(world.walk.fps) || world.walk.fps < 1 || world.walk.fps > 1000) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%g", world.walk.fps);
-    problems.push_back(where(lines.file, line_or_world(lines.motion, lines)) + "motion attribute 'fps': is " +
-                       text + "; it must be in [1, 1000] frames per second");
+    problems.push_back(where(lines.file, line_or_world(lines.motion, lines)) +
+                       attribute_problem("motion", "fps",
+                                         "is " + files::general(world.walk.fps) +
+                                             "; it must be in [1, 1000] frames per second"));
   }
 }
 
 // Valid by the planner's rules, inside the terrain, and the start standable (that last only when nothing
 // else is wrong: it needs a valid body). `terrain` is null when the terrain did not build.
 void check_route(const World& world, const Terrain* terrain, const WorldLines& lines, Problems& problems) {
+  using files::general;
   const std::string at = where(lines.file, line_or_world(lines.route, lines));
-  char text[200];
-  if (auto status = validate(world.route); !status) {
-    problems.push_back(at + "route attribute '" + attribute_for(status.error().field) +
-                       "': " + status.error().message);
+  const Route& route = world.route;
+  if (auto status = validate(route); !status) {
+    problems.push_back(
+        at + attribute_problem("route", attribute_for(status.error().field), status.error().message));
   } else if (!terrain && lines.route == 0) {
     // The terrain did not build, so the route's defaults could not be set: nothing more to say about it.
-  } else if (world.route.to <= world.route.from) {
-    std::snprintf(text, sizeof text,
-                  "route attribute 'to': %g must be ahead of 'from' (%g): walks go forward, +x",
-                  world.route.to, world.route.from);
-    problems.push_back(at + text);
+  } else if (route.to <= route.from) {
+    problems.push_back(at + attribute_problem("route", "to",
+                                              general(route.to) + " must be ahead of 'from' (" +
+                                                  general(route.from) + "): walks go forward, +x"));
   } else if (terrain) {
-    const double lo = terrain->start_x(), hi = terrain->end_x();
-    if (world.route.from < lo || world.route.from > hi) {
-      std::snprintf(text, sizeof text, "route attribute 'from': %g is outside the terrain [%g, %g]",
-                    world.route.from, lo, hi);
-      problems.push_back(at + text);
-    } else if (world.route.to < lo || world.route.to > hi) {
-      std::snprintf(text, sizeof text, "route attribute 'to': %g is outside the terrain [%g, %g]",
-                    world.route.to, lo, hi);
-      problems.push_back(at + text);
-    } else if (problems.empty() && !foothold_at(*terrain, world.body, world.route.from)) {
-      std::snprintf(
-          text, sizeof text,
-          "route attribute 'from': the feet cannot stand at x = %g (the sole, with the edge margin, "
-          "is not wholly on one level surface)",
-          world.route.from);
-      problems.push_back(at + text);
+    const std::string range = "[" + general(terrain->start_x()) + ", " + general(terrain->end_x()) + "]";
+    const auto outside = [&](double x) { return x < terrain->start_x() || x > terrain->end_x(); };
+    if (outside(route.from)) {
+      problems.push_back(
+          at + attribute_problem("route", "from", general(route.from) + " is outside the terrain " + range));
+    } else if (outside(route.to)) {
+      problems.push_back(
+          at + attribute_problem("route", "to", general(route.to) + " is outside the terrain " + range));
+    } else if (problems.empty() && !foothold_at(*terrain, world.body, route.from)) {
+      problems.push_back(at + attribute_problem("route", "from",
+                                                "the feet cannot stand at x = " + general(route.from) +
+                                                    " (the sole, with the edge margin, is not wholly on one "
+                                                    "level surface)"));
     }
   }
 }
@@ -135,10 +133,11 @@ void check_inputs(const World& world, const Terrain* terrain, const WorldLines& 
     const WalkInput& input = world.inputs[i];
     const std::string at = where(lines.file, i < lines.inputs.size() ? lines.inputs[i] : lines.world);
     if (!std::isfinite(input.at) || input.at < 0) {
-      problems.push_back(at + "input attribute 'at': must be a time >= 0 s");
+      problems.push_back(at + attribute_problem("input", "at", "must be a time >= 0 s"));
     } else if (i > 0 && input.at < world.inputs[i - 1].at) {
-      problems.push_back(at + "input attribute 'at': inputs must be in time order (this one is earlier " +
-                         "than the one before it)");
+      problems.push_back(at + attribute_problem("input", "at",
+                                                "inputs must be in time order (this one is earlier than the "
+                                                "one before it)"));
     }
     if (input.speed) body.speed = *input.speed;
     if (input.step_length) body.step_length = *input.step_length;
@@ -146,9 +145,9 @@ void check_inputs(const World& world, const Terrain* terrain, const WorldLines& 
     for (const Error& e : body.validate()) problems.push_back(body_problem(at, "input", e));
     if (input.goal) {
       if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
-        problems.push_back(at + "input attribute 'goal': " + status.error().message);
+        problems.push_back(at + attribute_problem("input", "goal", status.error().message));
       } else if (terrain && (*input.goal < terrain->start_x() || *input.goal > terrain->end_x())) {
-        problems.push_back(at + "input attribute 'goal': outside the terrain");
+        problems.push_back(at + attribute_problem("input", "goal", "outside the terrain"));
       }
     }
   }

@@ -25,6 +25,9 @@ struct Access {
 
 // "FILE:LINE: " (or "FILE: " when the line is unknown).
 std::string where(const std::string& file, int line);
+// "element attribute 'name': what is wrong": with where() in front, the one form of a message about a field.
+std::string attribute_problem(const std::string& element, const std::string& attribute,
+                              const std::string& what);
 
 // One invalid_argument Error whose message has one line per problem.
 Error world_error(const std::vector<std::string>& problems, std::string field = "world");

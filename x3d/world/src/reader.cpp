@@ -26,6 +26,10 @@ namespace world_detail {
 std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
 }
+std::string attribute_problem(const std::string& element, const std::string& attribute,
+                              const std::string& what) {
+  return element + " attribute '" + attribute + "': " + what;
+}
 }  // namespace world_detail
 
 namespace {
@@ -213,7 +217,8 @@ class ElementReader {
     return result;
   }
   void fail(const char* name, const std::string& what) {
-    problems_.push_back(where(file_, line()) + element_name(node_) + " attribute '" + name + "': " + what);
+    problems_.push_back(where(file_, line()) +
+                        world_detail::attribute_problem(element_name(node_), name, what));
   }
 
  private:

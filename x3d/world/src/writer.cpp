@@ -3,11 +3,11 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "internal.hpp"
 #include "stride/files/files.hpp"
+#include "stride/files/number_text.hpp"
 #include "stride/world/world.hpp"
 
 namespace stride {
@@ -29,11 +29,7 @@ using world_detail::format_number;
 
 // Degrees for the file: 12 significant digits, so 35 * degrees / degrees reads "35", not
 // "35.000000000000007".
-std::string format_degrees(double radians) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.12g", radians / degrees);
-  return text;
-}
+std::string format_degrees(double radians) { return files::general(radians / degrees, 12); }
 
 std::string escape(const std::string& text) {
   std::string out;
