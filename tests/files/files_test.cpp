@@ -7,11 +7,15 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "stride/files/number_text.hpp"
 
 namespace {
 
@@ -104,6 +108,37 @@ TEST(ReadFile, MissingFilesAndDirectoriesAreIoErrorsNamingThePath) {
   ASSERT_FALSE(directory.ok());
   EXPECT_EQ(directory.error().field, "io");
   EXPECT_EQ(directory.error().message, dir.string() + ": cannot read the world file");
+}
+
+// fixed and general give printf's bytes (the outputs were written with snprintf before), in any locale.
+TEST(NumberText, MatchesPrintf) {
+  const double values[] = {0,
+                           -0.0,
+                           0.125,
+                           1.25,
+                           -0.04,
+                           2.5,
+                           1e-7,
+                           123456789.0,
+                           0.65,
+                           1e300,
+                           -1e-300,
+                           35.0000000000007,
+                           std::numeric_limits<double>::infinity()};
+  for (double v : values) {
+    for (int decimals : {0, 1, 2, 3}) {
+      char expected[512];
+      std::snprintf(expected, sizeof expected, "%.*f", decimals, v);
+      EXPECT_EQ(files::fixed(v, decimals), expected) << v << " " << decimals;
+    }
+    for (int significant : {3, 6, 12}) {
+      char expected[64];
+      std::snprintf(expected, sizeof expected, "%.*g", significant, v);
+      EXPECT_EQ(files::general(v, significant), expected) << v << " " << significant;
+    }
+  }
+  EXPECT_EQ(files::general(0.65), "0.65");
+  EXPECT_EQ(files::fixed(1.0 / 3, 3), "0.333");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <ostream>
 #include <sstream>
 
 #include "internal.hpp"
@@ -73,6 +74,61 @@ class Attributes {
   std::string text_;
 };
 
+// <planner> (and its <weights>) with the fields that differ from the defaults; nothing when none does.
+void write_planner(std::ostream& out, const PlannerSettings& planner_settings) {
+  const PlannerSettings p = planner_settings, pd{};
+  Attributes planner;
+  if (p.search != pd.search) planner.add("search", to_string(p.search));
+  if (p.lookahead != pd.lookahead)
+    planner.add("lookahead", p.lookahead == 0 ? "auto" : std::to_string(p.lookahead));
+  planner.number_if("resolution", p.resolution, pd.resolution);
+  if (p.node_budget != pd.node_budget) planner.add("nodeBudget", std::to_string(p.node_budget));
+  planner.number_if("timeBudget", p.time_budget, pd.time_budget);
+  if (p.reuse_feasibility != pd.reuse_feasibility)
+    planner.add("reuseFeasibility", p.reuse_feasibility ? "true" : "false");
+  Attributes weights;
+  weights.number_if("perStep", p.weights.per_step, pd.weights.per_step);
+  weights.number_if("lengthDeviation", p.weights.length_deviation, pd.weights.length_deviation);
+  weights.number_if("climb", p.weights.climb, pd.weights.climb);
+  weights.number_if("drop", p.weights.drop, pd.weights.drop);
+  if (!weights.empty()) {
+    out << "  <planner" << planner.text() << ">\n    <weights" << weights.text() << "/>\n  </planner>\n";
+  } else if (!planner.empty()) {
+    out << "  <planner" << planner.text() << "/>\n";
+  }
+}
+
+// One terrain feature as its element, on one line.
+void write_feature(std::ostream& out, const TerrainFeature& f) {
+  switch (f.kind) {
+    case TerrainFeature::Kind::flat:
+      out << "<flat length=\"" << format_number(f.length) << "\"/>";
+      break;
+    case TerrainFeature::Kind::step:
+      out << "<step rise=\"" << format_number(f.rise) << "\"/>";
+      break;
+    case TerrainFeature::Kind::stairs:
+      out << "<stairs count=\"" << f.count << "\" rise=\"" << format_number(f.rise) << "\" tread=\""
+          << format_number(f.tread) << "\"/>";
+      break;
+    case TerrainFeature::Kind::block:
+      out << "<block length=\"" << format_number(f.length) << "\" height=\"" << format_number(f.height)
+          << "\"/>";
+      break;
+    case TerrainFeature::Kind::gap:
+      out << "<gap length=\"" << format_number(f.length) << "\"/>";
+      break;
+    case TerrainFeature::Kind::profile: {
+      out << "<profile points=\"";
+      for (std::size_t i = 0; i < f.points.size(); ++i) {
+        out << (i ? "  " : "") << format_number(f.points[i].x) << ' ' << format_number(f.points[i].y);
+      }
+      out << "\"/>";
+      break;
+    }
+  }
+}
+
 }  // namespace
 
 std::string write_world(const World& world) {
@@ -103,26 +159,7 @@ std::string write_world(const World& world) {
   body.number_if("edgeMargin", b.edge_margin, d.edge_margin);
   if (!body.empty()) out << "  <body" << body.text() << "/>\n";
 
-  const PlannerSettings p = world.planner, pd{};
-  Attributes planner;
-  if (p.search != pd.search) planner.add("search", to_string(p.search));
-  if (p.lookahead != pd.lookahead)
-    planner.add("lookahead", p.lookahead == 0 ? "auto" : std::to_string(p.lookahead));
-  planner.number_if("resolution", p.resolution, pd.resolution);
-  if (p.node_budget != pd.node_budget) planner.add("nodeBudget", std::to_string(p.node_budget));
-  planner.number_if("timeBudget", p.time_budget, pd.time_budget);
-  if (p.reuse_feasibility != pd.reuse_feasibility)
-    planner.add("reuseFeasibility", p.reuse_feasibility ? "true" : "false");
-  Attributes weights;
-  weights.number_if("perStep", p.weights.per_step, pd.weights.per_step);
-  weights.number_if("lengthDeviation", p.weights.length_deviation, pd.weights.length_deviation);
-  weights.number_if("climb", p.weights.climb, pd.weights.climb);
-  weights.number_if("drop", p.weights.drop, pd.weights.drop);
-  if (!weights.empty()) {
-    out << "  <planner" << planner.text() << ">\n    <weights" << weights.text() << "/>\n  </planner>\n";
-  } else if (!planner.empty()) {
-    out << "  <planner" << planner.text() << "/>\n";
-  }
+  write_planner(out, world.planner);
 
   if (world.walk.fps != WalkOptions{}.fps)
     out << "  <motion fps=\"" << format_number(world.walk.fps) << "\"/>\n";
@@ -134,33 +171,7 @@ std::string write_world(const World& world) {
   out << "  <terrain" << terrain.text() << ">\n";
   for (const TerrainFeature& f : world.features) {
     out << "    ";
-    switch (f.kind) {
-      case TerrainFeature::Kind::flat:
-        out << "<flat length=\"" << format_number(f.length) << "\"/>";
-        break;
-      case TerrainFeature::Kind::step:
-        out << "<step rise=\"" << format_number(f.rise) << "\"/>";
-        break;
-      case TerrainFeature::Kind::stairs:
-        out << "<stairs count=\"" << f.count << "\" rise=\"" << format_number(f.rise) << "\" tread=\""
-            << format_number(f.tread) << "\"/>";
-        break;
-      case TerrainFeature::Kind::block:
-        out << "<block length=\"" << format_number(f.length) << "\" height=\"" << format_number(f.height)
-            << "\"/>";
-        break;
-      case TerrainFeature::Kind::gap:
-        out << "<gap length=\"" << format_number(f.length) << "\"/>";
-        break;
-      case TerrainFeature::Kind::profile: {
-        out << "<profile points=\"";
-        for (std::size_t i = 0; i < f.points.size(); ++i) {
-          out << (i ? "  " : "") << format_number(f.points[i].x) << ' ' << format_number(f.points[i].y);
-        }
-        out << "\"/>";
-        break;
-      }
-    }
+    write_feature(out, f);
     out << '\n';
   }
   out << "  </terrain>\n";
