@@ -1,6 +1,6 @@
 // The world reader: XML text -> World. Order of checks: size, DOCTYPE (refused), well-formedness (libxml2, no
 // network, no entity substitution, no DTD loading), the schema (worlds/world.xsd, built in), the values
-// (finite numbers), then the engine's rules (world_reader_check.cpp).
+// (finite numbers), then the engine's rules (engine_rules.cpp).
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
