@@ -27,6 +27,20 @@
 //     r / max(1, round(r / preferred)): the preferred length (body.step_length) stretched or shrunk so that
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
 //     tried by increasing |length - target|; on a tie the longer step first.
+//   Stairs and gradual steps (both searches; people's gait, not the paper's).  A step's risers
+//     (StepCache::risers) are the height changes between the surface it leaves and the one it lands on: 0
+//     for a level step, 1 onto the next tread, 2 when it skips a tread. On stairs a step should climb or
+//     descend settings.stair_stride risers (1: every tread used once, by alternating feet). On level ground
+//     two successive level steps should differ in length by at most max_length_change (0.15 m), so an
+//     adjustment before a riser, block, gap or ledge is spread over the steps before it. The paper planner
+//     first searches only among candidates that keep both rules (a strict search); only when that finds no
+//     plan of its look-ahead does it search again among all candidates, in the order: fewest risers off the
+//     stride, then those that keep the length rule, then by closeness to the target. So it breaks a rule
+//     only when its look-ahead sees no other way. The optimal planner prices both (Cost).
+//   Foot placement on stairs.  The engine stands a foot only with the whole sole on one level surface
+//     (foothold_at, synthesise_step), so the planner never lets a heel overhang a nose: the whole foot is on
+//     the tread, and a tread must hold the foot plus its edge margins (0.25 m for the default body) at a
+//     candidate grid point.
 //   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
 //     rounded to the grid, or anywhere beyond it when no foot can stand there). A route whose start already
 //     reaches the goal has no steps.
@@ -35,9 +49,15 @@
 //     step lengths ahead of the standing foot. None: smooth ground, n = 5; one or two: n = 3; three or more:
 //     rough ground, n = 2 (the paper: 2-3 usually, 4-5 on flat ground, fewer on rough).
 //   Cost (optimal planner).  Each step costs weights.per_step + weights.length_deviation * |length -
-//     preferred| + weights.climb * max(0, rise) + weights.drop * max(0, -rise), rise being the height change
-//     of the foot. The plan minimises the sum over the route (A* with an admissible, consistent estimate from
-//     steps and length deviation alone, so the result is a least-cost plan among the candidates).
+//     preferred| + weights.climb * max(0, rise) + weights.drop * max(0, -rise) (step_cost), rise being the
+//     height change of the foot, plus weights.stair_stride * |risers - stair_stride| for a step that changes
+//     height, plus weights.length_change * |change| / max_length_change when it and the step before it are
+//     both level and their lengths differ by more than max_length_change (transition_cost). The plan
+//     minimises the sum over the route (A* with an admissible, consistent estimate from steps and length
+//     deviation alone). The gradual-step term is priced against the step by which the search reached a
+//     foothold at least cost, so the search stays over footholds (as fast as without the term); the plan is
+//     least-cost among the candidates for every term but that one, which it honours where the cheapest way
+//     to each foothold allows.
 //   Budgets.  Every planning call (one committed step of the paper planner, the whole route of the optimal
 //     one) stops after node_budget search nodes or time_budget seconds and fails with ErrorKind::no_plan
 //     saying which ran out. Paper planner: a node is one visit of a foothold in the depth-first search.
@@ -74,13 +94,23 @@ struct CostWeights {
   double length_deviation = 2.0;  // per metre of |step length - preferred step length|
   double climb = 3.0;             // per metre of height climbed
   double drop = 1.5;              // per metre of height dropped
+  double stair_stride = 10.0;     // per riser a step climbs or descends more or fewer than stair_stride
+  double length_change = 10.0;    // per max_length_change of length change between two successive level
+                                  // steps, when they differ by more than max_length_change
 };
+
+// The most two successive level steps should differ in length, m (the visual regulation of gait: people
+// adjust their steps over the last two or three before an obstacle).
+inline constexpr double max_length_change = 0.15;
 
 struct PlannerSettings {
   Search search = Search::paper;
   int lookahead = 3;         // steps planned ahead, 1..6; 0 means automatic (automatic_lookahead)
   double resolution = 0.02;  // spacing of candidate footholds along x, m
   CostWeights weights;
+  // Risers a step on stairs should climb or descend: 1 (one tread per step, as people climb) or 2 (two at
+  // once). Another number of risers is taken only where the terrain leaves no other way.
+  int stair_stride = 1;
   std::size_t node_budget = 2'000'000;  // search nodes per planning call before giving up with a clear result
   double time_budget = 10.0;            // s of planning per call before giving up with a clear result
   // Keep each step's feasibility once computed (and, in the paper planner, which footholds are known dead
@@ -115,7 +145,7 @@ struct Plan {
   PlanStats stats;
 };
 
-// Rules: settings: search one of Search's values; lookahead in 0..6; resolution in [0.005, 0.2] m; every
+// Rules: settings: search one of Search's values; lookahead in 0..6; stair_stride 1 or 2; resolution in [0.005, 0.2] m; every
 // weight finite and >= 0; node_budget >= 1; time_budget finite, > 0 and <= 3600 s. route: both ends finite
 // and within max_terrain_extent. A broken rule is ErrorKind::invalid_argument naming the field.
 Status validate(const PlannerSettings& settings);
@@ -136,6 +166,11 @@ int automatic_lookahead(const Terrain& terrain, const Body& body, double x);
 
 // The cost of one step under the weights (rule in the header comment above).
 double step_cost(const CostWeights& weights, const Body& body, Foothold from, Foothold to);
+// The optimal planner's terms for stairs and gradual steps (rule in the header comment above): `risers` of
+// this step (StepCache::risers), its length and, when the step before it was level, that one's length
+// (previous_level_length <= 0: there was none, or it was not level).
+double transition_cost(const CostWeights& weights, int stair_stride, int risers, double length,
+                       double previous_level_length);
 
 // Feasibility of the steps between grid footholds (x = origin + k * resolution), each computed at most once
 // and kept with its geometry (so a walk along a plan synthesises nothing again). Holds a pointer to the
@@ -165,6 +200,10 @@ class StepCache {
   // The step's geometry, or nullptr when it is infeasible (or a foot is unsupported). The pointer stays valid
   // as long as the cache and its body; without reuse only until the next call.
   const StepGeometry* step(std::int64_t from, std::int64_t to);
+  // The height changes between the surface the foot at `from` stands on and the one at `to`: 0 when they
+  // are at one height, otherwise 1 plus the level surfaces between them at heights strictly between theirs
+  // (1: onto the next tread; 2: a tread skipped). Either foot unsupported: 0.
+  int risers(std::int64_t from, std::int64_t to);
   // Adopts a new body: keeps what is known when only speed or step_length changed, forgets it otherwise.
   void rebind(const Body& body);
 

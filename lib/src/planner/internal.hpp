@@ -44,34 +44,47 @@ LengthRange candidate_lengths(const Body& body, double resolution);
 // True when a foothold at x reaches the goal (planner.hpp: Goal tolerance).
 inline bool reaches_goal(double x, double goal, double resolution) { return x >= goal - 0.5 * resolution; }
 
-// The paper planner's depth-first search with its memo of dead ends (footholds from which no feasible plan of
-// r more steps exists) and live ends (from which one does).
+// The paper planner's depth-first search with its memo of dead ends (states from which no feasible plan of r
+// more steps exists) and live ends (from which one does). A state is a foothold with the length of the level
+// step that led there (the gradual-step rule depends on it) and the search's mode (strict or not).
 class PaperSearch {
  public:
   // The first step of the first feasible plan of `lookahead` steps (or fewer, reaching the goal) from grid
-  // point `from`, or an Error (no_plan) when there is none or the budget ran out.
+  // point `from` (reached from `previous`, -1 at the start), or an Error (no_plan) when there is none or the
+  // budget ran out. Strict first, then among all candidates (planner.hpp: Stairs and gradual steps).
   Result<std::int64_t> next(StepCache& cache, const PlannerSettings& settings, int lookahead,
-                            std::int64_t from, double goal, Budget& budget);
+                            std::int64_t from, std::int64_t previous, double goal, Budget& budget);
   void forget() {
     dead_.clear();
     alive_.clear();
   }
 
  private:
-  bool search(std::int64_t k, int remaining, std::int64_t* first);
+  struct Candidate {
+    std::int64_t k;             // grid point
+    std::int64_t level_length;  // the step's length in spacings if it is level, else 0
+    int off_stride;             // risers more or fewer than the stair stride (level steps: 0)
+    bool abrupt;                // breaks the gradual-step rule
+  };
+  bool breaks_length_rule(std::int64_t previous_level, std::int64_t length) const;
+  void order_candidates(std::vector<Candidate>& out, std::int64_t k, std::int64_t previous_level,
+                        bool strict);
+  bool search(std::int64_t k, std::int64_t previous_level, int remaining, bool strict, std::int64_t* first);
   StepCache* cache_ = nullptr;
   const PlannerSettings* settings_ = nullptr;
   Budget* budget_ = nullptr;
   double goal_ = 0;
   LengthRange lengths_;
-  std::unordered_map<std::int64_t, int> dead_;   // k -> least r known to fail
-  std::unordered_map<std::int64_t, int> alive_;  // k -> greatest r known to succeed
+  std::unordered_map<std::uint64_t, int> dead_;   // state -> least r known to fail
+  std::unordered_map<std::uint64_t, int> alive_;  // state -> greatest r known to succeed
 };
 
 // The least-cost sequence of grid points from `from` to the goal (including `from`), or an Error (no_plan)
 // naming the furthest reachable foothold.
+// `previous`: the grid point before `from` (-1: none).
 Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSettings& settings,
-                                               std::int64_t from, double goal, Budget& budget);
+                                               std::int64_t from, std::int64_t previous, double goal,
+                                               Budget& budget);
 
 // The planner behind plan_route and LiveWalker: stands at a grid point, chooses the next.
 class RoutePlanner {
@@ -87,6 +100,7 @@ class RoutePlanner {
   // The next grid point; adds the nodes searched to stats. Errors carry the standing foot's x.
   Result<std::int64_t> next(PlanStats& stats);
   void advance(std::int64_t k) {
+    previous_ = current_;
     current_ = k;
     ++path_position_;
   }
@@ -102,6 +116,7 @@ class RoutePlanner {
   std::unique_ptr<StepCache> own_cache_;
   StepCache* cache_;
   std::int64_t current_ = 0;
+  std::int64_t previous_ = -1;  // the grid point before current_ (-1: none, the start)
   PaperSearch paper_;
   std::vector<std::int64_t> path_;  // optimal: the planned route, path_[path_position_] == current_
   std::size_t path_position_ = 0;

@@ -1,5 +1,8 @@
 // The cost-optimal footstep planner: A* over grid footholds, each step's feasibility checked lazily (when the
-// search first takes the step off its open list) and kept in the StepCache.
+// search first takes the step off its open list) and kept in the StepCache. The gradual-step term depends on
+// the step before: it is priced against the step by which the search closed the foothold (its least-cost
+// way there), so the state stays one foothold and the search as fast as without the term; the plan is then
+// least-cost among the plans that reach each foothold the cheapest way (planner.hpp: Cost).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -63,7 +66,8 @@ Error no_way(const Budget& budget, double goal, double x_far) {
 }  // namespace
 
 Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSettings& settings,
-                                               std::int64_t from, double goal, Budget& budget) {
+                                               std::int64_t from, std::int64_t previous, double goal,
+                                               Budget& budget) {
   const Body& body = cache.body();
   const double res = cache.resolution();
   const LengthRange lengths = candidate_lengths(body, res);
@@ -91,29 +95,37 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
     return beyond > 0 && reaches_goal(cache.x(k), goal, res) ? settings.weights.length_deviation * beyond
                                                              : 0.0;
   };
-  open.push({h(from), 0.0, from, -1});
+  open.push({h(from), 0.0, from, previous});
   std::int64_t furthest = from, reached = -1;
   while (!open.empty()) {
     const Entry e = open.top();
     open.pop();
     if (closed[slot(e.node)]) continue;
     if (!budget.spend()) break;
-    if (e.parent >= 0 && !cache.feasible(e.parent, e.node)) continue;  // the step is infeasible: not this way
+    // The step is infeasible: not this way (the start's parent is the step before the route, if any).
+    if (e.node != from && !cache.feasible(e.parent, e.node)) continue;
     closed[slot(e.node)] = 1;
-    parent[slot(e.node)] = e.parent;
+    parent[slot(e.node)] = e.node == from ? -1 : e.parent;
     furthest = std::max(furthest, e.node);
     if (reaches_goal(cache.x(e.node), goal, res)) {
       reached = e.node;
       break;
     }
     const std::optional<Foothold> here = cache.foothold(e.node);
+    // The level step that led here, for the gradual-step term (0: none, or it changed height).
+    const double led_here = e.parent >= 0 && cache.risers(e.parent, e.node) == 0
+                                ? static_cast<double>(e.node - e.parent) * res
+                                : 0.0;
     for (std::int64_t l = lengths.min; l <= lengths.max; ++l) {
       const std::int64_t c = e.node + l;
       if (c > last) break;
       if (closed[slot(c)]) continue;
       const std::optional<Foothold> there = cache.foothold(c);
       if (!there) continue;
-      const double g = e.g + step_cost(settings.weights, body, *here, *there) + overshoot(c);
+      const double g = e.g + step_cost(settings.weights, body, *here, *there) +
+                       transition_cost(settings.weights, settings.stair_stride, cache.risers(e.node, c),
+                                       static_cast<double>(l) * res, led_here) +
+                       overshoot(c);
       open.push({g + h(c), g, c, e.node});
     }
   }

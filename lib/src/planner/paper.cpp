@@ -1,4 +1,5 @@
-// The paper's footstep planner (§3.2, fig. 2): n steps ahead, depth first, backing up on failure.
+// The paper's footstep planner (§3.2, fig. 2): n steps ahead, depth first, backing up on failure; first among
+// the candidates that keep the stair and gradual-step rules, then among all (planner.hpp).
 #include <cmath>
 #include <cstdio>
 
@@ -7,7 +8,7 @@
 namespace stride::detail {
 
 namespace {
-// Candidate lengths (grid spacings) from grid point k, in the order the paper planner tries them.
+// Candidate lengths (grid spacings) from grid point k, in the order of closeness to the target step length.
 void order_lengths(std::vector<std::int64_t>& out, LengthRange lengths, double remaining, double preferred,
                    double resolution) {
   double target = preferred;
@@ -22,32 +23,66 @@ void order_lengths(std::vector<std::int64_t>& out, LengthRange lengths, double r
     return a > b;
   });
 }
+
+// The memo's key: the foothold, the length of the level step that led there (0: none) and the search's mode.
+std::uint64_t memo_key(std::int64_t k, std::int64_t previous_level, bool strict) {
+  return (static_cast<std::uint64_t>(k) << 16) ^ (static_cast<std::uint64_t>(previous_level) << 1) ^
+         static_cast<std::uint64_t>(strict);
+}
 }  // namespace
 
-bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
-  const double res = cache_->resolution();
-  if (reaches_goal(cache_->x(k), goal_, res) || remaining == 0) return true;
-  const bool memo = settings_->reuse_feasibility;
-  if (memo) {
-    // The top level must find its first step, so only deeper levels may answer from what is known alive.
-    if (auto it = alive_.find(k); first == nullptr && it != alive_.end() && it->second >= remaining)
-      return true;
-    if (auto it = dead_.find(k); it != dead_.end() && it->second <= remaining) return false;
-  }
-  if (!budget_->spend()) return false;
-  std::vector<std::int64_t> order;
-  order_lengths(order, lengths_, goal_ - cache_->x(k), cache_->body().step_length, res);
-  for (std::int64_t l : order) {
+bool PaperSearch::breaks_length_rule(std::int64_t previous_level, std::int64_t length) const {
+  if (previous_level <= 0) return false;
+  const double change = std::abs(static_cast<double>(length - previous_level)) * cache_->resolution();
+  return change > max_length_change + 1e-9;
+}
+
+void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, std::int64_t previous_level,
+                                   bool strict) {
+  std::vector<std::int64_t> lengths;
+  order_lengths(lengths, lengths_, goal_ - cache_->x(k), cache_->body().step_length, cache_->resolution());
+  out.clear();
+  for (std::int64_t l : lengths) {
     const std::int64_t c = k + l;
     if (!cache_->foothold(c)) continue;
+    const int risers = cache_->risers(k, c);
+    const int off_stride = risers > 0 ? std::abs(risers - settings_->stair_stride) : 0;
+    const bool abrupt = risers == 0 && breaks_length_rule(previous_level, l);
+    if (strict && (off_stride > 0 || abrupt)) continue;
+    out.push_back({c, risers == 0 ? l : 0, off_stride, abrupt});
+  }
+  if (!strict) {
+    // Fewest risers off the stride, then the length rule kept; within each, the order by the target.
+    std::stable_sort(out.begin(), out.end(), [](const Candidate& a, const Candidate& b) {
+      if (a.off_stride != b.off_stride) return a.off_stride < b.off_stride;
+      return a.abrupt < b.abrupt;
+    });
+  }
+}
+
+bool PaperSearch::search(std::int64_t k, std::int64_t previous_level, int remaining, bool strict,
+                         std::int64_t* first) {
+  if (reaches_goal(cache_->x(k), goal_, cache_->resolution()) || remaining == 0) return true;
+  const bool memo = settings_->reuse_feasibility;
+  const std::uint64_t key = memo_key(k, previous_level, strict);
+  if (memo) {
+    // The top level must find its first step, so only deeper levels may answer from what is known alive.
+    if (auto it = alive_.find(key); first == nullptr && it != alive_.end() && it->second >= remaining)
+      return true;
+    if (auto it = dead_.find(key); it != dead_.end() && it->second <= remaining) return false;
+  }
+  if (!budget_->spend()) return false;
+  std::vector<Candidate> order;
+  order_candidates(order, k, previous_level, strict);
+  for (const Candidate& c : order) {
     const std::size_t syntheses = cache_->syntheses();
-    const bool feasible = cache_->feasible(k, c);
+    const bool feasible = cache_->feasible(k, c.k);
     if (cache_->syntheses() != syntheses && !budget_->in_time()) return false;
     if (!feasible) continue;
-    if (search(c, remaining - 1, nullptr)) {
-      if (first) *first = c;
+    if (search(c.k, c.level_length, remaining - 1, strict, nullptr)) {
+      if (first) *first = c.k;
       if (memo) {
-        int& a = alive_[k];
+        int& a = alive_[key];
         a = std::max(a, remaining);
       }
       return true;
@@ -55,21 +90,26 @@ bool PaperSearch::search(std::int64_t k, int remaining, std::int64_t* first) {
     if (budget_->exhausted()) return false;
   }
   if (memo) {
-    auto [it, inserted] = dead_.try_emplace(k, remaining);
+    auto [it, inserted] = dead_.try_emplace(key, remaining);
     if (!inserted) it->second = std::min(it->second, remaining);
   }
   return false;
 }
 
 Result<std::int64_t> PaperSearch::next(StepCache& cache, const PlannerSettings& settings, int lookahead,
-                                       std::int64_t from, double goal, Budget& budget) {
+                                       std::int64_t from, std::int64_t previous, double goal,
+                                       Budget& budget) {
   cache_ = &cache;
   settings_ = &settings;
   budget_ = &budget;
   goal_ = goal;
   lengths_ = candidate_lengths(cache.body(), cache.resolution());
+  // The level step that led to `from` (0: the start, or a step that changed height).
+  const std::int64_t previous_level =
+      previous >= 0 && cache.risers(previous, from) == 0 ? from - previous : 0;
   std::int64_t first = from;
-  const bool found = search(from, lookahead, &first);
+  bool found = search(from, previous_level, lookahead, true, &first);
+  if (!found && !budget.exhausted()) found = search(from, previous_level, lookahead, false, &first);
   char text[200];
   const double x = cache.x(from);
   if (budget.exhausted()) {

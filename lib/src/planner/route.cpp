@@ -53,12 +53,13 @@ Result<std::int64_t> RoutePlanner::next(PlanStats& stats) {
   };
   if (settings_.search == Search::paper) {
     Result<std::int64_t> k =
-        paper_.next(*cache_, settings_, lookahead_for_current(), current_, goal_, budget);
+        paper_.next(*cache_, settings_, lookahead_for_current(), current_, previous_, goal_, budget);
     account();
     return k;
   }
   if (path_.empty() || path_position_ >= path_.size() || path_[path_position_] != current_) {
-    Result<std::vector<std::int64_t>> path = optimal_path(*cache_, settings_, current_, goal_, budget);
+    Result<std::vector<std::int64_t>> path =
+        optimal_path(*cache_, settings_, current_, previous_, goal_, budget);
     account();
     if (!path) return path.error();
     path_ = std::move(path).value();

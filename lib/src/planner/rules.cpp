@@ -32,13 +32,17 @@ Status validate(const PlannerSettings& s) {
   }
   if (s.lookahead < 0 || s.lookahead > 6)
     return invalid("lookahead must be in 0..6 (0: automatic)", "lookahead");
+  if (s.stair_stride != 1 && s.stair_stride != 2)
+    return invalid("stair_stride must be 1 or 2 (risers per step on stairs)", "stair_stride");
   if (!std::isfinite(s.resolution) || s.resolution < 0.005 || s.resolution > 0.2) {
     return invalid("resolution must be in [0.005, 0.2] m", "resolution");
   }
   const std::pair<double, const char*> weights[] = {{s.weights.per_step, "weights.per_step"},
                                                     {s.weights.length_deviation, "weights.length_deviation"},
                                                     {s.weights.climb, "weights.climb"},
-                                                    {s.weights.drop, "weights.drop"}};
+                                                    {s.weights.drop, "weights.drop"},
+                                                    {s.weights.stair_stride, "weights.stair_stride"},
+                                                    {s.weights.length_change, "weights.length_change"}};
   for (const auto& [w, name] : weights) {
     if (!std::isfinite(w) || w < 0) return invalid("cost weights must be finite and >= 0", name);
   }
@@ -92,6 +96,17 @@ double step_cost(const CostWeights& w, const Body& body, Foothold from, Foothold
   const double rise = to.height - from.height;
   return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.step_length) +
          w.climb * std::max(0.0, rise) + w.drop * std::max(0.0, -rise);
+}
+
+double transition_cost(const CostWeights& w, int stair_stride, int risers, double length,
+                       double previous_level_length) {
+  double cost = 0;
+  if (risers > 0) cost += w.stair_stride * std::abs(risers - stair_stride);
+  if (risers == 0 && previous_level_length > 0) {
+    const double change = std::abs(length - previous_level_length);
+    if (change > max_length_change + 1e-9) cost += w.length_change * change / max_length_change;
+  }
+  return cost;
 }
 
 // ---- internals ----

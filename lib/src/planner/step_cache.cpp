@@ -1,6 +1,8 @@
 // StepCache: the feasibility of steps between grid footholds, each synthesised at most once.
+#include <algorithm>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "internal.hpp"
 
@@ -19,6 +21,33 @@ bool same_step_geometry(const Body& a, const Body& b) {
 std::uint64_t pair_key(std::int64_t from, std::int64_t to) {
   return (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(to & 0xffffffff);
 }
+
+// A run of solid level terrain at one height (segments joined), engine frame, m.
+struct LevelSurface {
+  double x0, x1, z;
+};
+std::vector<LevelSurface> level_surfaces(const Terrain& terrain) {
+  std::vector<LevelSurface> out;
+  for (const TerrainSegment& s : terrain.segments()) {
+    if (!s.solid || !s.level()) continue;
+    if (!out.empty() && out.back().x1 == s.x0 && out.back().z == s.z0) {
+      out.back().x1 = s.x1;
+    } else {
+      out.push_back({s.x0, s.x1, s.z0});
+    }
+  }
+  return out;
+}
+// StepCache::risers: 1 + the surfaces entirely between the feet at heights strictly between theirs.
+int risers_between(const std::vector<LevelSurface>& surfaces, Foothold from, Foothold to) {
+  if (from.height == to.height) return 0;
+  const double low = std::min(from.height, to.height) + 1e-6, high = std::max(from.height, to.height) - 1e-6;
+  auto it = std::upper_bound(surfaces.begin(), surfaces.end(), from.x,
+                             [](double x, const LevelSurface& s) { return x < s.x0; });
+  int risers = 1;
+  for (; it != surfaces.end() && it->x1 < to.x; ++it) risers += it->z > low && it->z < high;
+  return risers;
+}
 }  // namespace
 
 struct StepCache::State {
@@ -34,6 +63,8 @@ struct StepCache::State {
   std::unordered_map<std::uint64_t, bool> known;       // feasibility of (from, to) pairs
   std::unordered_map<std::int64_t, bool> open_ground;  // feasibility on open level ground, by length
   std::optional<StepGeometry> scratch;                 // without reuse: the last step asked for
+
+  std::vector<LevelSurface> surfaces = level_surfaces(*terrain);  // in order of x
 
   double x(std::int64_t k) const { return origin + static_cast<double>(k) * resolution; }
 };
@@ -116,6 +147,12 @@ bool StepCache::feasible(std::int64_t from, std::int64_t to) {
   }
   s.known[key] = ok;
   return ok;
+}
+
+int StepCache::risers(std::int64_t from, std::int64_t to) {
+  const std::optional<Foothold> a = foothold(from), b = foothold(to);
+  if (!a || !b) return 0;
+  return risers_between(state_->surfaces, *a, *b);
 }
 
 void StepCache::rebind(const Body& body) {
