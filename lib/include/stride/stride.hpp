@@ -3,6 +3,7 @@
 #include "stride/body.hpp"
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
+#include "stride/planner.hpp"
 #include "stride/result.hpp"
 #include "stride/step.hpp"
 #include "stride/swing_curve.hpp"

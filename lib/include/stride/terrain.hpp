@@ -25,8 +25,9 @@ inline constexpr double gap_depth = 1.0;
 //   step    rise R                           a vertical jump of R (negative: down), no length
 //   stairs  count N, rise R, tread T         N risers of R each followed by a tread of T (negative R: down)
 //   block   length L, height H               an obstacle L long and H high standing on the ground, then
-//   ground again gap     length L                         L of no support at the current height profile
-//   points (x h pairs)               explicit points relative to where the feature starts; x must not
+//                                            ground again
+//   gap     length L                         L of no support at the current height
+//   profile points (x h pairs)               explicit points relative to where the feature starts; x must not
 //                                            decrease; two points at the same x make a vertical jump
 struct TerrainFeature {
   enum class Kind { flat, step, stairs, block, gap, profile };
