@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace stride {
@@ -423,8 +426,10 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
   return p;
 }
 
-Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
-  char text[256];
+namespace {
+
+// The step's footholds: finite, going forward, and each fully supported on one level surface.
+std::optional<Error> foothold_problem(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
   const double dx = to.x - from.x;
   if (!std::isfinite(dx) || !std::isfinite(from.height) || !std::isfinite(to.height)) {
     return infeasible("foothold is not finite", from.x);
@@ -433,11 +438,19 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   for (const Foothold* f : {&from, &to}) {
     const std::optional<Foothold> standing = foothold_at(terrain, body, f->x);
     if (!standing || std::abs(standing->height - f->height) > 1e-9) {
+      char text[256];
       std::snprintf(text, sizeof text, "the foot at x = %.3f m is not fully supported on one level surface",
                     f->x);
       return infeasible(text, f->x);
     }
   }
+  return std::nullopt;
+}
+
+// KF1 (both ends of the step) and KF2: the feet's places, the raised swing feet, the pelvis over the standing
+// ankle, and KF2's pelvis halfway with the lower foot's leg straight, its trailing heel raised only if the
+// ankle needs it.
+Result<StepGeometry> keyframes_1_and_2(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
   const double leg = body.leg_length();
   StepGeometry g;
   g.from = from;
@@ -453,7 +466,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
 
   // KF2: pelvis halfway, the lower foot's leg straight (flat: the lower of the two, so the other one
   // reaches).
-  const double half = 0.5 * dx;
+  const double half = 0.5 * (to.x - from.x);
   if (half >= leg) return infeasible("the step is longer than two legs can span", to.x);
   const glm::dvec2 lower =
       g.kind == StepCase::up ? g.trailing_ankle
@@ -464,10 +477,14 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
 
   // The trailing heel at KF2 (raised only if the ankle needs it).
   g.trailing_pitch_kf2 = heel_rise_for_ankle(body, g, g.pelvis_kf2, ankle_share_at_kf2);
+  return g;
+}
 
-  // KF3.
-  const double x3 = from.x + kf3_share(g.double_support_share) * dx;
-  const double behind_leading = to.x - x3;
+// KF3's pelvis and trailing heel (step.hpp's rules for up, and for flat and down).
+Status place_keyframe_3(const Body& body, StepGeometry& g) {
+  const double leg = body.leg_length();
+  const double x3 = g.from.x + kf3_share(g.double_support_share) * (g.to.x - g.from.x);
+  const double behind_leading = g.to.x - x3;
   const glm::dvec2 on_leading_arc{x3,
                                   g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
   if (g.kind == StepCase::up) {
@@ -475,7 +492,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     const glm::dvec2 heel_up = rolled_ankle(body, g, g.trailing_pitch_kf3);
     const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
     if (std::abs(ahead) >= reach)
-      return infeasible("the trailing leg cannot reach the pelvis at toe-off", from.x);
+      return infeasible("the trailing leg cannot reach the pelvis at toe-off", g.from.x);
     g.pelvis_kf3 = {x3, std::min(heel_up.y + std::sqrt(reach * reach - ahead * ahead), on_leading_arc.y)};
     // Where the leading leg held the pelvis lower, the heel need not rise as far.
     const Result<double> pitch = heel_rise_needed(body, g, g.pelvis_kf3, reach);
@@ -490,30 +507,63 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     // would otherwise pass 80% of its dorsiflexion.
     g.trailing_pitch_kf3 = std::min(*pitch, heel_rise_for_ankle(body, g, g.pelvis_kf3, ankle_share_at_kf3));
   }
+  return Ok{};
+}
+
+// The legs' angles at KF3 and at the next KF1, which phase 3 interpolates between.
+Status keyframe_3_angles(const Body& body, StepGeometry& g) {
   const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
-  if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, to.x);
+  if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, g.to.x);
   g.leading_kf3 = *leading_kf3;
   g.leading_next_kf1 = LegAngles{};  // straight and upright over a flat foot
   const Result<LegAngles> trailing_kf3 =
       solve_leg(body, g.pelvis_kf3, rolled_ankle(body, g, g.trailing_pitch_kf3), g.trailing_pitch_kf3);
-  if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, from.x);
+  if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, g.from.x);
   g.trailing_ankle_kf3 = trailing_kf3->ankle;
   const Result<LegAngles> trailing_next_kf1 =
       solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading,
                 flat_as_the_ankle_allows(body, g.pelvis_next_kf1, g.raised_beside_leading));
   if (!trailing_next_kf1) {
-    return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, to.x);
+    return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, g.to.x);
   }
   g.trailing_ankle_next_kf1 = trailing_next_kf1->ankle;
+  return Ok{};
+}
 
-  // What the swing curves do not change is checked first, so a step that fails there costs no curve search:
-  // double support whole, and the standing leg of the landing phase.
-  if (std::optional<Error> e =
-          phase_violation(body, g, Phase::double_support, false, &g.double_support_turns))
-    return *e;
-  if (std::optional<Error> e = phase_violation(body, g, Phase::land, true)) return *e;
+// The three keyframes of the step (step.hpp), with every leg reachable at each.
+Result<StepGeometry> keyframes(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+  Result<StepGeometry> g = keyframes_1_and_2(terrain, body, from, to);
+  if (!g) return g;
+  if (Status s = place_keyframe_3(body, *g); !s) return s.error();
+  if (Status s = keyframe_3_angles(body, *g); !s) return s.error();
+  return g;
+}
 
-  // The surfaces the swinging feet leave from and land on (where the clearance may ramp down to touching).
+// A phase's pelvis at the swing search's sample points, computed once for all the candidate curves (and
+// computed afresh between them).
+class SampledPelvis {
+ public:
+  SampledPelvis(int samples, std::function<glm::dvec2(double)> pelvis_at)
+      : samples_(samples), pelvis_at_(std::move(pelvis_at)) {
+    at_.resize(static_cast<std::size_t>(samples) + 1);
+    for (int i = 0; i <= samples; ++i)
+      at_[static_cast<std::size_t>(i)] = pelvis_at_(static_cast<double>(i) / samples);
+  }
+  glm::dvec2 operator()(double s) const {
+    const double k = s * samples_;
+    const long i = std::lround(k);
+    return std::abs(k - static_cast<double>(i)) < 1e-9 ? at_[static_cast<std::size_t>(i)] : pelvis_at_(s);
+  }
+
+ private:
+  int samples_;
+  std::function<glm::dvec2(double)> pelvis_at_;
+  std::vector<glm::dvec2> at_;
+};
+
+// The x ranges of the surfaces a swinging foot leaves from and lands on (where the clearance may ramp down
+// to touching).
+void set_surfaces(const Terrain& terrain, const StepGeometry& g, SwingProblem& problem) {
   const std::vector<TerrainSegment> surfaces = terrain.level_surfaces();
   auto surface_around = [&](double x) {
     for (const TerrainSegment& s : surfaces) {
@@ -521,76 +571,77 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
     }
     return std::pair{x, x};
   };
-  const auto [from_x0, from_x1] = surface_around(from.x);
-  const auto [to_x0, to_x1] = surface_around(to.x);
+  std::tie(problem.leave_from, problem.leave_to) = surface_around(g.from.x);
+  std::tie(problem.land_from, problem.land_to) = surface_around(g.to.x);
+}
 
-  // Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve
-  // laid in the pelvis's frame (see land_curve_candidate).
+Result<CubicBezier> named(Result<CubicBezier> curve, const char* which) {
+  if (curve) return curve;
+  Error e = curve.error();
+  e.message = std::string(which) + ": " + e.message;
+  return e;
+}
+
+// Phase 1 swing: the leading ankle from beside the trailing foot (raised) down to its foothold, on a curve
+// laid in the pelvis's frame (see land_curve_candidate).
+Result<CubicBezier> landing_curve(const Terrain& terrain, const Body& body, const StepGeometry& g) {
   SwingProblem land;
   land.candidate = [&](double raise, double widen, double level) {
     return land_curve_candidate(g, raise, widen, level);
   };
-  land.leave_from = from_x0;
-  land.leave_to = from_x1;
-  land.land_from = to_x0;
-  land.land_to = to_x1;
-  // The pelvis at the search's sample points, computed once for all the candidate curves.
-  const int samples = land.samples;
-  auto sample_pelvis = [samples](auto&& pelvis_at) {
-    std::vector<glm::dvec2> at(static_cast<std::size_t>(samples) + 1);
-    for (int i = 0; i <= samples; ++i)
-      at[static_cast<std::size_t>(i)] = pelvis_at(static_cast<double>(i) / samples);
-    return [at, samples, pelvis_at](double s) {
-      const double k = s * samples;
-      const long i = std::lround(k);
-      return std::abs(k - static_cast<double>(i)) < 1e-9 ? at[static_cast<std::size_t>(i)] : pelvis_at(s);
-    };
-  };
-  const auto land_pelvis_at = sample_pelvis([&](double s) { return land_pelvis(g, s); });
-  const auto pass_pelvis_at = sample_pelvis([&](double s) { return pass_pelvis(body, g, s); });
+  set_surfaces(terrain, g, land);
+  const SampledPelvis pelvis_at(land.samples, [&](double s) { return land_pelvis(g, s); });
   land.ankle_at = [&](double s, const CubicBezier& curve) {
-    return g.kind == StepCase::down ? curve.at(s) : land_pelvis_at(s) + curve.at(s);  // as land_ankle
+    return g.kind == StepCase::down ? curve.at(s) : pelvis_at(s) + curve.at(s);  // as land_ankle
   };
   land.foot = [&](double s, glm::dvec2 ankle) {
-    return swing_foot(body, land_pelvis_at(s), ankle,
+    return swing_foot(body, pelvis_at(s), ankle,
                       [&](const LegAngles& flat) { return flat_as_the_ankle_allows_for(body, flat); });
   };
-  Result<CubicBezier> land_curve = find_swing_curve(terrain, body, land);
-  if (!land_curve) {
-    Error e = land_curve.error();
-    e.message = "landing swing: " + e.message;
-    return e;
-  }
-  g.land_curve = *land_curve;
+  return named(find_swing_curve(terrain, body, land), "landing swing");
+}
 
-  // Phase 3 swing: the trailing ankle from toe-off to beside the leading foot (raised).
+// Phase 3 swing: the trailing ankle from toe-off to beside the leading foot (raised).
+Result<CubicBezier> passing_curve(const Terrain& terrain, const Body& body, const StepGeometry& g) {
   SwingProblem pass;
   const glm::dvec2 toe_off = rolled_ankle(body, g, g.trailing_pitch_kf3);
   pass.candidate = [&](double raise, double widen, double level) {
     return raised_curve(toe_off - g.pelvis_kf3, g.raised_beside_leading - g.pelvis_next_kf1, raise, widen,
                         level);
   };
-  pass.ankle_at = [&](double s, const CubicBezier& curve) { return pass_pelvis_at(s) + curve.at(s); };
-  pass.leave_from = from_x0;
-  pass.leave_to = from_x1;
-  pass.land_from = to_x0;
-  pass.land_to = to_x1;
+  const SampledPelvis pelvis_at(pass.samples, [&](double s) { return pass_pelvis(body, g, s); });
+  pass.ankle_at = [&](double s, const CubicBezier& curve) { return pelvis_at(s) + curve.at(s); };
+  set_surfaces(terrain, g, pass);
   pass.foot = [&](double s, glm::dvec2 ankle) {
-    return swing_foot(body, pass_pelvis_at(s), ankle,
+    return swing_foot(body, pelvis_at(s), ankle,
                       [&](const LegAngles& flat) { return pass_pitch_for(body, g, s, flat); });
   };
-  Result<CubicBezier> pass_curve = find_swing_curve(terrain, body, pass);
-  if (!pass_curve) {
-    Error e = pass_curve.error();
-    e.message = "passing swing: " + e.message;
-    return e;
-  }
-  g.pass_curve = *pass_curve;
+  return named(find_swing_curve(terrain, body, pass), "passing swing");
+}
 
-  // Every phase at evenly spaced points: both legs reachable and within their joint ranges.
+}  // namespace
+
+Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+  if (std::optional<Error> e = foothold_problem(terrain, body, from, to)) return *e;
+  Result<StepGeometry> keyed = keyframes(terrain, body, from, to);
+  if (!keyed) return keyed;
+  StepGeometry& g = *keyed;
+  // What the swing curves do not change is checked first, so a step that fails there costs no curve search:
+  // double support whole, and the standing leg of the landing phase.
+  if (std::optional<Error> e =
+          phase_violation(body, g, Phase::double_support, false, &g.double_support_turns))
+    return *e;
+  if (std::optional<Error> e = phase_violation(body, g, Phase::land, true)) return *e;
+  Result<CubicBezier> land_curve = landing_curve(terrain, body, g);
+  if (!land_curve) return land_curve.error();
+  g.land_curve = *land_curve;
+  Result<CubicBezier> pass_curve = passing_curve(terrain, body, g);
+  if (!pass_curve) return pass_curve.error();
+  g.pass_curve = *pass_curve;
+  // Every phase at its piece edges: both legs reachable and within their joint ranges.
   if (std::optional<Error> e = phase_violation(body, g, Phase::land, false, &g.land_turns)) return *e;
   if (std::optional<Error> e = phase_violation(body, g, Phase::pass, false, &g.pass_turns)) return *e;
-  return g;
+  return keyed;
 }
 
 }  // namespace stride

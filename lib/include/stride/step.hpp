@@ -113,16 +113,17 @@ double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_p
 struct StepGeometry {
   Foothold from, to;
   StepCase kind = StepCase::flat;
-  double double_support_share = 0.2;                               // d above
-  glm::dvec2 pelvis_kf1, pelvis_kf2, pelvis_kf3, pelvis_next_kf1;  // hip joint centre, engine frame, m
-  glm::dvec2 trailing_ankle, leading_ankle;  // flat-footed ankle positions at `from` and `to`
-  glm::dvec2 raised_beside_trailing;         // leading ankle at KF1
-  glm::dvec2 raised_beside_leading;          // trailing ankle at the next KF1
-  double trailing_pitch_kf2 = 0;             // trailing foot pitch at KF2 (<= 0: heel up), rad
-  double trailing_pitch_kf3 = 0;             // trailing foot pitch at KF3, rad
-  double trailing_ankle_kf3 = 0;             // trailing ankle joint angle at KF3, rad
-  double trailing_ankle_next_kf1 = 0;        // trailing ankle joint angle at the next KF1 (raised), rad
-  LegAngles leading_kf3, leading_next_kf1;   // the leading (stance) leg's angles at the ends of phase 3
+  double double_support_share = 0.2;  // d above
+  // Hip joint centre at the keyframes, engine frame, m.
+  glm::dvec2 pelvis_kf1{0}, pelvis_kf2{0}, pelvis_kf3{0}, pelvis_next_kf1{0};
+  glm::dvec2 trailing_ankle{0}, leading_ankle{0};  // flat-footed ankle positions at `from` and `to`
+  glm::dvec2 raised_beside_trailing{0};            // leading ankle at KF1
+  glm::dvec2 raised_beside_leading{0};             // trailing ankle at the next KF1
+  double trailing_pitch_kf2 = 0;                   // trailing foot pitch at KF2 (<= 0: heel up), rad
+  double trailing_pitch_kf3 = 0;                   // trailing foot pitch at KF3, rad
+  double trailing_ankle_kf3 = 0;                   // trailing ankle joint angle at KF3, rad
+  double trailing_ankle_next_kf1 = 0;              // trailing ankle joint angle at the next KF1 (raised), rad
+  LegAngles leading_kf3, leading_next_kf1;         // the leading (stance) leg's angles at the ends of phase 3
   CubicBezier land_curve;  // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
   CubicBezier pass_curve;  // phase 3: trailing ankle from its KF3 place to beside `to`
   // The largest turn of any joint of either leg over each of the pieces_per_phase pieces of a phase's

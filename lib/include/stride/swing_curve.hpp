@@ -25,8 +25,8 @@
 namespace stride {
 
 struct CubicBezier {
-  glm::dvec2 p0, p1, p2, p3;      // m
-  glm::dvec2 at(double t) const;  // t in [0, 1] (outside it the cubic goes on: the caller clamps)
+  glm::dvec2 p0{0}, p1{0}, p2{0}, p3{0};  // m
+  glm::dvec2 at(double t) const;          // t in [0, 1] (outside it the cubic goes on: the caller clamps)
 };
 
 // The paper's control points: both at the endpoints' midpoint raised by `raise`, then moved apart by `widen`
