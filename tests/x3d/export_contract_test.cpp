@@ -1,27 +1,24 @@
-// The stride::x3d API contract for bad arguments (x3d/include/stride/x3d/*.hpp): the world reader's limits
-// and errors, the exporter's option rules, write_scene's refusals and write_scene_file's promise that a
-// failure leaves nothing at the path and an existing file untouched. (In cli_tests because it links
-// stride::x3d.)
+// The stride::x3d API contract for bad arguments (x3d/include/stride/x3d/*.hpp): the exporter's option rules,
+// write_scene's refusals and write_scene_file's promise that a failure leaves nothing at the path and an
+// existing file untouched.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <vector>
 
-#include "cli_support.hpp"
 #include "stride/planner.hpp"
 #include "stride/x3d/export.hpp"
 #include "stride/x3d/scene.hpp"
-#include "stride/x3d/world.hpp"
 #include "stride/x3d/writers.hpp"
+#include "test_walks.hpp"
 
 namespace {
-
-using stride::cli_testing::read_all;
 
 namespace fs = std::filesystem;
 using namespace stride;
@@ -29,111 +26,23 @@ using namespace stride;
 constexpr double nan_value = std::numeric_limits<double>::quiet_NaN();
 constexpr double inf_value = std::numeric_limits<double>::infinity();
 
-const char* const good_world =
-    "<world><terrain><flat length=\"4\"/></terrain><route from=\"0.3\" to=\"3\"/></world>";
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("stride-x3d-api-" + std::to_string(::getpid())) / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+using stride::x3d::testing::fresh_dir;  // test_walks.hpp
+using stride::x3d::testing::read_all;
 
 struct Walked {
   Terrain terrain;
   Motion motion;
 };
 
+// 4 m of level ground walked by the planner from 0.3 to 3 m (what the world file
+// "<world><terrain><flat length="4"/></terrain><route from="0.3" to="3"/></world>" describes).
 Walked short_walk() {
-  auto world = x3d::read_world_string(good_world, "good.xml");
-  EXPECT_TRUE(world.ok()) << world.error().message;
-  auto motion = walk_route(*world->terrain, world->body, world->planner, world->route);
+  const std::vector<TerrainFeature> features{TerrainFeature::flat(4)};
+  Terrain terrain = Terrain::from_features(features).value();
+  auto motion = walk_route(terrain, Body{}, PlannerSettings{}, Route{0.3, 3});
   EXPECT_TRUE(motion.ok()) << motion.error().message;
-  return {*world->terrain, *motion};
+  return {terrain, *motion};
 }
-
-// ---------------------------------------------------------------------------------------------------------------
-// World reader (world.hpp).
-
-TEST(WorldReaderContract, OverTheSizeLimitIsRefusedNamingIt) {
-  const std::string text(x3d::max_world_bytes + 1, ' ');
-  auto w = x3d::read_world_string(text, "big.xml");
-  ASSERT_FALSE(w.ok());
-  EXPECT_EQ(w.error().kind, ErrorKind::invalid_argument);
-  EXPECT_NE(w.error().message.find(std::to_string(x3d::max_world_bytes)), std::string::npos);
-  EXPECT_EQ(w.error().message.rfind("big.xml", 0), 0u) << w.error().message;
-}
-
-TEST(WorldReaderContract, EmptyAndGarbageTextAreRefusedNamingTheFile) {
-  for (const std::string& text : {std::string(), std::string("\0\0\0", 3), std::string("not xml"),
-                                  std::string("<world>"), std::string("\xff\xfe<\x00w\x00", 6)}) {
-    auto w = x3d::read_world_string(text, "in-memory.xml");
-    ASSERT_FALSE(w.ok());
-    EXPECT_EQ(w.error().kind, ErrorKind::invalid_argument);
-    EXPECT_EQ(w.error().message.rfind("in-memory.xml", 0), 0u) << w.error().message;
-  }
-}
-
-TEST(WorldReaderContract, EntitiesAreNeverExpandedNorLoaded) {
-  const std::string laughs =
-      "<?xml version=\"1.0\"?><!DOCTYPE world [<!ENTITY a \"aaaaaaaaaa\"><!ENTITY b \"&a;&a;&a;&a;&a;&a;\">]>"
-      "<world name=\"&b;\"><terrain><flat length=\"4\"/></terrain></world>";
-  const std::string passwd =
-      "<?xml version=\"1.0\"?><!DOCTYPE world [<!ENTITY p SYSTEM \"file:///etc/passwd\">]>"
-      "<world name=\"&p;\"><terrain><flat length=\"4\"/></terrain></world>";
-  for (const std::string& text : {laughs, passwd}) {
-    auto w = x3d::read_world_string(text, "entities.xml");
-    ASSERT_FALSE(w.ok());
-    EXPECT_NE(w.error().message.find("DOCTYPE"), std::string::npos) << w.error().message;
-    EXPECT_EQ(w.error().message.find("root:"), std::string::npos) << w.error().message;
-  }
-}
-
-TEST(WorldReaderContract, FilesThatCannotBeReadAreIoErrors) {
-  const fs::path dir = fresh_dir("io");
-  for (const fs::path& path : {dir / "missing.xml", dir}) {
-    auto w = x3d::read_world_file(path.string());
-    ASSERT_FALSE(w.ok()) << path;
-    EXPECT_EQ(w.error().field, "io") << path << ": " << w.error().message;
-    EXPECT_NE(w.error().message.find(path.string()), std::string::npos) << w.error().message;
-  }
-}
-
-TEST(WorldReaderContract, CheckWorldRefusesABadWorldBuiltInMemory) {
-  x3d::World empty;
-  EXPECT_FALSE(x3d::check_world(empty).ok());
-  EXPECT_FALSE(empty.terrain.has_value());
-  x3d::World world;
-  world.features = {TerrainFeature::flat(4)};
-  world.route = {0.3, 3};
-  EXPECT_TRUE(x3d::check_world(world).ok());
-  for (double v : {nan_value, inf_value, 0.0, -1.0, 1e308}) {
-    x3d::World bad = world;
-    bad.width = v;
-    EXPECT_FALSE(x3d::check_world(bad).ok()) << "width " << v;
-    bad = world;
-    bad.walk.fps = v;
-    EXPECT_FALSE(x3d::check_world(bad).ok()) << "fps " << v;
-    bad = world;
-    bad.route.to = v;
-    EXPECT_FALSE(x3d::check_world(bad).ok()) << "route.to " << v;
-  }
-}
-
-TEST(WorldReaderContract, ShippedWorldsRoundTripThroughWriteWorld) {
-  for (const auto& entry : fs::directory_iterator(fs::path(STRIDE_SOURCE_DIR) / "worlds")) {
-    if (entry.path().extension() != ".xml") continue;
-    auto w = x3d::read_world_file(entry.path().string());
-    ASSERT_TRUE(w.ok()) << w.error().message;
-    const std::string written = x3d::write_world(*w);
-    auto again = x3d::read_world_string(written, "again.xml");
-    ASSERT_TRUE(again.ok()) << entry.path() << ": " << again.error().message << "\n" << written;
-    EXPECT_EQ(x3d::write_world(*again), written) << entry.path();
-  }
-}
-
-// ---------------------------------------------------------------------------------------------------------------
-// Exporter (export.hpp, writers.hpp).
 
 TEST(ExportContract, FormatFromPath) {
   EXPECT_FALSE(x3d::format_from_path("").has_value());
@@ -205,7 +114,7 @@ TEST(ExportContract, WriteSceneReportsAFailedStream) {
 
 TEST(ExportContract, WriteSceneFileLeavesNothingOnFailure) {
   const Walked w = short_walk();
-  const fs::path dir = fresh_dir("files");
+  const fs::path dir = fresh_dir("api-files");
   const fs::path existing = dir / "existing.x3d";
   { std::ofstream(existing) << "precious"; }
   x3d::ExportOptions bad;
@@ -229,7 +138,7 @@ TEST(ExportContract, WriteSceneFileLeavesNothingOnFailure) {
   // And a success replaces the file whole.
   ASSERT_TRUE(x3d::write_scene_file(existing.string(), w.terrain, w.motion, x3d::Format::vrml, {}).ok());
   EXPECT_EQ(read_all(existing).rfind("#VRML V2.0", 0), 0u);
-  fs::remove_all(dir.parent_path());
+  fs::remove_all(dir);
 }
 
 TEST(ExportContract, FormatNumberNeverWritesMinusZero) {
