@@ -8,11 +8,50 @@ namespace stride {
 
 const char* to_string(Foot f) { return f == Foot::left ? "left" : "right"; }
 
+const char* to_string(Gait g) { return g == Gait::paper ? "paper" : "human"; }
+
+std::optional<Gait> gait_from_string(std::string_view name) {
+  if (name == "human") return Gait::human;
+  if (name == "paper") return Gait::paper;
+  return std::nullopt;
+}
+
 LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot) {
   return leg_points(body, frame.pelvis, frame.leg(foot));
 }
 
 namespace {
+// The human gait's out-of-plane determinants (motion.hpp, Gait). Amplitudes from Saunders, Inman and Eberhart
+// (1953) and DESIGN.md's reference numbers: rotation +-4 deg, list +-5 deg, a 4.5 cm sideways excursion.
+constexpr double pelvis_rotation_amplitude = 4 * degrees;
+constexpr double pelvis_list_amplitude = 5 * degrees;
+constexpr double pelvis_shift_amplitude = 0.0225;  // m each side
+constexpr double step_width = 0.10;                // between the ankles, m (people: 8-12 cm)
+constexpr double lean_going_up = 8 * degrees;      // forward trunk lean going up stairs
+
+double side(Foot f) { return f == Foot::left ? 1.0 : -1.0; }
+double smoothstep(double u) { return u * u * (3 - 2 * u); }
+
+// The step's target trunk lean.
+double trunk_lean_for(StepCase kind) { return kind == StepCase::up ? lean_going_up : 0.0; }
+
+// Sets the frame's out-of-plane values for its place in the step, all scaled by `scale` (the start and stop
+// ramp them in and out). Over a step the pelvis moves from over the trailing foot to over the leading one
+// and the list from the leading (swing) side down to the trailing side down, both as cos(pi u); the rotation
+// turns the leading hip forward, most at landing (a quarter wave to u_land, another to 1). Each is 0 in
+// slope at the step's ends, so successive steps join smoothly.
+void add_determinants(Frame& f, const Body& body, const StepCycle& c, double scale) {
+  constexpr double pi = 3.14159265358979323846;
+  const double wave = std::cos(pi * c.u);
+  const double phi =
+      c.u < c.u_land ? 0.5 * pi * c.u / c.u_land : 0.5 * pi + 0.5 * pi * (c.u - c.u_land) / (1 - c.u_land);
+  f.pelvis_shift = scale * side(c.trailing) * pelvis_shift_amplitude * wave;
+  f.pelvis_list = scale * side(c.trailing) * pelvis_list_amplitude * wave;
+  f.pelvis_rotation = scale * side(c.trailing) * pelvis_rotation_amplitude * std::sin(phi);
+  f.trunk_lean = scale * (c.lean_from + (c.lean_to - c.lean_from) * smoothstep(c.u));
+  f.ankle_inset = 0.5 * (body.hip_width - step_width);
+}
+
 constexpr double start_time = 0.4;  // s to lift the first swing foot from standing to keyframe 1
 constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
 
@@ -45,12 +84,13 @@ Status check_fps(double fps) {
 }
 }  // namespace
 
-Result<MotionBuilder> MotionBuilder::create(const Body& body, Foothold start, double fps) {
+Result<MotionBuilder> MotionBuilder::create(const Body& body, Foothold start, double fps, Gait gait) {
   if (Status s = check_fps(fps); !s) return s.error();
-  return MotionBuilder(body, start, fps);
+  return MotionBuilder(body, start, fps, gait);
 }
 
-MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps) : last_(start) {
+MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps, Gait gait)
+    : last_(start), gait_(gait) {
   motion_.body = body;
   motion_.fps = fps;
   motion_.footsteps.push_back({Foot::left, start, 0.0, 0.0, StepCase::flat});
@@ -96,16 +136,30 @@ void MotionBuilder::emit(double t0, const PhaseClock& clock, const std::function
 std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) {
   const std::size_t first = motion_.frames.size();
   if (finished_) return first;
+  const StepClocks clocks = step_clocks(body, step);
+  const bool human = gait_ == Gait::human;
+  StepCycle cycle{other(leading_), 0.0, clocks.land.duration() / clocks.total(), trunk_lean_,
+                  trunk_lean_for(step.kind)};
   if (steps_ == 0) {
     const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
     const std::function<Frame(double)> lifting = [&](double s) {
-      return standing_frame(body, ankle, raised, leading_, s * s, Phase::start);
+      Frame f = standing_frame(body, ankle, raised, leading_, s * s, Phase::start);
+      if (human) add_determinants(f, body, cycle, s * s);
+      return f;
     };
     emit(0.0, lift_clock(body, lifting, start_time), lifting, false);
   }
   ++steps_;
-  const StepClocks clocks = step_clocks(body, step);
   const Foot leading = leading_, trailing = other(leading_);
+  const double total = clocks.total(), land = clocks.land.duration(), both = clocks.double_support.duration();
+  auto cycle_at = [&](Phase phase, double s) {
+    const double start = phase == Phase::land ? 0.0 : phase == Phase::double_support ? land : land + both;
+    const double length = phase == Phase::land             ? land
+                          : phase == Phase::double_support ? both
+                                                           : total - land - both;
+    cycle.u = total > 0 ? std::clamp((start + s * length) / total, 0.0, 1.0) : 0.0;
+    return cycle;
+  };
   auto frame_of = [&](Phase phase, double s) {
     // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks
     // keeps the previous frame rather than inventing one.
@@ -118,6 +172,7 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
     (trailing == Foot::left ? f.left : f.right) = pose->trailing_leg;
     (leading == Foot::left ? f.left_contact : f.right_contact) = pose->leading.contact;
     (trailing == Foot::left ? f.left_contact : f.right_contact) = pose->trailing.contact;
+    if (human) add_determinants(f, body, cycle_at(phase, s), 1.0);
     return f;
   };
   emit(
@@ -131,6 +186,8 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
   motion_.body = body;
   last_ = step.to;
   last_raised_ = step.raised_beside_leading;
+  last_cycle_end_ = cycle_at(Phase::pass, 1.0);
+  trunk_lean_ = cycle.lean_to;
   leading_ = trailing;
   return first;
 }
@@ -143,14 +200,18 @@ std::size_t MotionBuilder::finish() {
   const glm::dvec2 ankle{last_.x, last_.height + body.ankle_height};
   const glm::dvec2 raised = steps_ > 0 ? last_raised_ : ankle;
   const Foot lowering = leading_;
+  const bool human = gait_ == Gait::human && steps_ > 0;
   const std::function<Frame(double)> lowering_foot = [&](double s) {
-    return standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop);
+    Frame f = standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop);
+    if (human) add_determinants(f, body, last_cycle_end_, (1 - s) * (1 - s));
+    return f;
   };
   emit(time_, lift_clock(body, lowering_foot, stop_time), lowering_foot, true);
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {
     Frame f = standing_frame(body, ankle, raised, lowering, 0.0, Phase::stop);
+    if (human) add_determinants(f, body, last_cycle_end_, 0.0);
     f.time = time_;
     f.step = steps_ + 1;
     motion_.frames.push_back(f);
@@ -184,7 +245,8 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
     }
     holds.push_back(*hold);
   }
-  MotionBuilder builder = MotionBuilder::create(body, holds.front(), options.fps).value();  // fps checked
+  MotionBuilder builder =
+      MotionBuilder::create(body, holds.front(), options.fps, options.gait).value();  // fps checked
   for (std::size_t i = 1; i < holds.size(); ++i) {
     Result<StepGeometry> step = synthesise_step(terrain, body, holds[i - 1], holds[i]);
     if (!step) {

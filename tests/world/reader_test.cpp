@@ -137,6 +137,27 @@ TEST(WorldReader, LookaheadAuto) {
   EXPECT_EQ(w->world().planner.lookahead, 0);
 }
 
+// <motion gait="..."/>: human by default, paper when asked, written back only when not the default; any other
+// name is refused (the schema's enumeration).
+TEST(WorldReader, GaitReadWrittenAndChecked) {
+  auto plain = read_world_string(R"(<world><terrain><flat length="4"/></terrain></world>)", "plain.xml");
+  ASSERT_TRUE(plain.ok()) << plain.error().message;
+  EXPECT_EQ(plain->world().walk.gait, Gait::human);
+  EXPECT_EQ(write_world(plain->world()).find("gait"), std::string::npos);
+  auto paper = read_world_string(
+      R"(<world><motion gait="paper"/><terrain><flat length="4"/></terrain></world>)", "paper.xml");
+  ASSERT_TRUE(paper.ok()) << paper.error().message;
+  EXPECT_EQ(paper->world().walk.gait, Gait::paper);
+  const std::string text = write_world(paper->world());
+  EXPECT_NE(text.find("<motion gait=\"paper\"/>"), std::string::npos) << text;
+  auto again = read_world_string(text, "again.xml");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->world().walk.gait, Gait::paper);
+  auto bad = read_world_string(
+      R"(<world><motion gait="robot"/><terrain><flat length="4"/></terrain></world>)", "bad.xml");
+  EXPECT_FALSE(bad.ok());
+}
+
 TEST(WorldWriter, RoundTripsEveryField) {
   auto first = read_world_string(every_field, "every.xml");
   ASSERT_TRUE(first.ok()) << first.error().message;

@@ -23,6 +23,7 @@ struct WorldOverrides {
   double fps = 30;
   std::string lookahead;   // "1".."6" or "auto"
   std::string search;      // "paper" or "optimal"
+  std::string gait;        // "human" or "paper"
   double speed = 0;        // only used when given (speed_option)
   double step_length = 0;  // only used when given (step_length_option)
   CLI::Option* fps_option = nullptr;

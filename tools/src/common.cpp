@@ -47,6 +47,14 @@ void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std
                        defaults + std::string(to_string(planner.search)))
       ->check(CLI::IsMember({"paper", "optimal"}))
       ->group(group);
+  command
+      ->add_option(
+          "--gait", overrides.gait,
+          "Gait: human (the determinants of gait: pelvis rotation, list and sideways shift, a normal "
+          "step width) or paper (the paper's keyframes, to reproduce its figures); default: " +
+              defaults + to_string(WalkOptions{}.gait))
+      ->check(CLI::IsMember({"human", "paper"}))
+      ->group(group);
   overrides.speed_option =
       command
           ->add_option("--speed", overrides.speed,
@@ -68,6 +76,7 @@ void apply_overrides(const WorldOverrides& overrides, World& world) {
   if (!overrides.lookahead.empty()) {
     world.planner.lookahead = overrides.lookahead == "auto" ? 0 : std::stoi(overrides.lookahead);
   }
+  if (!overrides.gait.empty()) world.walk.gait = gait_from_string(overrides.gait).value_or(Gait::human);
   if (!overrides.search.empty()) {
     world.planner.search = overrides.search == "optimal" ? Search::optimal : Search::paper;
   }

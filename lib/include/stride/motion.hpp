@@ -7,7 +7,9 @@
 // down beside the leading one, and the walk ends standing.
 
 #include <functional>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "stride/body.hpp"
@@ -19,6 +21,17 @@
 namespace stride {
 
 enum class Foot { left, right };
+
+// Which keyframes a walk uses. paper: the paper's (stance leg straight, pelvis a point moving in the sagittal
+// plane, rigid foot), kept so its figures can be reproduced. human (the default): the paper's sagittal
+// keyframes plus the out-of-plane determinants of gait (Saunders, Inman and Eberhart 1953): the pelvis turns
+// about the vertical (+-4 deg, the swing side forward at landing), lists (+-5 deg, the swing side drops) and
+// shifts 2.25 cm over the standing foot; the feet land 10 cm apart (the hips abduct and adduct to put them
+// there); the trunk keeps the thorax level and leans 8 deg forward going up stairs.
+enum class Gait { human, paper };
+const char* to_string(Gait g);  // "human" or "paper"
+// The gait named "human" or "paper", or nothing.
+std::optional<Gait> gait_from_string(std::string_view name);
 const char* to_string(Foot f);  // "left" or "right" (any value other than left reads "right")
 inline Foot other(Foot f) { return f == Foot::left ? Foot::right : Foot::left; }
 
@@ -29,6 +42,14 @@ struct Frame {
   Contact left_contact = Contact::flat, right_contact = Contact::flat;
   Phase phase = Phase::start;
   int step = 0;  // 0 for the start phase, i for step i (1-based), steps + 1 for the stop phase
+  // Out-of-plane values (the human gait; all 0 in the paper gait), engine frame made 3D (skeleton.hpp: y to
+  // the walker's left):
+  double pelvis_shift = 0;     // sideways shift of the pelvis centre toward +y, m
+  double pelvis_rotation = 0;  // pelvis turn about +z (positive: the right hip forward), rad
+  double pelvis_list = 0;      // pelvis roll about +x (positive: the right hip drops), rad
+  double trunk_lean = 0;       // the trunk's forward lean, rad
+  double ankle_inset = 0;      // each ankle this far inside the line of its hip (a narrower step width), m
+  double left_toe = 0, right_toe = 0;  // toe (metatarsophalangeal) dorsiflexion, rad
   const LegAngles& leg(Foot f) const { return f == Foot::left ? left : right; }
   Contact contact(Foot f) const { return f == Foot::left ? left_contact : right_contact; }
 };
@@ -55,7 +76,17 @@ struct Motion {
 LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot);
 
 struct WalkOptions {
-  double fps = 30;  // frames per second, in [1, 1000]
+  double fps = 30;          // frames per second, in [1, 1000]
+  Gait gait = Gait::human;  // which keyframes (Gait above)
+};
+
+// Where a moment is in its step's cycle (the human gait's out-of-plane values follow it): u = 0 at keyframe 1
+// (the trailing foot standing alone, the leading one in mid-swing), u_land where the leading foot lands, 1 at
+// the next keyframe 1.
+struct StepCycle {
+  Foot trailing = Foot::left;
+  double u = 0, u_land = 0.5;
+  double lean_from = 0, lean_to = 0;  // trunk lean at the step's start and end, rad
 };
 
 // Assembles a Motion one piece at a time: the start, steps, the stop. walk() uses it for a whole walk; the
@@ -65,7 +96,7 @@ class MotionBuilder {
  public:
   // A builder standing at `start`. Fails with ErrorKind::invalid_argument, field "fps", unless fps is in
   // [1, 1000] (WalkOptions); the body is not checked here (walk() and LiveWalker::start validate it).
-  static Result<MotionBuilder> create(const Body& body, Foothold start, double fps);
+  static Result<MotionBuilder> create(const Body& body, Foothold start, double fps, Gait gait = Gait::human);
   // Appends a step; its frames are in motion().frames from the returned index on. The step and body are not
   // checked (they come from synthesise_step and a validated body); after finish() it adds nothing and
   // returns motion().frames.size().
@@ -78,7 +109,7 @@ class MotionBuilder {
   Foothold last_foothold() const { return last_; }
 
  private:
-  MotionBuilder(const Body& body, Foothold start, double fps);
+  MotionBuilder(const Body& body, Foothold start, double fps, Gait gait);
   void emit(double t0, const PhaseClock& clock, const std::function<Frame(double s)>& pose_at,
             bool include_end);
   Motion motion_;
@@ -88,6 +119,9 @@ class MotionBuilder {
       0};  // where the last step left its swing foot (keyframe 1 beside the last foothold)
   double time_ = 0;
   int steps_ = 0;
+  Gait gait_ = Gait::human;
+  StepCycle last_cycle_end_;  // where the last step's cycle ended: the stop ramps the human gait out from it
+  double trunk_lean_ = 0;     // the trunk lean the last step ended with, rad
   bool finished_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
 #include "stride/result.hpp"
+#include "stride/skeleton.hpp"
 #include "stride/step.hpp"
 #include "stride/swing_curve.hpp"
 #include "stride/terrain.hpp"

@@ -32,7 +32,7 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
   if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
   const std::optional<Foothold> start = foothold_at(terrain, body, route.from);
   Result<MotionBuilder> builder =
-      MotionBuilder::create(body, start.value_or(Foothold{route.from, 0}), options.fps);
+      MotionBuilder::create(body, start.value_or(Foothold{route.from, 0}), options.fps, options.gait);
   if (!builder) return builder.error();
   if (!start) {
     char text[160];

@@ -366,6 +366,8 @@ Result<LoadedWorld> convert(const xmlNode* root, const std::string& file) {
     } else if (name == "motion") {
       lines.motion = r.line();
       r.number("fps", world.walk.fps);
+      if (auto gait = attribute(node, "gait"))
+        world.walk.gait = gait_from_string(trim(*gait)).value_or(Gait::human);
     } else if (name == "terrain") {
       lines.terrain = r.line();
       r.number("startX", world.start_x);

@@ -42,6 +42,12 @@ const char* world_schema() {
       </xs:simpleType>
     </xs:union>
   </xs:simpleType>
+  <xs:simpleType name="gait">
+    <xs:restriction base="xs:string">
+      <xs:enumeration value="human"/>
+      <xs:enumeration value="paper"/>
+    </xs:restriction>
+  </xs:simpleType>
   <xs:simpleType name="search">
     <xs:restriction base="xs:string">
       <xs:enumeration value="paper"/>
@@ -124,6 +130,7 @@ const char* world_schema() {
   <xs:complexType name="motion">
     <xs:annotation><xs:documentation>Sampling of the walk (stride::WalkOptions).</xs:documentation></xs:annotation>
     <xs:attribute name="fps" type="positive"><xs:annotation><xs:documentation>frames per second, [1, 1000]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="gait" type="gait"><xs:annotation><xs:documentation>human (default: the determinants of gait, pelvis rotation, list and shift) or paper (the paper's keyframes, to reproduce its figures)</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="terrain">

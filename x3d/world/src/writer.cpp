@@ -128,8 +128,10 @@ std::string write_world(const World& world) {
     out << "  <planner" << planner.text() << "/>\n";
   }
 
-  if (world.walk.fps != WalkOptions{}.fps)
-    out << "  <motion fps=\"" << format_number(world.walk.fps) << "\"/>\n";
+  Attributes motion;
+  motion.number_if("fps", world.walk.fps, WalkOptions{}.fps);
+  if (world.walk.gait != WalkOptions{}.gait) motion.add("gait", to_string(world.walk.gait));
+  if (!motion.empty()) out << "  <motion" << motion.text() << "/>\n";
 
   Attributes terrain;
   terrain.number_if("startX", world.start_x, 0.0);

@@ -1,0 +1,147 @@
+#include "stride/skeleton.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat3x3.hpp>
+
+namespace stride {
+
+namespace {
+
+constexpr glm::dvec3 lateral{0, 1, 0}, forward{1, 0, 0}, vertical{0, 0, 1};
+
+double side(Foot f) { return f == Foot::left ? 1.0 : -1.0; }  // +y for the left leg
+
+glm::dquat pelvis_orientation(const Frame& f) {
+  return glm::angleAxis(f.pelvis_rotation, vertical) * glm::angleAxis(f.pelvis_list, forward);
+}
+
+// The hip joint centre of a leg for a pelvis centre and orientation.
+glm::dvec3 hip_of(const Body& body, glm::dvec3 pelvis, const glm::dquat& orientation, Foot foot) {
+  return pelvis + orientation * glm::dvec3{0, side(foot) * 0.5 * body.hip_width, 0};
+}
+
+// Where the sagittal engine puts a leg's ankle, and the foot's pitch, placed at the foot's lateral position.
+struct FootTarget {
+  glm::dvec3 ankle{0};
+  double pitch = 0;
+};
+FootTarget foot_target(const Body& body, const Frame& f, Foot foot) {
+  const LegPoints p = frame_leg(body, f, foot);
+  const double y = side(foot) * (0.5 * body.hip_width - f.ankle_inset);
+  return {{p.ankle.x, y, p.ankle.y}, foot_pitch(f.leg(foot))};
+}
+
+// A rotation whose columns are the given axes (a right-handed orthonormal frame).
+glm::dquat from_axes(glm::dvec3 x, glm::dvec3 y, glm::dvec3 z) { return glm::quat_cast(glm::dmat3(x, y, z)); }
+
+// The 3D two-link IK of skeleton.hpp: the thigh's and shank's orientations in the world with the knee bending
+// forward, in the plane of the hip-ankle line and the walk direction. The leg is taken straight where the
+// ankle is (to rounding) beyond its reach.
+struct LegSolution {
+  glm::dquat thigh{1, 0, 0, 0};  // world orientation of the thigh (rest: identity)
+  double knee = 0;               // flexion, rad
+};
+LegSolution solve_leg_3d(const Body& body, glm::dvec3 hip, glm::dvec3 ankle) {
+  const glm::dvec3 d = ankle - hip;
+  const double r = glm::length(d), l1 = body.thigh, l2 = body.shank;
+  const glm::dvec3 u = d / r;
+  const double cos_knee = std::clamp((r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
+  const double knee = std::acos(cos_knee);
+  const double beta = std::atan2(l2 * std::sin(knee), l1 + l2 * std::cos(knee));
+  // The knee's direction: the walk direction made perpendicular to the hip-ankle line.
+  const glm::dvec3 k = glm::normalize(forward - glm::dot(forward, u) * u);
+  const glm::dvec3 thigh_down = std::cos(beta) * u + std::sin(beta) * k;
+  const glm::dvec3 hinge = glm::normalize(glm::cross(k, u));  // the knee's axis (+y at rest)
+  const glm::dvec3 up = -thigh_down;
+  return {from_axes(glm::cross(hinge, up), hinge, up), knee};
+}
+
+// The pelvis height that lets both hips reach their feet: lowered by the least amount that brings every hip
+// within its straight leg of its ankle.
+double drop_for(const Body& body, const Frame& f, const glm::dquat& orientation) {
+  const glm::dvec3 centre{f.pelvis.x, f.pelvis_shift, f.pelvis.y};
+  const double leg = body.leg_length();
+  double drop = 0;
+  for (Foot foot : {Foot::left, Foot::right}) {
+    const glm::dvec3 d = foot_target(body, f, foot).ankle - hip_of(body, centre, orientation, foot);
+    const double across = d.x * d.x + d.y * d.y;
+    if (across >= leg * leg) continue;  // unreachable however low: the leg check of the engine reports it
+    const double reachable_depth = std::sqrt(leg * leg - across);  // how far below the hip the ankle may be
+    drop = std::max(drop, -d.z - reachable_depth);
+  }
+  return drop;
+}
+
+SkeletonPose sagittal_pose(const Frame& f) {
+  SkeletonPose pose;
+  pose.pelvis = {f.pelvis.x, 0, f.pelvis.y};
+  for (Foot foot : {Foot::left, Foot::right}) {
+    const LegAngles& a = f.leg(foot);
+    LegRotations& r = foot == Foot::left ? pose.left : pose.right;
+    r.hip = about_lateral(-a.hip);
+    r.knee = about_lateral(a.knee);
+    r.ankle = about_lateral(-a.ankle);
+    r.toe = about_lateral(-(foot == Foot::left ? f.left_toe : f.right_toe));
+  }
+  return pose;
+}
+
+}  // namespace
+
+glm::dquat about_lateral(double angle) { return glm::angleAxis(angle, lateral); }
+
+double ball_length(const Body& body) {
+  // The H-Anim foot's ball at 0.14 m of a 0.19 m toe length, kept in proportion for other feet.
+  return std::clamp(0.14 / 0.19 * body.toe_length, 0.0, body.toe_length);
+}
+
+bool has_3d_values(const Frame& f) {
+  return f.pelvis_shift != 0 || f.pelvis_rotation != 0 || f.pelvis_list != 0 || f.trunk_lean != 0 ||
+         f.ankle_inset != 0;
+}
+
+double pelvis_drop(const Body& body, const Frame& f) {
+  return has_3d_values(f) ? drop_for(body, f, pelvis_orientation(f)) : 0.0;
+}
+
+SkeletonPose skeleton_pose(const Body& body, const Frame& f) {
+  if (!has_3d_values(f)) return sagittal_pose(f);
+  SkeletonPose pose = sagittal_pose(f);  // the toes
+  pose.pelvis_rotation = pelvis_orientation(f);
+  pose.pelvis = {f.pelvis.x, f.pelvis_shift, f.pelvis.y - drop_for(body, f, pose.pelvis_rotation)};
+  // The trunk leans forward by trunk_lean and keeps the thorax facing the walk and level: it turns back
+  // against the pelvis's rotation and list.
+  pose.trunk = glm::inverse(pose.pelvis_rotation) * about_lateral(f.trunk_lean);
+  for (Foot foot : {Foot::left, Foot::right}) {
+    const FootTarget target = foot_target(body, f, foot);
+    const LegSolution leg =
+        solve_leg_3d(body, hip_of(body, pose.pelvis, pose.pelvis_rotation, foot), target.ankle);
+    LegRotations& r = foot == Foot::left ? pose.left : pose.right;
+    r.hip = glm::inverse(pose.pelvis_rotation) * leg.thigh;
+    r.knee = about_lateral(leg.knee);
+    // The foot keeps the sagittal pitch and faces the walk: the ankle takes what the thigh and shank turned.
+    r.ankle = glm::inverse(leg.thigh * r.knee) * about_lateral(-target.pitch);
+  }
+  return pose;
+}
+
+SkeletonPoints skeleton_points(const Body& body, const SkeletonPose& pose) {
+  SkeletonPoints points;
+  for (Foot foot : {Foot::left, Foot::right}) {
+    const LegRotations& r = pose.leg(foot);
+    LegPoints3& p = foot == Foot::left ? points.left : points.right;
+    const glm::dquat thigh = pose.pelvis_rotation * r.hip, shank = thigh * r.knee, sole = shank * r.ankle;
+    p.hip = hip_of(body, pose.pelvis, pose.pelvis_rotation, foot);
+    p.knee = p.hip + thigh * glm::dvec3{0, 0, -body.thigh};
+    p.ankle = p.knee + shank * glm::dvec3{0, 0, -body.shank};
+    p.heel = p.ankle + sole * glm::dvec3{-body.heel_length, 0, -body.ankle_height};
+    p.ball = p.ankle + sole * glm::dvec3{ball_length(body), 0, -body.ankle_height};
+    p.toe = p.ball + (sole * r.toe) * glm::dvec3{body.toe_length - ball_length(body), 0, 0};
+  }
+  return points;
+}
+
+}  // namespace stride

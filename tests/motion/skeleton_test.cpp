@@ -1,0 +1,145 @@
+#include "stride/skeleton.hpp"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "gait_measures.hpp"
+#include "walk_checks.hpp"
+
+namespace stride {
+namespace {
+
+using F = TerrainFeature;
+
+Motion flat_walk(Gait gait, int steps = 8) {
+  const Body body;
+  const Terrain terrain = Terrain::from_features(std::vector{F::flat(10)}).value();
+  std::vector<double> holds;
+  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.step_length * i);
+  WalkOptions options;
+  options.gait = gait;
+  return walk(terrain, body, holds, options).value();
+}
+
+std::vector<testing::PointsSample> samples_of(const Motion& m) {
+  std::vector<testing::PointsSample> out;
+  for (const Frame& f : m.frames) out.push_back({f.time, skeleton_points(m.body, skeleton_pose(m.body, f))});
+  return out;
+}
+
+void expect_near(glm::dvec2 sagittal, glm::dvec3 p, double y, double tolerance = 1e-9) {
+  EXPECT_NEAR(p.x, sagittal.x, tolerance);
+  EXPECT_NEAR(p.y, y, tolerance);
+  EXPECT_NEAR(p.z, sagittal.y, tolerance);
+}
+
+// The paper gait: every rotation about the lateral axis and the points those of frame_leg.
+TEST(Skeleton, PaperGaitIsSagittalAndMatchesFrameLeg) {
+  const Motion m = flat_walk(Gait::paper);
+  for (const Frame& f : m.frames) {
+    ASSERT_FALSE(has_3d_values(f));
+    const SkeletonPose pose = skeleton_pose(m.body, f);
+    const SkeletonPoints points = skeleton_points(m.body, pose);
+    for (Foot foot : {Foot::left, Foot::right}) {
+      const LegPoints p = frame_leg(m.body, f, foot);
+      const double y = (foot == Foot::left ? 0.5 : -0.5) * m.body.hip_width;
+      const LegPoints3& q = points.leg(foot);
+      expect_near(p.hip, q.hip, y);
+      expect_near(p.knee, q.knee, y);
+      expect_near(p.ankle, q.ankle, y);
+      expect_near(p.heel, q.heel, y);
+      expect_near(p.toe, q.toe, y);
+      for (const glm::dquat& r : {pose.leg(foot).hip, pose.leg(foot).knee, pose.leg(foot).ankle}) {
+        EXPECT_NEAR(r.x, 0, 1e-12);
+        EXPECT_NEAR(r.z, 0, 1e-12);
+      }
+    }
+  }
+}
+
+// Two ways to the same pose: the 3D IK with (practically) no out-of-plane values gives the sagittal pose.
+TEST(Skeleton, ThreeDimensionalIkAgreesWithTheSagittalAngles) {
+  const Motion m = flat_walk(Gait::paper, 3);
+  for (Frame f : m.frames) {
+    const SkeletonPoints sagittal = skeleton_points(m.body, skeleton_pose(m.body, f));
+    f.pelvis_shift = 1e-300;  // takes the 3D path
+    ASSERT_TRUE(has_3d_values(f));
+    const SkeletonPoints solved = skeleton_points(m.body, skeleton_pose(m.body, f));
+    for (Foot foot : {Foot::left, Foot::right}) {
+      for (auto point : {&LegPoints3::hip, &LegPoints3::knee, &LegPoints3::ankle, &LegPoints3::heel,
+                         &LegPoints3::ball, &LegPoints3::toe}) {
+        EXPECT_LT(glm::length(sagittal.leg(foot).*point - solved.leg(foot).*point), 1e-6);
+      }
+    }
+  }
+}
+
+// The paper gait's sagittal frames are the human gait's too (the human gait adds out-of-plane values only),
+// and the paper's frames carry none of them.
+TEST(Skeleton, PaperGaitKeepsItsFrames) {
+  const Motion paper = flat_walk(Gait::paper), human = flat_walk(Gait::human);
+  ASSERT_EQ(paper.frames.size(), human.frames.size());
+  for (std::size_t k = 0; k < paper.frames.size(); ++k) {
+    const Frame &a = paper.frames[k], &b = human.frames[k];
+    EXPECT_EQ(a.pelvis, b.pelvis);
+    EXPECT_EQ(a.left.knee, b.left.knee);
+    EXPECT_EQ(a.right.hip, b.right.hip);
+    EXPECT_EQ(a.pelvis_rotation, 0);
+    EXPECT_EQ(a.pelvis_list, 0);
+    EXPECT_EQ(a.pelvis_shift, 0);
+  }
+}
+
+// The human gait's feet stand where the sagittal engine put them (x, z), at the step width, and the pelvis
+// turns, lists and shifts as Saunders, Inman and Eberhart describe, measured from the points alone
+// (gait_measures.hpp).
+TEST(Skeleton, HumanGaitDeterminantsFromThePoints) {
+  const Motion m = flat_walk(Gait::human);
+  for (const Frame& f : m.frames) {
+    const SkeletonPoints points = skeleton_points(m.body, skeleton_pose(m.body, f));
+    for (Foot foot : {Foot::left, Foot::right}) {
+      const LegPoints p = frame_leg(m.body, f, foot);
+      const double y = (foot == Foot::left ? 1 : -1) * 0.05;
+      expect_near(p.ankle, points.leg(foot).ankle, y, 1e-6);
+      expect_near(p.heel, points.leg(foot).heel, y, 1e-6);
+      expect_near(p.toe, points.leg(foot).toe, y, 1e-6);
+      EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.thigh), 1e-9);
+    }
+  }
+  const std::vector<testing::PointsSample> s = samples_of(m);
+  EXPECT_NEAR(testing::pelvis_rotation_range(s) / degrees, 4, 0.5);
+  EXPECT_NEAR(testing::pelvis_list_range(s) / degrees, 5, 0.5);
+  const double shift = testing::pelvis_sideways_excursion(s);
+  EXPECT_GE(shift, 0.04);
+  EXPECT_LE(shift, 0.05);
+  EXPECT_TRUE(testing::check_walk(Terrain::from_features(std::vector{F::flat(10)}).value(), m).empty());
+}
+
+// Lowering the pelvis keeps every hip within its straight leg of its ankle, and no more than it must.
+TEST(Skeleton, PelvisDropsOnlyAsFarAsTheLegsNeed) {
+  const Motion m = flat_walk(Gait::human);
+  double largest = 0;
+  for (const Frame& f : m.frames) {
+    const double drop = pelvis_drop(m.body, f);
+    EXPECT_GE(drop, 0);
+    largest = std::max(largest, drop);
+    const SkeletonPoints p = skeleton_points(m.body, skeleton_pose(m.body, f));
+    for (Foot foot : {Foot::left, Foot::right})
+      EXPECT_LE(glm::length(p.leg(foot).ankle - p.leg(foot).hip), m.body.leg_length() + 1e-9);
+  }
+  EXPECT_GT(largest, 0.002);  // the listed, shifted pelvis over a straight stance leg must come down
+  EXPECT_LT(largest, 0.03);
+}
+
+TEST(Skeleton, GaitNames) {
+  EXPECT_STREQ(to_string(Gait::human), "human");
+  EXPECT_STREQ(to_string(Gait::paper), "paper");
+  EXPECT_EQ(gait_from_string("paper"), Gait::paper);
+  EXPECT_EQ(gait_from_string("human"), Gait::human);
+  EXPECT_FALSE(gait_from_string("Human").has_value());
+  EXPECT_EQ(WalkOptions{}.gait, Gait::human);
+}
+
+}  // namespace
+}  // namespace stride
