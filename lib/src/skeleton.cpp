@@ -20,7 +20,7 @@ glm::dquat pelvis_orientation(const Frame& f) {
 
 // The hip joint centre of a leg for a pelvis centre and orientation.
 glm::dvec3 hip_of(const Body& body, glm::dvec3 pelvis, const glm::dquat& orientation, Foot foot) {
-  return pelvis + orientation * glm::dvec3{0, side(foot) * 0.5 * body.hip_width, 0};
+  return pelvis + orientation * glm::dvec3{0, side(foot) * 0.5 * body.geometry.hip_width, 0};
 }
 
 // Where the sagittal engine puts a leg's ankle, and the foot's pitch, placed at the foot's lateral position.
@@ -30,7 +30,7 @@ struct FootTarget {
 };
 FootTarget foot_target(const Body& body, const Frame& f, Foot foot) {
   const LegPoints p = frame_leg(body, f, foot);
-  const double y = side(foot) * (0.5 * body.hip_width - f.ankle_inset);
+  const double y = side(foot) * (0.5 * body.geometry.hip_width - f.ankle_inset);
   return {{p.ankle.x, y, p.ankle.y}, foot_pitch(f.leg(foot))};
 }
 
@@ -46,7 +46,7 @@ struct LegSolution {
 };
 LegSolution solve_leg_3d(const Body& body, glm::dvec3 hip, glm::dvec3 ankle) {
   const glm::dvec3 d = ankle - hip;
-  const double r = glm::length(d), l1 = body.thigh, l2 = body.shank;
+  const double r = glm::length(d), l1 = body.geometry.thigh, l2 = body.geometry.shank;
   const glm::dvec3 u = d / r;
   const double cos_knee = std::clamp((r * r - l1 * l1 - l2 * l2) / (2 * l1 * l2), -1.0, 1.0);
   const double knee = std::acos(cos_knee);
@@ -95,7 +95,7 @@ glm::dquat about_lateral(double angle) { return glm::angleAxis(angle, lateral); 
 
 double ball_length(const Body& body) {
   // The H-Anim foot's ball at 0.14 m of a 0.19 m toe length, kept in proportion for other feet.
-  return std::clamp(0.14 / 0.19 * body.toe_length, 0.0, body.toe_length);
+  return std::clamp(0.14 / 0.19 * body.geometry.toe_length, 0.0, body.geometry.toe_length);
 }
 
 bool has_3d_values(const Frame& f) {
@@ -135,11 +135,11 @@ SkeletonPoints skeleton_points(const Body& body, const SkeletonPose& pose) {
     LegPoints3& p = foot == Foot::left ? points.left : points.right;
     const glm::dquat thigh = pose.pelvis_rotation * r.hip, shank = thigh * r.knee, sole = shank * r.ankle;
     p.hip = hip_of(body, pose.pelvis, pose.pelvis_rotation, foot);
-    p.knee = p.hip + thigh * glm::dvec3{0, 0, -body.thigh};
-    p.ankle = p.knee + shank * glm::dvec3{0, 0, -body.shank};
-    p.heel = p.ankle + sole * glm::dvec3{-body.heel_length, 0, -body.ankle_height};
-    p.ball = p.ankle + sole * glm::dvec3{ball_length(body), 0, -body.ankle_height};
-    p.toe = p.ball + (sole * r.toe) * glm::dvec3{body.toe_length - ball_length(body), 0, 0};
+    p.knee = p.hip + thigh * glm::dvec3{0, 0, -body.geometry.thigh};
+    p.ankle = p.knee + shank * glm::dvec3{0, 0, -body.geometry.shank};
+    p.heel = p.ankle + sole * glm::dvec3{-body.geometry.heel_length, 0, -body.geometry.ankle_height};
+    p.ball = p.ankle + sole * glm::dvec3{ball_length(body), 0, -body.geometry.ankle_height};
+    p.toe = p.ball + (sole * r.toe) * glm::dvec3{body.geometry.toe_length - ball_length(body), 0, 0};
   }
   return points;
 }

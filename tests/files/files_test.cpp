@@ -73,7 +73,7 @@ TEST(WriteFileAtomically, AFailureLeavesNothingAndTheExistingFileAsItWas) {
   for (const fs::path& path : {dir / "a-dir", dir / "missing" / "o.txt", existing / "o.txt"}) {
     auto status = files::write_file_atomically(path.string(), "new");
     ASSERT_FALSE(status.ok()) << path;
-    EXPECT_EQ(status.error().field, "io") << status.error().message;
+    EXPECT_EQ(status.error().kind, ErrorKind::io) << status.error().message;
     EXPECT_EQ(status.error().message.rfind(path.string() + ": cannot ", 0), 0u) << status.error().message;
   }
   EXPECT_FALSE(files::write_file_atomically("", "new").ok());
@@ -100,13 +100,13 @@ TEST(ReadFile, MissingFilesAndDirectoriesAreIoErrorsNamingThePath) {
   const fs::path dir = fresh_dir("read-fail");
   auto missing = files::read_file((dir / "missing.xml").string(), 100, "world file");
   ASSERT_FALSE(missing.ok());
-  EXPECT_EQ(missing.error().field, "io");
+  EXPECT_EQ(missing.error().kind, ErrorKind::io);
   EXPECT_EQ(
       missing.error().message.rfind((dir / "missing.xml").string() + ": cannot open the world file (", 0), 0u)
       << missing.error().message;
   auto directory = files::read_file(dir.string(), 100, "world file");
   ASSERT_FALSE(directory.ok());
-  EXPECT_EQ(directory.error().field, "io");
+  EXPECT_EQ(directory.error().kind, ErrorKind::io);
   EXPECT_EQ(directory.error().message, dir.string() + ": cannot read the world file");
 }
 

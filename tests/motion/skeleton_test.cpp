@@ -16,7 +16,7 @@ Motion flat_walk(Gait gait, int steps = 8) {
   const Body body;
   const Terrain terrain = Terrain::from_features(std::vector{F::flat(10)}).value();
   std::vector<double> holds;
-  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.step_length * i);
+  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.gait.step_length * i);
   WalkOptions options;
   options.gait = gait;
   return walk(terrain, body, holds, options).value();
@@ -43,7 +43,7 @@ TEST(Skeleton, PaperGaitIsSagittalAndMatchesFrameLeg) {
     const SkeletonPoints points = skeleton_points(m.body, pose);
     for (Foot foot : {Foot::left, Foot::right}) {
       const LegPoints p = frame_leg(m.body, f, foot);
-      const double y = (foot == Foot::left ? 0.5 : -0.5) * m.body.hip_width;
+      const double y = (foot == Foot::left ? 0.5 : -0.5) * m.body.geometry.hip_width;
       const LegPoints3& q = points.leg(foot);
       expect_near(p.hip, q.hip, y);
       expect_near(p.knee, q.knee, y);
@@ -104,7 +104,7 @@ TEST(Skeleton, HumanGaitDeterminantsFromThePoints) {
       expect_near(p.ankle, points.leg(foot).ankle, y, 1e-6);
       expect_near(p.heel, points.leg(foot).heel, y, 1e-6);
       expect_near(p.toe, points.leg(foot).toe, y, 1e-6);
-      EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.thigh), 1e-9);
+      EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.geometry.thigh), 1e-9);
     }
   }
   const std::vector<testing::PointsSample> s = samples_of(m);

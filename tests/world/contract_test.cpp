@@ -65,7 +65,7 @@ TEST(WorldReaderContract, FilesThatCannotBeReadAreIoErrors) {
   for (const fs::path& path : {dir / "missing.xml", dir}) {
     auto w = read_world_file(path.string());
     ASSERT_FALSE(w.ok()) << path;
-    EXPECT_EQ(w.error().field, "io") << path << ": " << w.error().message;
+    EXPECT_EQ(w.error().kind, ErrorKind::io) << path << ": " << w.error().message;
     EXPECT_NE(w.error().message.find(path.string()), std::string::npos) << w.error().message;
   }
 }
@@ -118,7 +118,7 @@ TEST(WorldWriterContract, WriteWorldFileWritesWhatReadWorldFileReadsBackOrNothin
   const fs::path missing = dir / "missing" / "w.xml";
   auto refused = write_world_file(missing.string(), world);
   ASSERT_FALSE(refused.ok());
-  EXPECT_EQ(refused.error().field, "io");
+  EXPECT_EQ(refused.error().kind, ErrorKind::io);
   EXPECT_EQ(refused.error().message.rfind(missing.string() + ": ", 0), 0u) << refused.error().message;
   EXPECT_FALSE(fs::exists(dir / "missing"));
 }

@@ -140,11 +140,11 @@ void draw_footsteps(std::ostream& out, const Canvas& c, const Motion& motion) {
     const char* colour = f.foot == Foot::left ? "#1f5fbf" : "#d9822b";
     const double z = f.hold.height + 0.012;
     out << "    <line class=\"foot " << to_string(f.foot) << "\" x1=\""
-        << P::px(c.x(f.hold.x - body.heel_length)) << "\" y1=\"" << P::px(c.y(z)) << "\" x2=\""
-        << P::px(c.x(f.hold.x + body.toe_length)) << "\" y2=\"" << P::px(c.y(z)) << "\" stroke=\"" << colour
-        << "\" stroke-width=\"5\" stroke-linecap=\"round\"/><text x=\"" << P::px(c.x(f.hold.x)) << "\" y=\""
-        << P::px(c.y(z) + (f.foot == Foot::left ? 16 : 27)) << "\" fill=\"" << colour << "\">" << i
-        << "</text>\n";
+        << P::px(c.x(f.hold.x - body.geometry.heel_length)) << "\" y1=\"" << P::px(c.y(z)) << "\" x2=\""
+        << P::px(c.x(f.hold.x + body.geometry.toe_length)) << "\" y2=\"" << P::px(c.y(z)) << "\" stroke=\""
+        << colour << "\" stroke-width=\"5\" stroke-linecap=\"round\"/><text x=\"" << P::px(c.x(f.hold.x))
+        << "\" y=\"" << P::px(c.y(z) + (f.foot == Foot::left ? 16 : 27)) << "\" fill=\"" << colour << "\">"
+        << i << "</text>\n";
   }
   out << "  </g>\n";
 }

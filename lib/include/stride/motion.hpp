@@ -78,6 +78,7 @@ LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot);
 struct WalkOptions {
   double fps = 30;          // frames per second, in [1, 1000]
   Gait gait = Gait::human;  // which keyframes (Gait above)
+  bool operator==(const WalkOptions&) const = default;
 };
 
 // Where a moment is in its step's cycle (the human gait's out-of-plane values follow it): u = 0 at keyframe 1

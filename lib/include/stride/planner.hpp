@@ -24,7 +24,7 @@
 //     1e-9). A candidate whose foot is not fully on one level surface (foothold_at) is dropped before any
 //     step is synthesised.
 //   Target length and order (paper planner).  With r = goal - x metres still to go, the step aims at
-//     r / max(1, round(r / preferred)): the preferred length (body.step_length) stretched or shrunk so that
+//     r / max(1, round(r / preferred)): the preferred length (body.gait.step_length) stretched or shrunk so that
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
 //     tried by increasing |length - target|; on a tie the longer step first.
 //   Stairs and gradual steps (both searches; people's gait, not the paper's).  A step's risers
@@ -97,6 +97,7 @@ struct CostWeights {
   double stair_stride = 10.0;     // per riser a step climbs or descends more or fewer than stair_stride
   double length_change = 10.0;    // per max_length_change of length change between two successive level
                                   // steps, when they differ by more than max_length_change
+  bool operator==(const CostWeights&) const = default;
 };
 
 // The most two successive level steps should differ in length, m (the visual regulation of gait: people
@@ -117,6 +118,7 @@ struct PlannerSettings {
   // ends for how many steps ahead). false: the paper's plain depth-first search, every step synthesised anew
   // each time it is met. The plans are the same either way; only the time differs.
   bool reuse_feasibility = true;
+  bool operator==(const PlannerSettings&) const = default;
 };
 
 // Where the walk starts (both feet standing, ankle x) and where it should end (ankle x of the last foothold
@@ -124,6 +126,7 @@ struct PlannerSettings {
 struct Route {
   double from = 0;
   double to = 0;
+  bool operator==(const Route&) const = default;
 };
 
 // A user's command while walking: from the first step that starts at or after `at` (s), the named values
@@ -131,6 +134,7 @@ struct Route {
 struct WalkInput {
   double at = 0;
   std::optional<double> speed, step_length, lift_height, goal;
+  bool operator==(const WalkInput&) const = default;
 };
 
 struct PlanStats {

@@ -21,7 +21,7 @@ const char* to_string(Search s) {
 
 namespace {
 Error invalid(const std::string& message, const std::string& field) {
-  return Error{ErrorKind::invalid_argument, message, field, std::nan(""), -1};
+  return Error::invalid_argument(field, message);
 }
 }  // namespace
 
@@ -65,13 +65,14 @@ Status validate(const Route& route) {
 StepRange step_range(const Body& body) {
   const double leg = body.leg_length();
   StepRange r;
-  r.min = std::min(0.5 * body.foot_length(), body.step_length);
-  r.max = std::min(std::max(2 * leg * std::sin(std::abs(body.hip.min)), body.step_length), 1.6 * leg);
+  r.min = std::min(0.5 * body.foot_length(), body.gait.step_length);
+  r.max =
+      std::min(std::max(2 * leg * std::sin(std::abs(body.limits.hip.min)), body.gait.step_length), 1.6 * leg);
   return r;
 }
 
 int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
-  const double window_end = x + 3 * body.step_length;
+  const double window_end = x + 3 * body.gait.step_length;
   const auto segments = terrain.segments();
   auto flat_like = [](const TerrainSegment& a, const TerrainSegment& b) {
     return a.solid && b.solid && a.level() && b.level() && a.z1 == b.z0;
@@ -94,7 +95,7 @@ int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
 
 double step_cost(const CostWeights& w, const Body& body, Foothold from, Foothold to) {
   const double rise = to.height - from.height;
-  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.step_length) +
+  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.gait.step_length) +
          w.climb * std::max(0.0, rise) + w.drop * std::max(0.0, -rise);
 }
 
@@ -113,7 +114,7 @@ double transition_cost(const CostWeights& w, int stair_stride, int risers, doubl
 
 namespace detail {
 
-Error no_plan(const std::string& message, double x) { return Error{ErrorKind::no_plan, message, "", x, -1}; }
+Error no_plan(const std::string& message, double x) { return Error::no_plan(message).at_x(x); }
 
 bool Budget::spend() {
   if (!why_.empty()) return false;

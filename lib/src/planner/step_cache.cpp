@@ -9,14 +9,18 @@
 namespace stride {
 
 namespace {
-bool same_range(const JointRange& a, const JointRange& b) { return a.min == b.min && a.max == b.max; }
-// Everything of the body that synthesise_step reads (all but speed and step_length).
+// The body as synthesise_step sees it: all of it but the fields only the timing (step_timing, phase_clock)
+// or the planner reads, which are set to 0: the gait's speed and step_length and the joint speed limit.
+// Comparing whole groups keeps a field added later compared (the safe side) until it is set aside here.
+Body as_step_sees_it(Body body) {
+  body.gait.speed = 0;
+  body.gait.step_length = 0;
+  body.limits.max_joint_speed = 0;
+  return body;
+}
 bool same_step_geometry(const Body& a, const Body& b) {
-  return a.thigh == b.thigh && a.shank == b.shank && a.ankle_height == b.ankle_height &&
-         a.heel_length == b.heel_length && a.toe_length == b.toe_length && a.hip_width == b.hip_width &&
-         same_range(a.hip, b.hip) && same_range(a.knee, b.knee) && same_range(a.ankle, b.ankle) &&
-         a.max_heel_rise == b.max_heel_rise && a.lift_height == b.lift_height && a.clearance == b.clearance &&
-         a.edge_margin == b.edge_margin;
+  const Body sa = as_step_sees_it(a), sb = as_step_sees_it(b);
+  return sa.geometry == sb.geometry && sa.limits == sb.limits && sa.gait == sb.gait;
 }
 std::uint64_t pair_key(std::int64_t from, std::int64_t to) {
   return (static_cast<std::uint64_t>(from) << 32) ^ static_cast<std::uint64_t>(to & 0xffffffff);
@@ -117,8 +121,8 @@ bool StepCache::fits(const Terrain& terrain, const Body& body, double origin, do
                      bool reuse) const {
   const State& s = *state_;
   return &terrain == s.terrain && same_step_geometry(body, s.body) &&
-         body.heel_length == s.body.heel_length && origin == s.origin && resolution == s.resolution &&
-         reuse == s.reuse;
+         body.geometry.heel_length == s.body.geometry.heel_length && origin == s.origin &&
+         resolution == s.resolution && reuse == s.reuse;
 }
 
 namespace {
@@ -162,8 +166,9 @@ void StepCache::rebind(const Body& body) {
     s.known.clear();
     s.open_ground.clear();
   }
-  if (body.heel_length != s.body.heel_length || body.toe_length != s.body.toe_length ||
-      body.edge_margin != s.body.edge_margin) {
+  if (body.geometry.heel_length != s.body.geometry.heel_length ||
+      body.geometry.toe_length != s.body.geometry.toe_length ||
+      body.gait.edge_margin != s.body.gait.edge_margin) {
     s.holds.clear();
   }
   s.body = body;

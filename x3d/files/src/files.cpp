@@ -14,10 +14,8 @@ namespace stride::files {
 
 namespace {
 
-// Until every caller maps ErrorKind::io, an I/O failure is marked by the field "io" as well.
-Error io_error(std::string message) {
-  return Error{ErrorKind::invalid_argument, std::move(message), "io", std::nan(""), -1};
-}
+// An I/O failure: ErrorKind::io, the field naming the path.
+Error io_error(const std::string& path, std::string message) { return Error::io(path, std::move(message)); }
 
 std::string reason() { return std::strerror(errno); }
 
@@ -36,29 +34,27 @@ bool write_all(int fd, std::string_view bytes) {
 
 Result<std::string> read_file(const std::string& path, std::size_t max_bytes, const std::string& what) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) return io_error(path + ": cannot open the " + what + " (" + reason() + ")");
+  if (!in) return io_error(path, path + ": cannot open the " + what + " (" + reason() + ")");
   std::string text;
   char buffer[65536];
   while (in) {
     in.read(buffer, sizeof buffer);
     text.append(buffer, static_cast<std::size_t>(in.gcount()));
     if (text.size() > max_bytes) {
-      return Error{ErrorKind::invalid_argument,
-                   path + ": the file is larger than " + std::to_string(max_bytes) + " bytes, the most a " +
-                       what + " may be",
-                   "size", std::nan(""), -1};
+      return Error::invalid_argument("size", path + ": the file is larger than " + std::to_string(max_bytes) +
+                                                 " bytes, the most a " + what + " may be");
     }
   }
-  if (in.bad()) return io_error(path + ": cannot read the " + what);
+  if (in.bad()) return io_error(path, path + ": cannot read the " + what);
   return text;
 }
 
 Status write_file_atomically(const std::string& path, std::string_view bytes) {
-  if (path.empty()) return io_error("the output path is empty");
+  if (path.empty()) return io_error(path, "the output path is empty");
   // A fresh temporary name beside the target (same directory, so the rename is atomic).
   std::string temporary = path + ".stride-XXXXXX";
   const int fd = ::mkstemp(temporary.data());
-  if (fd < 0) return io_error(path + ": cannot create a temporary file beside it (" + reason() + ")");
+  if (fd < 0) return io_error(path, path + ": cannot create a temporary file beside it (" + reason() + ")");
   // mkstemp makes the file private; give it the permissions a plain new file would have.
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -70,12 +66,13 @@ Status write_file_atomically(const std::string& path, std::string_view bytes) {
   }
   if (!ok) {
     std::remove(temporary.c_str());
-    return io_error(path + ": cannot write the temporary file '" + temporary + "' (" + why + ")");
+    return io_error(path, path + ": cannot write the temporary file '" + temporary + "' (" + why + ")");
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     why = reason();
     std::remove(temporary.c_str());
-    return io_error(path + ": cannot rename the temporary file '" + temporary + "' to it (" + why + ")");
+    return io_error(path,
+                    path + ": cannot rename the temporary file '" + temporary + "' to it (" + why + ")");
   }
   return Ok{};
 }

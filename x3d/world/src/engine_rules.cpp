@@ -139,10 +139,10 @@ void check_inputs(const World& world, const Terrain* terrain, const WorldLines& 
                                                 "inputs must be in time order (this one is earlier than the "
                                                 "one before it)"));
     }
-    if (input.speed) body.speed = *input.speed;
-    if (input.step_length) body.step_length = *input.step_length;
-    if (input.lift_height) body.lift_height = *input.lift_height;
-    for (const Error& e : body.validate()) problems.push_back(body_problem(at, "input", e));
+    if (input.speed) body.gait.speed = *input.speed;
+    if (input.step_length) body.gait.step_length = *input.step_length;
+    if (input.lift_height) body.gait.lift_height = *input.lift_height;
+    for (const Error& e : body.broken_rules()) problems.push_back(body_problem(at, "input", e));
     if (input.goal) {
       if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
         problems.push_back(at + attribute_problem("input", "goal", status.error().message));
@@ -161,12 +161,12 @@ Error world_error(const std::vector<std::string>& problems, std::string field) {
     if (i) message += '\n';
     message += problems[i];
   }
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+  return Error::invalid_argument(std::move(field), std::move(message));
 }
 
 Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, const WorldLines& lines) {
   Problems problems;
-  for (const Error& e : world.body.validate()) {
+  for (const Error& e : world.body.broken_rules()) {
     problems.push_back(body_problem(where(lines.file, line_or_world(lines.body, lines)), "body", e));
   }
   if (!terrain) problems.push_back(terrain_problem(terrain.error(), lines));

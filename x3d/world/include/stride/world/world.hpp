@@ -18,7 +18,7 @@
 //
 // Children come in that order; only <terrain> is required. Units: metres, seconds, degrees for angles.
 // Reading checks the file twice: against the schema (structure, types, no unknown elements or attributes, no
-// NaN or infinity), then by the engine's own rules (Body::validate, Terrain::from_features, validate() of the
+// NaN or infinity), then by the engine's own rules (Body::broken_rules, Terrain::from_features, validate() of the
 // planner settings and the route, inputs in time order). Every message reads "FILE:LINE: element attribute:
 // what is wrong", one line per problem.
 //
