@@ -5,6 +5,7 @@
 #include "stride/motion.hpp"
 #include "stride/planner.hpp"
 #include "stride/result.hpp"
+#include "stride/skeleton.hpp"
 #include "stride/step.hpp"
 #include "stride/swing_curve.hpp"
 #include "stride/terrain.hpp"
