@@ -157,19 +157,19 @@ TEST(ExportContract, OptionRules) {
     }
     return !status.ok();
   };
-  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3d_version = "3.0"; }));
-  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3d_version = ""; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3d_version = static_cast<x3d::X3dVersion>(2); }));
+  EXPECT_FALSE(x3d::x3d_version_from_string("").has_value());
   for (double v : {nan_value, inf_value, -inf_value, 0.0, -1.0, 1e308}) {
-    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.joint_tolerance = v; })) << v;
-    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.foot_tolerance = v; })) << v;
+    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.joint_tolerance_deg = v; })) << v;
+    EXPECT_TRUE(refused([v](x3d::ExportOptions& o) { o.foot_tolerance_m = v; })) << v;
   }
-  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.joint_tolerance = 10.5; }));
-  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.foot_tolerance = 0.11; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.joint_tolerance_deg = 10.5; }));
+  EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.foot_tolerance_m = 0.11; }));
   EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.title = "a\nb"; }));
   EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.title = std::string("a\0b", 3); }));
   EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x3dom_script = "x.js\"><script>"; }));
   EXPECT_TRUE(refused([](x3d::ExportOptions& o) { o.x_ite_script = "<x>"; }));
-  EXPECT_FALSE(refused([](x3d::ExportOptions& o) { o.joint_tolerance = 10; }));
+  EXPECT_FALSE(refused([](x3d::ExportOptions& o) { o.joint_tolerance_deg = 10; }));
   EXPECT_FALSE(refused([](x3d::ExportOptions& o) { o.title = "caf\xc3\xa9 <&> \"walk\""; }));
 }
 
@@ -185,7 +185,7 @@ TEST(ExportContract, WriteSceneRefusesEmptyMotionBadBodyAndBadOptions) {
     EXPECT_EQ(x3d::write_scene(out, w.terrain, bad_body, format, {}).error().kind,
               ErrorKind::invalid_argument);
     x3d::ExportOptions bad_options;
-    bad_options.joint_tolerance = nan_value;
+    bad_options.joint_tolerance_deg = nan_value;
     EXPECT_EQ(x3d::write_scene(out, w.terrain, w.motion, format, bad_options).error().kind,
               ErrorKind::invalid_argument);
     EXPECT_FALSE(x3d::build_scene(w.terrain, Motion{}, {}).ok());
@@ -209,7 +209,7 @@ TEST(ExportContract, WriteSceneFileLeavesNothingOnFailure) {
   const fs::path existing = dir / "existing.x3d";
   { std::ofstream(existing) << "precious"; }
   x3d::ExportOptions bad;
-  bad.foot_tolerance = -1;
+  bad.foot_tolerance_m = -1;
   // Bad options onto an existing file; empty motion; a directory; a missing directory; a parent that is a
   // file.
   EXPECT_FALSE(x3d::write_scene_file(existing.string(), w.terrain, w.motion, x3d::Format::x3d, bad).ok());

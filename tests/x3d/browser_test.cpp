@@ -61,7 +61,7 @@ TEST(Browser, X3domAndXitePagesPlayTheWalk) {
   ASSERT_TRUE(
       write_scene_file((dir / "stairs.html").string(), w.terrain, w.motion, Format::x3dom_html, options)
           .ok());
-  options.x3d_version = "4.0";
+  options.x3d_version = X3dVersion::v4_0;
   ASSERT_TRUE(
       write_scene_file((dir / "stairs.xite.html").string(), w.terrain, w.motion, Format::xite_html, options)
           .ok());

@@ -30,14 +30,17 @@ TEST(Export, FormatFromPath) {
 TEST(Export, ValidateNamesTheBrokenOption) {
   EXPECT_TRUE(validate(ExportOptions{}).ok());
   ExportOptions o;
-  o.x3d_version = "3.0";
+  o.x3d_version = static_cast<X3dVersion>(7);  // not one of the enum's
   EXPECT_EQ(validate(o).error().field, "x3d_version");
+  EXPECT_EQ(x3d_version_from_string("3.0"), std::nullopt);
+  EXPECT_EQ(x3d_version_from_string("4.0"), X3dVersion::v4_0);
+  EXPECT_STREQ(to_string(X3dVersion::v3_3), "3.3");
   o = {};
-  o.joint_tolerance = 0;
-  EXPECT_EQ(validate(o).error().field, "joint_tolerance");
+  o.joint_tolerance_deg = 0;
+  EXPECT_EQ(validate(o).error().field, "joint_tolerance_deg");
   o = {};
-  o.foot_tolerance = std::nan("");
-  EXPECT_EQ(validate(o).error().field, "foot_tolerance");
+  o.foot_tolerance_m = std::nan("");
+  EXPECT_EQ(validate(o).error().field, "foot_tolerance_m");
   o = {};
   o.x_ite_script = "x.js\"><script>";
   EXPECT_EQ(validate(o).error().field, "x_ite_script");
@@ -46,11 +49,11 @@ TEST(Export, ValidateNamesTheBrokenOption) {
   EXPECT_EQ(validate(o).error().field, "title");
   for (double width : {0.0, -1.0, 100.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
     o = {};
-    o.terrain_width = width;
-    EXPECT_EQ(validate(o).error().field, "terrain_width") << width;
+    o.terrain_width_m = width;
+    EXPECT_EQ(validate(o).error().field, "terrain_width_m") << width;
   }
   o = {};
-  o.terrain_width = 100;
+  o.terrain_width_m = 100;
   EXPECT_TRUE(validate(o).ok());
 }
 
@@ -90,7 +93,7 @@ TEST(Export, EachFormatStartsAsItShould) {
   EXPECT_NE(xite.str().find("<HAnimHumanoid"), std::string::npos);
 }
 
-// The terrain's boxes are as wide across the walk as ExportOptions::terrain_width says (world files carry
+// The terrain's boxes are as wide across the walk as SceneOptions::terrain_width_m says (world files carry
 // it); the ground stays wider than the terrain.
 TEST(Export, TerrainBoxesHaveTheOptionsWidth) {
   const testing::Walk w = testing::flat_walk(2);
@@ -99,7 +102,7 @@ TEST(Export, TerrainBoxesHaveTheOptionsWidth) {
   const Terrain terrain = Terrain::from_features(features).value();
   for (double width : {1.2, 2.5}) {
     ExportOptions options;
-    if (width != 1.2) options.terrain_width = width;  // 1.2: the default
+    if (width != 1.2) options.terrain_width_m = width;  // 1.2: the default
     std::ostringstream x3d, vrml;
     ASSERT_TRUE(write_scene(x3d, terrain, w.motion, Format::x3d, options).ok());
     const std::vector<double> widths = testing::terrain_box_widths(x3d.str());
@@ -125,7 +128,7 @@ TEST(Export, FileWrapperReplacesAtomicallyAndLeavesNothingOnFailure) {
   EXPECT_NE(first.find("<HAnimHumanoid"), std::string::npos);
   // A failing export (invalid options) leaves the existing file as it was and no temporary file.
   ExportOptions bad;
-  bad.x3d_version = "9";
+  bad.joint_tolerance_deg = 90;
   const auto status = write_scene_file(path.string(), w.terrain, w.motion, Format::x3d, bad);
   ASSERT_FALSE(status.ok());
   EXPECT_NE(status.error().message.find(path.string()), std::string::npos) << status.error().message;

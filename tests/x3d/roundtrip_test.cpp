@@ -287,7 +287,7 @@ TEST_P(RoundTrip, FeetMatchTheEngineWithKeyReduction) {
   for (const std::string version : {"3.3", "4.0"}) {
     SCOPED_TRACE(version);
     ExportOptions options;
-    options.x3d_version = version;
+    options.x3d_version = *x3d_version_from_string(version);
     const ParsedScene s = parse_scene(export_x3d(w, options));
     ASSERT_EQ(s.joints.size(), 18u);
     ASSERT_EQ(s.sites.size(), 4u);

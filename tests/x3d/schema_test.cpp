@@ -168,7 +168,7 @@ TEST_P(SchemaTest, ValidatesAgainstXsdAndDtd) {
   if (!schemas) GTEST_SKIP() << why;
   STRIDE_MAKE_WALK(w, c.walk);
   ExportOptions options;
-  options.x3d_version = c.version;
+  options.x3d_version = *x3d_version_from_string(c.version);
   options.reduce_keys = c.reduce;
   options.markers = options.pelvis_path = c.extras;
   options.loop = c.loop;

@@ -33,7 +33,7 @@ TEST_P(Tovrmlx3d, ReadsTheFileWithoutWarnings) {
   const Case& c = GetParam();
   STRIDE_MAKE_WALK(w, c.walk);
   ExportOptions options;
-  options.x3d_version = c.version;
+  options.x3d_version = *x3d_version_from_string(c.version);
   options.markers = options.pelvis_path = c.extras;
   options.loop = !c.extras;
   const auto dir = testing::fresh_dir("tovrmlx3d");

@@ -98,8 +98,8 @@ void add_scene_options(CLI::App* command, SceneOptions& options) {
       ->add_flag(
           "--no-reduce", options.no_reduce,
           "Keep every frame's key (default: drop the keys a browser's interpolation reproduces within " +
-              number_text(exporter.joint_tolerance) + " degrees per joint and " +
-              number_text(exporter.foot_tolerance * 1000) + " mm at the feet)")
+              number_text(exporter.joint_tolerance_deg) + " degrees per joint and " +
+              number_text(exporter.foot_tolerance_m * 1000) + " mm at the feet)")
       ->group("Scene");
   command->add_flag("--markers", options.markers, "Mark each foothold with a disc")->group("Scene");
   command->add_flag("--pelvis-path", options.pelvis_path, "Draw the pelvis path as a line")->group("Scene");
@@ -184,13 +184,14 @@ int write_scene(const std::string& path, const x3d::World& world, const Motion& 
     return exit_usage;
   }
   x3d::ExportOptions exporter;
-  exporter.x3d_version = options.x3d_version;
+  // --x3d accepts only the versions x3d_version_from_string knows.
+  exporter.x3d_version = x3d::x3d_version_from_string(options.x3d_version).value_or(x3d::X3dVersion::v3_3);
   exporter.reduce_keys = !options.no_reduce;
   exporter.markers = options.markers;
   exporter.pelvis_path = options.pelvis_path;
   exporter.loop = !options.once;
   exporter.title = options.title.empty() ? world.name : options.title;
-  exporter.terrain_width = world.width;
+  exporter.terrain_width_m = world.width;
   // Bad scene options (e.g. a --title with a control character) are bad usage, not an I/O failure.
   if (auto status = x3d::validate(exporter); !status) {
     std::cerr << "stride: scene option " << status.error().field << ": " << status.error().message << '\n';

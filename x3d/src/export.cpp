@@ -51,37 +51,13 @@ std::optional<Format> format_from_path(const std::string& path) {
 }
 
 stride::Status validate(const ExportOptions& options) {
-  if (options.x3d_version != "3.3" && options.x3d_version != "4.0") {
-    return invalid("X3D version must be 3.3 or 4.0, not '" + options.x3d_version + "'", "x3d_version");
-  }
-  if (!std::isfinite(options.joint_tolerance) || options.joint_tolerance <= 0 ||
-      options.joint_tolerance > 10) {
-    return invalid("joint tolerance must be in (0, 10] degrees", "joint_tolerance");
-  }
-  if (!std::isfinite(options.foot_tolerance) || options.foot_tolerance <= 0 || options.foot_tolerance > 0.1) {
-    return invalid("foot tolerance must be in (0, 0.1] m", "foot_tolerance");
-  }
-  if (!std::isfinite(options.terrain_width) || options.terrain_width <= 0 || options.terrain_width > 100) {
-    return invalid("terrain width must be in (0, 100] m", "terrain_width");
-  }
-  for (char c : options.title) {
-    if (static_cast<unsigned char>(c) < 0x20) return invalid("title has a control character", "title");
-  }
-  const std::pair<const char*, const std::string*> addresses[] = {{"x3dom_script", &options.x3dom_script},
-                                                                  {"x3dom_css", &options.x3dom_css},
-                                                                  {"x_ite_script", &options.x_ite_script}};
-  for (const auto& [name, value] : addresses) {
-    if (value->find_first_of("\"'<>") != std::string::npos ||
-        std::any_of(value->begin(), value->end(),
-                    [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
-      return invalid(std::string(name) + " has a quote, '<', '>' or a control character", name);
-    }
-  }
-  return Ok{};
+  if (auto status = validate(static_cast<const SceneOptions&>(options)); !status) return status;
+  return validate(static_cast<const PageOptions&>(options));
 }
 
 stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, const stride::Motion& motion,
                            Format format, const ExportOptions& options, ExportStats* stats) {
+  if (auto status = validate(options); !status) return status;
   auto scene = build_scene(terrain, motion, options);
   if (!scene) return scene.error();
   // Count what goes out (for the statistics) while writing it.
@@ -89,7 +65,7 @@ stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, co
   stride::Status status = Ok{};
   switch (format) {
     case Format::x3d:
-      status = write_x3d(text, *scene, options.x3d_version);
+      status = write_x3d(text, *scene);
       break;
     case Format::vrml:
       status = write_vrml(text, *scene);

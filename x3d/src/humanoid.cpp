@@ -40,47 +40,6 @@ const glm::dvec3 right_colour{0.85, 0.33, 0.18};  // orange-red
 const glm::dvec3 centre_colour{0.72, 0.72, 0.70};
 const glm::dvec3 skin_colour{0.93, 0.78, 0.64};
 
-Primitive box(glm::dvec3 low, glm::dvec3 high, glm::dvec3 colour) {
-  Primitive p;
-  p.kind = Primitive::Kind::box;
-  p.translation = (low + high) * 0.5;
-  p.size = high - low;
-  p.colour = colour;
-  return p;
-}
-
-Primitive sphere(glm::dvec3 centre, double radius, glm::dvec3 colour) {
-  Primitive p;
-  p.kind = Primitive::Kind::sphere;
-  p.translation = centre;
-  p.radius = radius;
-  p.colour = colour;
-  return p;
-}
-
-// A cylinder from a to b (a != b).
-Primitive cylinder(glm::dvec3 a, glm::dvec3 b, double radius, glm::dvec3 colour) {
-  Primitive p;
-  p.kind = Primitive::Kind::cylinder;
-  p.translation = (a + b) * 0.5;
-  const glm::dvec3 d = b - a;
-  p.height = glm::length(d);
-  p.radius = radius;
-  p.colour = colour;
-  const glm::dvec3 up{0, 1, 0};
-  const glm::dvec3 dir = d / p.height;
-  const glm::dvec3 axis = glm::cross(up, dir);
-  const double s = glm::length(axis);
-  if (s > 1e-12) {
-    p.axis = axis / s;
-    p.angle = std::atan2(s, glm::dot(up, dir));
-  } else if (glm::dot(up, dir) < 0) {
-    p.axis = {1, 0, 0};
-    p.angle = std::acos(-1.0);
-  }
-  return p;
-}
-
 }  // namespace
 
 const char* joint_name(JointId id, NameSet names) {
@@ -113,8 +72,9 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
   set(JointId::humanoid_root, JointId::humanoid_root, {0, hip_y, 0}, Side::centre);
   JointModel& sacroiliac = set(JointId::sacroiliac, JointId::humanoid_root, {0, hip_y, 0}, Side::centre);
   sacroiliac.segment.name = "pelvis";
-  sacroiliac.segment.shapes.push_back(box({-hw - 0.06 * s, hip_y - 0.05 * s, -0.10 * s},
-                                          {hw + 0.06 * s, hip_y + 0.11 * s, 0.10 * s}, centre_colour));
+  sacroiliac.segment.shapes.push_back(box_between({-hw - 0.06 * s, hip_y - 0.05 * s, -0.10 * s},
+                                                  {hw + 0.06 * s, hip_y + 0.11 * s, 0.10 * s},
+                                                  centre_colour));
 
   for (const Side side : {Side::left, Side::right}) {
     const bool left = side == Side::left;
@@ -127,26 +87,27 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
 
     JointModel& hip_joint = set(id(JointId::l_hip, JointId::r_hip), JointId::sacroiliac, hip, side);
     hip_joint.segment.name = std::string(p) + "thigh";
-    hip_joint.segment.shapes.push_back(cylinder(hip, knee, 0.065 * s, colour));
+    hip_joint.segment.shapes.push_back(cylinder_between(hip, knee, 0.065 * s, colour));
 
     JointModel& knee_joint = set(id(JointId::l_knee, JointId::r_knee), hip_joint.id, knee, side);
     knee_joint.segment.name = std::string(p) + "calf";
-    knee_joint.segment.shapes.push_back(sphere(knee, 0.055 * s, colour));
-    knee_joint.segment.shapes.push_back(cylinder(knee, ankle, 0.048 * s, colour));
+    knee_joint.segment.shapes.push_back(sphere_at(knee, 0.055 * s, colour));
+    knee_joint.segment.shapes.push_back(cylinder_between(knee, ankle, 0.048 * s, colour));
 
     JointModel& ankle_joint = set(id(JointId::l_ankle, JointId::r_ankle), knee_joint.id, ankle, side);
     ankle_joint.segment.name = std::string(p) + (v1 ? "hindfoot" : "talus");
-    ankle_joint.segment.shapes.push_back(sphere(ankle, 0.04 * s, colour));
-    ankle_joint.segment.shapes.push_back(box({x - foot_width / 2, 0, -body.heel_length},
-                                             {x + foot_width / 2, body.ankle_height, foot_joint_z}, colour));
+    ankle_joint.segment.shapes.push_back(sphere_at(ankle, 0.04 * s, colour));
+    ankle_joint.segment.shapes.push_back(box_between({x - foot_width / 2, 0, -body.heel_length},
+                                                     {x + foot_width / 2, body.ankle_height, foot_joint_z},
+                                                     colour));
     ankle_joint.segment.sites.push_back(
         {std::string(p) + "calcaneus_posterior_pt", {x, 0, -body.heel_length}});
 
     JointModel& foot = set(id(JointId::l_foot, JointId::r_foot), ankle_joint.id, foot_joint, side);
     foot.segment.name = std::string(p) + (v1 ? "middistal" : "navicular");
-    foot.segment.shapes.push_back(box({x - foot_width / 2, 0, foot_joint_z},
-                                      {x + foot_width / 2, 0.6 * body.ankle_height, body.toe_length},
-                                      colour));
+    foot.segment.shapes.push_back(box_between({x - foot_width / 2, 0, foot_joint_z},
+                                              {x + foot_width / 2, 0.6 * body.ankle_height, body.toe_length},
+                                              colour));
     foot.segment.sites.push_back({std::string(p) + "tarsal_distal_phalanx_2_tip", {x, 0, body.toe_length}});
   }
 
@@ -154,11 +115,11 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
   JointModel& spine = set(JointId::vl5, JointId::humanoid_root, vl5, Side::centre);
   spine.segment.name = "l5";
   spine.segment.shapes.push_back(
-      box({-0.16 * s, hip_y + 0.10 * s, -0.09 * s}, {0.16 * s, 1.43 * s, 0.09 * s}, centre_colour));
+      box_between({-0.16 * s, hip_y + 0.10 * s, -0.09 * s}, {0.16 * s, 1.43 * s, 0.09 * s}, centre_colour));
   JointModel& head = set(JointId::skullbase, JointId::vl5, skullbase, Side::centre);
   head.segment.name = "skull";
-  head.segment.shapes.push_back(cylinder({0, 1.42 * s, 0}, skullbase, 0.045 * s, skin_colour));
-  head.segment.shapes.push_back(sphere({0, 1.58 * s + 0.09 * s, 0.01 * s}, 0.11 * s, skin_colour));
+  head.segment.shapes.push_back(cylinder_between({0, 1.42 * s, 0}, skullbase, 0.045 * s, skin_colour));
+  head.segment.shapes.push_back(sphere_at({0, 1.58 * s + 0.09 * s, 0.01 * s}, 0.11 * s, skin_colour));
 
   for (const Side side : {Side::left, Side::right}) {
     const bool left = side == Side::left;
@@ -170,15 +131,15 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
         wrist{m * 0.23 * s, 0.83 * s, 0};
     JointModel& sj = set(id(JointId::l_shoulder, JointId::r_shoulder), JointId::vl5, shoulder, side);
     sj.segment.name = std::string(p) + "upperarm";
-    sj.segment.shapes.push_back(sphere(shoulder, 0.05 * s, colour));
-    sj.segment.shapes.push_back(cylinder(shoulder, elbow, 0.04 * s, colour));
+    sj.segment.shapes.push_back(sphere_at(shoulder, 0.05 * s, colour));
+    sj.segment.shapes.push_back(cylinder_between(shoulder, elbow, 0.04 * s, colour));
     JointModel& ej = set(id(JointId::l_elbow, JointId::r_elbow), sj.id, elbow, side);
     ej.segment.name = std::string(p) + "forearm";
-    ej.segment.shapes.push_back(cylinder(elbow, wrist, 0.033 * s, colour));
+    ej.segment.shapes.push_back(cylinder_between(elbow, wrist, 0.033 * s, colour));
     JointModel& wj = set(id(JointId::l_wrist, JointId::r_wrist), ej.id, wrist, side);
     wj.segment.name = std::string(p) + "hand";
-    wj.segment.shapes.push_back(box({wrist.x - 0.015 * s, wrist.y - 0.16 * s, -0.04 * s},
-                                    {wrist.x + 0.015 * s, wrist.y, 0.04 * s}, skin_colour));
+    wj.segment.shapes.push_back(box_between({wrist.x - 0.015 * s, wrist.y - 0.16 * s, -0.04 * s},
+                                            {wrist.x + 0.015 * s, wrist.y, 0.04 * s}, skin_colour));
   }
   return h;
 }

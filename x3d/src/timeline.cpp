@@ -157,101 +157,138 @@ HumanoidPose evaluate_pose(const Timelines& timelines, double fraction) {
   return pose;
 }
 
-Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
-  const std::size_t n = full.root.key.size();
-  if (n <= 2) return full;
-  constexpr double margin = 0.95;
-  const std::vector<double>& key = full.root.key;
+namespace {
 
-  std::vector<char> keep_root(n, 0);
+// Which keys each track keeps: the root's, then one list per rotation track, each indexed by frame.
+struct KeptKeys {
+  std::vector<char> root;
+  std::vector<std::vector<char>> rotations;
+};
+
+// Douglas-Peucker on each track's own interpolation error: the root within `root_bound` (m), each joint angle
+// within `joint_bound` (rad).
+KeptKeys simplify_tracks(const Timelines& full, double root_bound, double joint_bound) {
+  const std::size_t n = full.root.key.size();
+  const std::vector<double>& key = full.root.key;
+  KeptKeys keep{std::vector<char>(n, 0),
+                std::vector<std::vector<char>>(full.rotations.size(), std::vector<char>(n, 0))};
   simplify(
-      0, n - 1, margin * bounds.foot / 2,
+      0, n - 1, root_bound,
       [&](std::size_t a, std::size_t b, std::size_t i) {
         const double u = (key[i] - key[a]) / (key[b] - key[a]);
         const glm::dvec3 p = full.root.value[a] + (full.root.value[b] - full.root.value[a]) * u;
         return glm::length(p - full.root.value[i]);
       },
-      keep_root);
-  std::vector<std::vector<char>> keep(full.rotations.size(), std::vector<char>(n, 0));
+      keep.root);
   for (std::size_t r = 0; r < full.rotations.size(); ++r) {
     const std::vector<double>& angle = full.rotations[r].angle;
     simplify(
-        0, n - 1, margin * bounds.joint,
+        0, n - 1, joint_bound,
         [&](std::size_t a, std::size_t b, std::size_t i) {
           const double u = (key[i] - key[a]) / (key[b] - key[a]);
           return std::abs(angle[a] + (angle[b] - angle[a]) * u - angle[i]);
         },
-        keep[r]);
+        keep.rotations[r]);
   }
+  return keep;
+}
 
-  // Which rotation tracks move each foot.
-  auto leg_tracks = [&](Side side) {
-    std::vector<std::size_t> tracks;
-    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-      const JointModel& j = humanoid.joint(full.rotations[r].joint);
-      const JointId id = j.id;
-      const bool leg = id == JointId::l_hip || id == JointId::l_knee || id == JointId::l_ankle ||
-                       id == JointId::r_hip || id == JointId::r_knee || id == JointId::r_ankle;
-      if (leg && j.side == side) tracks.push_back(r);
-    }
-    return tracks;
+// The rotation tracks that move the foot on `side` (its hip, knee and ankle).
+std::vector<std::size_t> leg_tracks(const Timelines& full, const HumanoidModel& humanoid, Side side) {
+  std::vector<std::size_t> tracks;
+  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+    const JointModel& j = humanoid.joint(full.rotations[r].joint);
+    const JointId id = j.id;
+    const bool leg = id == JointId::l_hip || id == JointId::l_knee || id == JointId::l_ankle ||
+                     id == JointId::r_hip || id == JointId::r_knee || id == JointId::r_ankle;
+    if (leg && j.side == side) tracks.push_back(r);
+  }
+  return tracks;
+}
+
+// Where the full timelines put the foot on `side` at every key.
+std::vector<FootPoints> foot_targets(const Timelines& full, const HumanoidModel& humanoid, Side side) {
+  std::vector<FootPoints> target;
+  target.reserve(full.root.key.size());
+  for (std::size_t i = 0; i < full.root.key.size(); ++i) {
+    HumanoidPose pose;
+    pose.root_translation = full.root.value[i];
+    for (const AngleTrack& track : full.rotations) pose.angle[index(track.joint)] = track.angle[i];
+    target.push_back(foot_points(humanoid, pose, side));
+  }
+  return target;
+}
+
+Timelines with_kept_keys(const Timelines& full, const KeptKeys& keep) {
+  Timelines out;
+  out.duration = full.duration;
+  out.frames = full.frames;
+  std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep.root);
+  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+    AngleTrack track;
+    track.joint = full.rotations[r].joint;
+    std::tie(track.key, track.angle) =
+        kept(full.rotations[r].key, full.rotations[r].angle, keep.rotations[r]);
+    out.rotations.push_back(std::move(track));
+  }
+  return out;
+}
+
+// One pass over the foot on one side: for each stretch of keys where the reduced foot is further than
+// `foot_bound` from its target, the key at the stretch's worst frame is put back in the root and the leg's
+// tracks. True when a key was put back.
+bool restore_foot_keys(const Timelines& reduced, const std::vector<double>& key,
+                       const HumanoidModel& humanoid, Side side, const std::vector<FootPoints>& target,
+                       const std::vector<std::size_t>& leg, double foot_bound, KeptKeys& keep) {
+  const std::size_t n = key.size();
+  bool changed = false;
+  std::size_t run_worst = n;
+  double run_error = 0;
+  auto close_run = [&]() {
+    if (run_worst == n) return;
+    keep.root[run_worst] = 1;
+    for (std::size_t r : leg) keep.rotations[r][run_worst] = 1;
+    changed = true;
+    run_worst = n;
+    run_error = 0;
   };
+  for (std::size_t i = 0; i < n; ++i) {
+    const FootPoints got = foot_points(humanoid, evaluate_pose(reduced, key[i]), side);
+    const FootPoints& want = target[i];
+    const double error = std::max({glm::length(got.ankle - want.ankle), glm::length(got.heel - want.heel),
+                                   glm::length(got.toe - want.toe)});
+    if (error > foot_bound) {
+      if (error > run_error) {
+        run_error = error;
+        run_worst = i;
+      }
+    } else {
+      close_run();
+    }
+  }
+  close_run();
+  return changed;
+}
+
+}  // namespace
+
+Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
+  if (full.root.key.size() <= 2) return full;
+  constexpr double margin = 0.95;  // room for the writers' text rounding
+  KeptKeys keep = simplify_tracks(full, margin * bounds.foot_m / 2, margin * bounds.joint_rad);
   const std::array<Side, 2> sides = {Side::left, Side::right};
   std::array<std::vector<FootPoints>, 2> target;
+  std::array<std::vector<std::size_t>, 2> leg;
   for (std::size_t s = 0; s < 2; ++s) {
-    target[s].reserve(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      HumanoidPose pose;
-      pose.root_translation = full.root.value[i];
-      for (const AngleTrack& track : full.rotations) pose.angle[index(track.joint)] = track.angle[i];
-      target[s].push_back(foot_points(humanoid, pose, sides[s]));
-    }
+    target[s] = foot_targets(full, humanoid, sides[s]);
+    leg[s] = leg_tracks(full, humanoid, sides[s]);
   }
-
-  auto build = [&]() {
-    Timelines out;
-    out.duration = full.duration;
-    out.frames = full.frames;
-    std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep_root);
-    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-      AngleTrack track;
-      track.joint = full.rotations[r].joint;
-      std::tie(track.key, track.angle) = kept(full.rotations[r].key, full.rotations[r].angle, keep[r]);
-      out.rotations.push_back(std::move(track));
-    }
-    return out;
-  };
-
-  const double foot_bound = margin * bounds.foot;
   for (int pass = 0; pass < 10000; ++pass) {
-    Timelines reduced = build();
+    Timelines reduced = with_kept_keys(full, keep);
     bool changed = false;
     for (std::size_t s = 0; s < 2; ++s) {
-      std::size_t run_worst = n;
-      double run_error = 0;
-      auto close_run = [&]() {
-        if (run_worst == n) return;
-        keep_root[run_worst] = 1;
-        for (std::size_t r : leg_tracks(sides[s])) keep[r][run_worst] = 1;
-        changed = true;
-        run_worst = n;
-        run_error = 0;
-      };
-      for (std::size_t i = 0; i < n; ++i) {
-        const FootPoints got = foot_points(humanoid, evaluate_pose(reduced, key[i]), sides[s]);
-        const FootPoints& want = target[s][i];
-        const double error = std::max({glm::length(got.ankle - want.ankle), glm::length(got.heel - want.heel),
-                                       glm::length(got.toe - want.toe)});
-        if (error > foot_bound) {
-          if (error > run_error) {
-            run_error = error;
-            run_worst = i;
-          }
-        } else {
-          close_run();
-        }
-      }
-      close_run();
+      changed |= restore_foot_keys(reduced, full.root.key, humanoid, sides[s], target[s], leg[s],
+                                   margin * bounds.foot_m, keep);
     }
     if (!changed) return reduced;
   }

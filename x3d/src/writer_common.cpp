@@ -1,4 +1,4 @@
-// What the X3D and VRML97 writers share (writer_common.hpp).
+// What the XML and classic encoders share (writer_common.hpp).
 #include "writer_common.hpp"
 
 #include <cmath>
@@ -13,106 +13,63 @@ namespace {
 template <typename Item>
 std::string joined(std::size_t count, const char* separator, Item item) {
   std::string s;
-  for (std::size_t i = 0; i < count; ++i) s += (i ? separator : "") + item(i);
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i) s += separator;
+    s += item(i);
+  }
   return s;
 }
-
-}  // namespace
 
 std::string vec(glm::dvec3 v, int decimals) {
   return format_number(v.x, decimals) + " " + format_number(v.y, decimals) + " " +
          format_number(v.z, decimals);
 }
 
-std::string rotation(glm::dvec3 axis, double angle) { return vec(axis, 6) + " " + format_number(angle, 6); }
+std::string rotation(const tree::Rotation& r) { return vec(r.axis, 6) + " " + format_number(r.angle, 6); }
 
-std::string colour(glm::dvec3 c) { return vec(c, 3); }
-
-SceneShape shape_of(const Primitive& p) {
-  SceneShape s;
-  s.kind = p.kind == Primitive::Kind::box        ? SceneShape::Kind::box
-           : p.kind == Primitive::Kind::cylinder ? SceneShape::Kind::cylinder
-                                                 : SceneShape::Kind::sphere;
-  s.translation = p.translation;
-  s.axis = p.axis;
-  s.angle = p.angle;
-  s.size = p.size;
-  s.radius = p.radius;
-  s.height = p.height;
-  s.colour = p.colour;
-  return s;
-}
-
-std::string point_list(const SceneShape& s) {
-  return joined(s.points.size(), ", ", [&](std::size_t i) { return vec(s.points[i]); });
-}
-
-std::string face_index(const SceneShape& s) {
-  return joined(s.index.size(), " ", [&](std::size_t i) { return std::to_string(s.index[i]); });
-}
-
-std::string polyline_index(const SceneShape& s) {
-  std::string index;
-  for (std::size_t i = 0; i < s.points.size(); ++i) index += std::to_string(i) + " ";
-  return index + "-1";
-}
-
-std::vector<ShapeGroup> shape_groups(const Scene& scene) {
-  std::vector<ShapeGroup> groups;
-  ShapeGroup terrain{"terrain", {}};
-  for (const SceneShape& s : scene.terrain) terrain.shapes.push_back(&s);
-  groups.push_back(std::move(terrain));
-  if (!scene.markers.empty()) {
-    ShapeGroup markers{"footstep_markers", {}};
-    for (const SceneShape& s : scene.markers) markers.shapes.push_back(&s);
-    groups.push_back(std::move(markers));
+struct NumberText {
+  std::string operator()(bool) const { return {}; }
+  std::string operator()(const std::string&) const { return {}; }
+  std::string operator()(const tree::Strings&) const { return {}; }
+  std::string operator()(const tree::Number& n) const { return format_number(n.value, n.decimals); }
+  std::string operator()(const tree::Vec3& v) const { return vec(v.value, v.decimals); }
+  std::string operator()(const tree::Rotation& r) const { return rotation(r); }
+  std::string operator()(const tree::Colour& c) const { return vec(c.rgb, 3); }
+  std::string operator()(const tree::Numbers& n) const {
+    return joined(n.values.size(), " ",
+                  [&](std::size_t i) { return format_number(n.values[i], n.decimals); });
   }
-  if (scene.pelvis_path) groups.push_back({"pelvis_path", {&*scene.pelvis_path}});
-  return groups;
-}
-
-std::vector<InterpolatorText> interpolators(const Scene& scene) {
-  const Timelines& t = scene.timelines;
-  auto keys = [](const std::vector<double>& key) {
-    return joined(key.size(), " ", [&](std::size_t i) { return format_number(key[i], 8); });
-  };
-  std::vector<InterpolatorText> list;
-  list.push_back({true, "humanoid_root_translation", keys(t.root.key),
-                  joined(t.root.value.size(), ", ", [&](std::size_t i) { return vec(t.root.value[i]); })});
-  for (const AngleTrack& track : t.rotations) {
-    list.push_back({false, scene.humanoid.joint(track.joint).name + "_rotation", keys(track.key),
-                    joined(track.angle.size(), ", ",
-                           [&](std::size_t i) { return "1 0 0 " + format_number(track.angle[i], 6); })});
+  std::string operator()(const tree::Int32s& n) const {
+    return joined(n.values.size(), " ", [&](std::size_t i) { return std::to_string(n.values[i]); });
   }
-  return list;
-}
-
-std::vector<RouteText> routes(const Scene& scene) {
-  std::vector<RouteText> list;
-  if (!scene.loop) list.push_back({"walk_start", "enterTime", "walk_clock", "startTime"});
-  list.push_back({"walk_clock", "fraction_changed", "humanoid_root_translation", "set_fraction"});
-  list.push_back({"humanoid_root_translation", "value_changed", "hanim_humanoid_root", "translation"});
-  for (const AngleTrack& track : scene.timelines.rotations) {
-    const std::string& name = scene.humanoid.joint(track.joint).name;
-    list.push_back({"walk_clock", "fraction_changed", name + "_rotation", "set_fraction"});
-    list.push_back({name + "_rotation", "value_changed", "hanim_" + name, "rotation"});
+  std::string operator()(const tree::Vec3s& v) const {
+    return joined(v.values.size(), ", ", [&](std::size_t i) { return vec(v.values[i], v.decimals); });
   }
-  return list;
-}
-
-std::string vrml_to_field(const char* to_field) {
-  const std::string field = to_field;
-  return field.rfind("set_", 0) == 0 ? field : "set_" + field;
-}
-
-HumanoidUses humanoid_uses(const HumanoidModel& h) {
-  HumanoidUses uses;
-  for (const JointModel& j : h.joints) {
-    uses.joints.push_back("hanim_" + j.name);
-    if (!j.segment.name.empty()) uses.segments.push_back("hanim_" + j.segment.name);
-    for (const SiteModel& site : j.segment.sites) uses.sites.push_back("hanim_" + site.name);
+  std::string operator()(const tree::Rotations& r) const {
+    return joined(r.values.size(), ", ", [&](std::size_t i) { return rotation(r.values[i]); });
   }
-  return uses;
+  std::string operator()(const tree::Colours& c) const {
+    return joined(c.values.size(), ", ", [&](std::size_t i) { return vec(c.values[i], 3); });
+  }
+};
+
+}  // namespace
+
+std::string number_text(const tree::Value& value) { return std::visit(NumberText{}, value); }
+
+bool is_list(const tree::Value& value) {
+  return std::holds_alternative<tree::Strings>(value) || std::holds_alternative<tree::Numbers>(value) ||
+         std::holds_alternative<tree::Int32s>(value) || std::holds_alternative<tree::Vec3s>(value) ||
+         std::holds_alternative<tree::Rotations>(value) || std::holds_alternative<tree::Colours>(value);
+}
+
+std::string quoted(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) >= 0x20) out += c;
+  }
+  return out + "\"";
 }
 
 Error write_error(std::string message) {

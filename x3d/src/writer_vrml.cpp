@@ -1,4 +1,6 @@
-// VRML97 writer with the H-Anim 1.1 PROTOs declared in the file.
+// VRML97 writer: the scene tree (scene_tree.hpp) for VRML97, in the classic encoding, with the H-Anim 1.1
+// PROTOs declared in the file.
+#include <algorithm>
 #include <sstream>
 
 #include "stride/x3d/writers.hpp"
@@ -7,20 +9,6 @@
 namespace stride::x3d {
 
 namespace {
-
-using detail::colour;
-using detail::rotation;
-using detail::vec;
-
-// VRML string literal: quotes and backslashes escaped, control characters dropped.
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) >= 0x20) out += c;
-  }
-  return out + "\"";
-}
 
 // The H-Anim 1.1 node PROTOs (field lists of the H-Anim 1.1 specification's Humanoid, Joint, Segment, Site).
 constexpr const char* hanim_protos = R"(PROTO Joint [
@@ -127,9 +115,93 @@ PROTO Humanoid [
 }
 )";
 
-class Vrml {
+// A field value as VRML97 writes it: TRUE / FALSE, quoted strings, lists in brackets.
+std::string value_text(const tree::Value& value) {
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? "TRUE" : "FALSE";
+  if (const std::string* s = std::get_if<std::string>(&value)) return detail::quoted(*s);
+  if (const tree::Strings* list = std::get_if<tree::Strings>(&value)) {
+    std::string text = "[";
+    for (const std::string& s : list->values) text += " " + detail::quoted(s);
+    return text + " ]";
+  }
+  if (detail::is_list(value)) return "[ " + detail::number_text(value) + " ]";
+  return detail::number_text(value);
+}
+
+bool is_index_list(const tree::Field& f) { return std::holds_alternative<tree::Int32s>(f.value); }
+
+// The classic encoding, laid out for reading:
+// - a node without child nodes and with at most one list goes on one line ("Box { size 1 2 3 }"); others
+//   (the interpolators' key and keyValue, nodes holding nodes) one field a line;
+// - index lists come after the other fields and the nodes, after the coordinates they index;
+// - a list of USE references goes on one line; a field holding one node writes it without brackets, except
+//   in the H-Anim PROTO nodes, whose node lists keep theirs as the H-Anim 1.1 examples write them;
+// - a Group holding only children opens them on its own line ("DEF terrain Group { children [").
+class ClassicEncoder {
  public:
-  explicit Vrml(std::ostream& out) : out_(out) {}
+  explicit ClassicEncoder(std::ostream& out) : out_(out) {}
+
+  void node(const tree::Node& n, const std::string& prefix) {
+    const std::string head = prefix + (n.def.empty() ? "" : "DEF " + n.def + " ") + n.type;
+    if (one_line(n)) {
+      std::string text = head + " {";
+      for (const tree::Field& f : n.fields) text += " " + f.name + " " + value_text(f.value);
+      line(text + " }");
+    } else if (n.type == "Group" && n.fields.empty() && n.children.size() == 1 &&
+               n.children.front().name == "children") {
+      open(head + " { children [");
+      for (const tree::Node& child : n.children.front().nodes) node(child, "");
+      close("] }");
+    } else {
+      open(head + " {");
+      for (const tree::Field& f : n.fields) {
+        if (!is_index_list(f)) line(f.name + " " + value_text(f.value));
+      }
+      for (const tree::NodeField& field : n.children) node_field(n, field);
+      for (const tree::Field& f : n.fields) {
+        if (is_index_list(f)) line(f.name + " " + value_text(f.value));
+      }
+      close();
+    }
+  }
+
+  void document(const tree::Document& doc, const std::string& title) {
+    out_ << "#VRML V2.0 utf8\n";
+    out_ << "# " << title
+         << "\n# Written by stride: an H-Anim 1.1 humanoid walking, driven by interpolators.\n\n";
+    if (doc.hanim_1_1_protos) out_ << hanim_protos << '\n';
+    for (const tree::Node& n : doc.nodes) node(n, "");
+    for (const tree::Route& r : doc.routes) {
+      const std::string to = r.to_field.rfind("set_", 0) == 0 ? r.to_field : "set_" + r.to_field;
+      line("ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." + to);
+    }
+  }
+
+ private:
+  static bool one_line(const tree::Node& n) {
+    const auto lists = std::count_if(n.fields.begin(), n.fields.end(),
+                                     [](const tree::Field& f) { return detail::is_list(f.value); });
+    return n.children.empty() && lists <= 1;
+  }
+  static bool hanim_proto(const std::string& type) {
+    return type == "Humanoid" || type == "Joint" || type == "Segment" || type == "Site";
+  }
+
+  void node_field(const tree::Node& parent, const tree::NodeField& field) {
+    const bool references = std::all_of(field.nodes.begin(), field.nodes.end(),
+                                        [](const tree::Node& n) { return !n.use.empty(); });
+    if (references) {
+      std::string text = field.name + " [";
+      for (const tree::Node& n : field.nodes) text += " USE " + n.use;
+      line(text + " ]");
+    } else if (field.nodes.size() == 1 && !hanim_proto(parent.type)) {
+      node(field.nodes.front(), field.name + " ");
+    } else {
+      open(field.name + " [");
+      for (const tree::Node& n : field.nodes) node(n, "");
+      close("]");
+    }
+  }
 
   void line(const std::string& text) {
     out_ << std::string(static_cast<std::size_t>(2 * depth_), ' ') << text << '\n';
@@ -143,140 +215,6 @@ class Vrml {
     line(text);
   }
 
-  void shape(const SceneShape& s) {
-    open("Transform {");
-    if (s.translation != glm::dvec3{0}) line("translation " + vec(s.translation));
-    if (s.angle != 0) line("rotation " + rotation(s.axis, s.angle));
-    open("children Shape {");
-    open("appearance Appearance {");
-    std::string material = "material Material { ";
-    if (s.kind == SceneShape::Kind::lines) {
-      material += "diffuseColor 0 0 0 emissiveColor " + colour(s.colour);
-    } else {
-      material += "diffuseColor " + colour(s.colour);
-    }
-    if (s.transparency > 0) material += " transparency " + format_number(s.transparency, 3);
-    line(material + " }");
-    close();
-    switch (s.kind) {
-      case SceneShape::Kind::box:
-        line("geometry Box { size " + vec(s.size) + " }");
-        break;
-      case SceneShape::Kind::cylinder:
-        line("geometry Cylinder { radius " + format_number(s.radius, 5) + " height " +
-             format_number(s.height, 5) + " }");
-        break;
-      case SceneShape::Kind::sphere:
-        line("geometry Sphere { radius " + format_number(s.radius, 5) + " }");
-        break;
-      case SceneShape::Kind::faces: {
-        open("geometry IndexedFaceSet {");
-        line("solid FALSE");
-        points(s);
-        line("coordIndex [ " + detail::face_index(s) + " ]");
-        close();
-        break;
-      }
-      case SceneShape::Kind::lines: {
-        open("geometry IndexedLineSet {");
-        points(s);
-        line("coordIndex [ " + detail::polyline_index(s) + " ]");
-        close();
-        break;
-      }
-    }
-    close();
-    close();
-  }
-  void points(const SceneShape& s) { line("coord Coordinate { point [ " + detail::point_list(s) + " ] }"); }
-
-  void joint(const HumanoidModel& h, std::size_t i) {
-    const JointModel& j = h.joints[i];
-    open("DEF hanim_" + j.name + " Joint {");
-    line("name " + quoted(j.name));
-    line("center " + vec(j.center));
-    open("children [");
-    if (!j.segment.name.empty()) {
-      open("DEF hanim_" + j.segment.name + " Segment {");
-      line("name " + quoted(j.segment.name));
-      open("children [");
-      for (const Primitive& p : j.segment.shapes) shape(detail::shape_of(p));
-      for (const SiteModel& site : j.segment.sites) {
-        line("DEF hanim_" + site.name + " Site { name " + quoted(site.name) + " translation " +
-             vec(site.position) + " }");
-      }
-      close("]");
-      close();
-    }
-    for (std::size_t c = 0; c < h.joints.size(); ++c) {
-      if (h.joints[c].parent == static_cast<int>(i)) joint(h, c);
-    }
-    close("]");
-    close();
-  }
-
-  void humanoid(const HumanoidModel& h) {
-    open("DEF hanim_" + h.name + " Humanoid {");
-    line("name " + quoted(h.name));
-    line("version \"1.1\"");
-    line("info [ \"authorName=stride\" ]");
-    open("humanoidBody [");
-    joint(h, 0);
-    close("]");
-    const detail::HumanoidUses uses = detail::humanoid_uses(h);
-    auto use_list = [](const std::vector<std::string>& names) {
-      std::string text;
-      for (const std::string& name : names) text += " USE " + name;
-      return text + " ]";
-    };
-    line("joints [" + use_list(uses.joints));
-    line("segments [" + use_list(uses.segments));
-    line("sites [" + use_list(uses.sites));
-    close();
-  }
-
-  void animation(const Scene& scene) {
-    const Timelines& t = scene.timelines;
-    line("DEF walk_clock TimeSensor { cycleInterval " + format_number(t.duration, 6) + " loop " +
-         (scene.loop ? "TRUE" : "FALSE") + " }");
-    if (!scene.loop) line("DEF walk_start ProximitySensor { size 100000 100000 100000 }");
-    for (const detail::InterpolatorText& i : detail::interpolators(scene)) {
-      open("DEF " + i.name + (i.position ? " PositionInterpolator {" : " OrientationInterpolator {"));
-      line("key [ " + i.key + " ]");
-      line("keyValue [ " + i.key_value + " ]");
-      close();
-    }
-    for (const detail::RouteText& r : detail::routes(scene)) {
-      line("ROUTE " + r.from_node + "." + r.from_field + " TO " + r.to_node + "." +
-           detail::vrml_to_field(r.to_field));
-    }
-  }
-
-  void scene(const Scene& s) {
-    out_ << "#VRML V2.0 utf8\n";
-    out_ << "# " << s.title
-         << "\n# Written by stride: an H-Anim 1.1 humanoid walking, driven by interpolators.\n\n";
-    out_ << hanim_protos << '\n';
-    line("WorldInfo { title " + quoted(s.title) + " info [ \"Walk synthesised by stride\" ] }");
-    line("NavigationInfo { type [ \"EXAMINE\" \"ANY\" ] }");
-    line("Background { skyColor [ " + colour(s.sky_colour) + " ] }");
-    for (const ViewpointModel& v : s.viewpoints) {
-      line("DEF " + v.name + " Viewpoint { description " + quoted(v.description) + " position " +
-           vec(v.position, 4) + " orientation " + rotation(v.axis, v.angle) + " fieldOfView " +
-           format_number(v.field_of_view, 6) + " }");
-    }
-    line("DirectionalLight { direction " + vec(s.light_direction, 4) +
-         " intensity 0.8 ambientIntensity 0.3 }");
-    for (const detail::ShapeGroup& group : detail::shape_groups(s)) {
-      open(std::string("DEF ") + group.name + " Group { children [");
-      for (const SceneShape* shape_ : group.shapes) shape(*shape_);
-      close("] }");
-    }
-    humanoid(s.humanoid);
-    animation(s);
-  }
-
- private:
   std::ostream& out_;
   int depth_ = 0;
 };
@@ -285,7 +223,7 @@ class Vrml {
 
 stride::Status write_vrml(std::ostream& out, const Scene& scene) {
   std::ostringstream text;
-  Vrml(text).scene(scene);
+  ClassicEncoder(text).document(tree::for_vrml97(tree::build_document(scene)), scene.title);
   return detail::put(out, text.str());
 }
 

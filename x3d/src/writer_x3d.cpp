@@ -1,6 +1,7 @@
 // X3D XML writer and the two HTML pages, through libxml2's xmlTextWriter.
 #include <libxml/xmlwriter.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -25,10 +26,7 @@ std::string format_number(double value, int decimals) {
 
 namespace {
 
-using detail::colour;
 using detail::put;
-using detail::rotation;
-using detail::vec;
 using detail::write_error;
 
 // An XML document built in memory with xmlTextWriter. Every call records the first failure.
@@ -94,147 +92,50 @@ class XmlOut {
   bool ok_ = false;
 };
 
-enum class Dialect { x3d33, x3d40, x3dom };
+// The containerField a node takes when none is written (X3D's defaults for the node types used here).
+const char* default_container(const std::string& type) {
+  if (type == "Material") return "material";
+  if (type == "Appearance") return "appearance";
+  if (type == "Coordinate") return "coord";
+  if (type == "Box" || type == "Cylinder" || type == "Sphere" || type == "IndexedFaceSet" ||
+      type == "IndexedLineSet") {
+    return "geometry";
+  }
+  return "children";
+}
 
-struct Emitter {
+// An attribute's text: booleans "true" / "false", strings as they are, MFString as "a" "b".
+std::string attribute_text(const tree::Value& value) {
+  if (const bool* b = std::get_if<bool>(&value)) return *b ? "true" : "false";
+  if (const std::string* s = std::get_if<std::string>(&value)) return *s;
+  if (const tree::Strings* list = std::get_if<tree::Strings>(&value)) {
+    std::string text;
+    for (const std::string& s : list->values) text += (text.empty() ? "" : " ") + detail::quoted(s);
+    return text;
+  }
+  return detail::number_text(value);
+}
+
+// The XML encoding: a node is an element named after its type, DEF or USE first, its value fields as
+// attributes, containerField when its parent's field is not the type's default, its child nodes inside.
+struct XmlEncoder {
   XmlOut& out;
-  Dialect dialect;
-  bool hanim() const { return dialect != Dialect::x3dom; }
 
-  void shape(const SceneShape& s) {
-    out.start("Transform");
-    if (s.translation != glm::dvec3{0}) out.attr("translation", vec(s.translation));
-    if (s.angle != 0) out.attr("rotation", rotation(s.axis, s.angle));
-    out.start("Shape");
-    out.start("Appearance");
-    out.start("Material");
-    if (s.kind == SceneShape::Kind::lines) {
-      out.attr("diffuseColor", "0 0 0");
-      out.attr("emissiveColor", colour(s.colour));
-    } else {
-      out.attr("diffuseColor", colour(s.colour));
-    }
-    if (s.transparency > 0) out.attr("transparency", format_number(s.transparency, 3));
-    out.end();  // Material
-    out.end();  // Appearance
-    switch (s.kind) {
-      case SceneShape::Kind::box:
-        out.start("Box");
-        out.attr("size", vec(s.size));
-        out.end();
-        break;
-      case SceneShape::Kind::cylinder:
-        out.start("Cylinder");
-        out.attr("radius", format_number(s.radius, 5));
-        out.attr("height", format_number(s.height, 5));
-        out.end();
-        break;
-      case SceneShape::Kind::sphere:
-        out.start("Sphere");
-        out.attr("radius", format_number(s.radius, 5));
-        out.end();
-        break;
-      case SceneShape::Kind::faces: {
-        out.start("IndexedFaceSet");
-        out.attr("coordIndex", detail::face_index(s));
-        out.attr("solid", "false");
-        points(s);
-        out.end();
-        break;
-      }
-      case SceneShape::Kind::lines: {
-        out.start("IndexedLineSet");
-        out.attr("coordIndex", detail::polyline_index(s));
-        points(s);
-        out.end();
-        break;
-      }
-    }
-    out.end();  // Shape
-    out.end();  // Transform
-  }
-  void points(const SceneShape& s) {
-    out.start("Coordinate");
-    out.attr("point", detail::point_list(s));
-    out.end();
-  }
-
-  void joint(const HumanoidModel& h, std::size_t i) {
-    const JointModel& j = h.joints[i];
-    out.start(hanim() ? "HAnimJoint" : "Transform");
-    out.attr("DEF", "hanim_" + j.name);
-    if (hanim()) out.attr("name", j.name);
-    out.attr("center", vec(j.center));
-    if (i == 0 && hanim()) out.attr("containerField", "skeleton");
-    if (!j.segment.name.empty()) {
-      out.start(hanim() ? "HAnimSegment" : "Group");
-      out.attr("DEF", "hanim_" + j.segment.name);
-      if (hanim()) out.attr("name", j.segment.name);
-      for (const Primitive& p : j.segment.shapes) shape(detail::shape_of(p));
-      for (const SiteModel& site : j.segment.sites) {
-        out.start(hanim() ? "HAnimSite" : "Transform");
-        out.attr("DEF", "hanim_" + site.name);
-        if (hanim()) out.attr("name", site.name);
-        out.attr("translation", vec(site.position));
-        out.end();
-      }
-      out.end();
-    }
-    for (std::size_t c = 0; c < h.joints.size(); ++c) {
-      if (h.joints[c].parent == static_cast<int>(i)) joint(h, c);
+  void node(const tree::Node& n, const std::string& container) {
+    out.start(n.type.c_str());
+    if (!n.use.empty()) out.attr("USE", n.use);
+    if (!n.def.empty()) out.attr("DEF", n.def);
+    for (const tree::Field& f : n.fields) out.attr(f.name.c_str(), attribute_text(f.value));
+    if (container != default_container(n.type)) out.attr("containerField", container);
+    for (const tree::NodeField& field : n.children) {
+      for (const tree::Node& child : field.nodes) node(child, field.name);
     }
     out.end();
   }
 
-  void humanoid(const HumanoidModel& h) {
-    if (!hanim()) {
-      out.start("Group");
-      out.attr("DEF", "hanim_" + h.name);
-      joint(h, 0);
-      out.end();
-      return;
-    }
-    out.start("HAnimHumanoid");
-    out.attr("DEF", "hanim_" + h.name);
-    out.attr("name", h.name);
-    out.attr("version", "2.0");
-    out.attr("info", "\"authorName=stride\" \"humanoidVersion=1\"");
-    joint(h, 0);
-    const detail::HumanoidUses uses = detail::humanoid_uses(h);
-    for (const std::string& name : uses.joints) use("HAnimJoint", name, "joints");
-    for (const std::string& name : uses.segments) use("HAnimSegment", name, "segments");
-    for (const std::string& name : uses.sites) use("HAnimSite", name, "sites");
-    out.end();
-  }
-
-  void use(const char* element, const std::string& name, const char* container_field) {
-    out.start(element);
-    out.attr("USE", name);
-    out.attr("containerField", container_field);
-    out.end();
-  }
-
-  void animation(const Scene& scene) {
-    const Timelines& t = scene.timelines;
-    out.start("TimeSensor");
-    out.attr("DEF", "walk_clock");
-    out.attr("cycleInterval", format_number(t.duration, 6));
-    out.attr("loop", scene.loop ? "true" : "false");
-    out.end();
-    if (!scene.loop) {
-      out.start("ProximitySensor");
-      out.attr("DEF", "walk_start");
-      out.attr("size", "100000 100000 100000");
-      out.end();
-    }
-    for (const detail::InterpolatorText& i : detail::interpolators(scene)) {
-      out.start(i.position ? "PositionInterpolator" : "OrientationInterpolator");
-      out.attr("DEF", i.name);
-      out.attr("key", i.key);
-      out.attr("keyValue", i.key_value);
-      out.end();
-    }
-    for (const detail::RouteText& r : detail::routes(scene)) {
+  void scene_nodes(const tree::Document& doc) {
+    for (const tree::Node& n : doc.nodes) node(n, "children");
+    for (const tree::Route& r : doc.routes) {
       out.start("ROUTE");
       out.attr("fromNode", r.from_node);
       out.attr("fromField", r.from_field);
@@ -243,45 +144,11 @@ struct Emitter {
       out.end();
     }
   }
-
-  void scene_body(const Scene& scene) {
-    out.start("WorldInfo");
-    out.attr("title", scene.title);
-    out.attr("info", "\"Walk synthesised by stride; H-Anim humanoid driven by interpolators.\"");
-    out.end();
-    out.start("NavigationInfo");
-    out.attr("type", "\"EXAMINE\" \"ANY\"");
-    out.end();
-    out.start("Background");
-    out.attr("skyColor", colour(scene.sky_colour));
-    out.end();
-    for (const ViewpointModel& v : scene.viewpoints) {
-      out.start("Viewpoint");
-      out.attr("DEF", v.name);
-      out.attr("description", v.description);
-      out.attr("position", vec(v.position, 4));
-      out.attr("orientation", rotation(v.axis, v.angle));
-      out.attr("fieldOfView", format_number(v.field_of_view, 6));
-      out.end();
-    }
-    out.start("DirectionalLight");
-    out.attr("direction", vec(scene.light_direction, 4));
-    out.attr("intensity", "0.8");
-    out.attr("ambientIntensity", "0.3");
-    out.end();
-    for (const detail::ShapeGroup& group : detail::shape_groups(scene)) {
-      out.start("Group");
-      out.attr("DEF", group.name);
-      for (const SceneShape* s : group.shapes) shape(*s);
-      out.end();
-    }
-    humanoid(scene.humanoid);
-    animation(scene);
-  }
 };
 
-std::optional<std::string> x3d_document(const Scene& scene, const std::string& version) {
-  const bool v4 = version == "4.0";
+std::optional<std::string> x3d_document(const Scene& scene) {
+  const tree::Document doc = tree::build_document(scene);
+  const bool v4 = doc.version == X3dVersion::v4_0;
   XmlOut out(false);
   out.start_document();
   if (v4) {
@@ -291,27 +158,24 @@ std::optional<std::string> x3d_document(const Scene& scene, const std::string& v
   }
   out.start("X3D");
   out.attr("profile", "Immersive");
-  out.attr("version", v4 ? "4.0" : "3.3");
+  out.attr("version", to_string(doc.version));
   out.attr("xmlns:xsd", "http://www.w3.org/2001/XMLSchema-instance");
   out.attr("xsd:noNamespaceSchemaLocation", v4 ? "https://www.web3d.org/specifications/x3d-4.0.xsd"
                                                : "http://www.web3d.org/specifications/x3d-3.3.xsd");
   out.start("head");
   out.start("component");
-  out.attr("name", v4 ? "HAnim" : "H-Anim");
+  out.attr("name", doc.component);
   out.attr("level", "1");
   out.end();
-  out.start("meta");
-  out.attr("name", "title");
-  out.attr("content", scene.title);
-  out.end();
-  out.start("meta");
-  out.attr("name", "generator");
-  out.attr("content", "stride exporter");
-  out.end();
+  for (const auto& [name, content] : doc.meta) {
+    out.start("meta");
+    out.attr("name", name);
+    out.attr("content", content);
+    out.end();
+  }
   out.end();  // head
   out.start("Scene");
-  Emitter emitter{out, v4 ? Dialect::x3d40 : Dialect::x3d33};
-  emitter.scene_body(scene);
+  XmlEncoder{out}.scene_nodes(doc);
   out.end();  // Scene
   out.end();  // X3D
   return out.finish();
@@ -362,13 +226,29 @@ stride::Status close_page(XmlOut& page, std::ostream& out, const char* failure) 
 
 }  // namespace
 
-stride::Status write_x3d(std::ostream& out, const Scene& scene, const std::string& x3d_version) {
-  auto doc = x3d_document(scene, x3d_version);
+stride::Status validate(const PageOptions& options) {
+  const std::pair<const char*, const std::string*> addresses[] = {{"x3dom_script", &options.x3dom_script},
+                                                                  {"x3dom_css", &options.x3dom_css},
+                                                                  {"x_ite_script", &options.x_ite_script}};
+  for (const auto& [name, value] : addresses) {
+    if (value->find_first_of("\"'<>") != std::string::npos ||
+        std::any_of(value->begin(), value->end(),
+                    [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
+      return Error{ErrorKind::invalid_argument,
+                   std::string(name) + " has a quote, '<', '>' or a control character", name, std::nan(""),
+                   -1};
+    }
+  }
+  return Ok{};
+}
+
+stride::Status write_x3d(std::ostream& out, const Scene& scene) {
+  auto doc = x3d_document(scene);
   if (!doc) return write_error("libxml2 could not write the X3D document");
   return put(out, *doc);
 }
 
-stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const ExportOptions& options) {
+stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const PageOptions& options) {
   const std::string script = options.x3dom_script.empty() ? default_x3dom_script : options.x3dom_script;
   const std::string css = options.x3dom_css.empty() ? default_x3dom_css : options.x3dom_css;
   XmlOut page(true);
@@ -385,8 +265,7 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Exp
   page.attr("width", "960px");
   page.attr("height", "540px");
   page.start("scene");
-  Emitter emitter{page, Dialect::x3dom};
-  emitter.scene_body(scene);
+  XmlEncoder{page}.scene_nodes(tree::for_x3dom(tree::build_document(scene)));
   page.end();  // scene
   page.end();  // x3d
   page.start("p");
@@ -397,9 +276,9 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Exp
   return close_page(page, out, "libxml2 could not write the X3DOM page");
 }
 
-stride::Status write_xite_page(std::ostream& out, const Scene& scene, const ExportOptions& options) {
+stride::Status write_xite_page(std::ostream& out, const Scene& scene, const PageOptions& options) {
   const std::string script = options.x_ite_script.empty() ? default_x_ite_script : options.x_ite_script;
-  auto x3d = x3d_document(scene, options.x3d_version);
+  auto x3d = x3d_document(scene);
   if (!x3d) return write_error("libxml2 could not write the X3D document");
   XmlOut page(true);
   open_page(page, scene.title);

@@ -16,6 +16,8 @@
 #include "stride/motion.hpp"
 #include "stride/result.hpp"
 #include "stride/terrain.hpp"
+#include "stride/x3d/scene.hpp"
+#include "stride/x3d/writers.hpp"
 
 namespace stride::x3d {
 
@@ -31,25 +33,11 @@ const char* to_string(Format format);
 // Case-insensitive.
 std::optional<Format> format_from_path(const std::string& path);
 
-struct ExportOptions {
-  std::string x3d_version =
-      "3.3";                      // "3.3" (ISO 19774 joint names, l_ankle) or "4.0" (HAnim 2.0, l_talocrural)
-  bool reduce_keys = true;        // drop keys the browser's interpolation reproduces within the bounds below
-  double joint_tolerance = 0.25;  // degrees per joint, in (0, 10]
-  double foot_tolerance = 0.002;  // m at the feet (ankle, heel and toe), in (0, 0.1]
-  bool markers = false;           // footstep markers (a flat disc at each foothold)
-  bool pelvis_path = false;       // the pelvis path as a line (paper's Fig. 15-17)
-  bool loop = true;               // TimeSensor loop
-  double terrain_width = 1.2;     // m, the terrain's extent across the walk (scene x), in (0, 100]; world
-                                  // files carry it as <terrain width>
-  std::string title = "stride walk";
-  // Script and style sheet addresses for the HTML pages; empty: the projects' published addresses.
-  std::string x3dom_script, x3dom_css, x_ite_script;
-};
+// Everything the exporter is asked for: the scene's options (scene.hpp) and, for the HTML pages, the
+// runtime's addresses (writers.hpp).
+struct ExportOptions : SceneOptions, PageOptions {};
 
-// Rules: x3d_version is "3.3" or "4.0"; the tolerances and the terrain width are finite and in the ranges
-// above; the title has no control characters; the script addresses contain no quote, '<' or '>'. One Error
-// per broken rule (the first).
+// The rules of both parts (validate(SceneOptions), validate(PageOptions)); the first broken one.
 stride::Status validate(const ExportOptions& options);
 
 // Statistics for the benchmark and the README: bytes written, frames of the motion, keys kept per

@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "stride/body.hpp"
+#include "stride/x3d/shape.hpp"
 
 namespace stride::x3d {
 
@@ -72,20 +73,6 @@ enum class NameSet {
 
 enum class Side { centre, left, right };
 
-// A piece of segment geometry, humanoid coordinates (m). Cylinders stand along y before `axis_angle` turns
-// them.
-struct Primitive {
-  enum class Kind { box, cylinder, sphere };
-  Kind kind = Kind::box;
-  glm::dvec3 translation{0};
-  glm::dvec3 axis{1, 0, 0};
-  double angle = 0;        // rad, about `axis`
-  glm::dvec3 size{0.1};    // box edge lengths
-  double radius = 0.05;    // cylinder, sphere
-  double height = 0.1;     // cylinder
-  glm::dvec3 colour{0.8};  // diffuse, 0..1
-};
-
 struct SiteModel {
   std::string name;
   glm::dvec3 position{0};  // humanoid coordinates, m
@@ -93,7 +80,7 @@ struct SiteModel {
 
 struct SegmentModel {
   std::string name;
-  std::vector<Primitive> shapes;
+  std::vector<Shape> shapes;  // humanoid coordinates
   std::vector<SiteModel> sites;
 };
 

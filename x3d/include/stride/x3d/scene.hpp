@@ -6,7 +6,7 @@
 // Scene frame (X3D, Y up, m): engine x -> scene z, engine z -> scene y, same origin; the walk runs along +Z
 // at x = 0, the humanoid's left toward +X.
 //
-// Terrain geometry: each solid level segment of the profile is a box ExportOptions::terrain_width across
+// Terrain geometry: each solid level segment of the profile is a box SceneOptions::terrain_width_m across
 // (default 1.2 m: x from -0.6 to 0.6), from the scene's base up to its height, so risers and block sides are
 // vertical faces where two boxes meet; each solid sloped segment is the same prism with a sloped top (an
 // IndexedFaceSet); gaps get nothing (left open) and vertical jumps need nothing. The base is 0.1 m below the
@@ -19,32 +19,46 @@
 #include <glm/vec3.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "stride/motion.hpp"
 #include "stride/result.hpp"
 #include "stride/terrain.hpp"
-#include "stride/x3d/export.hpp"
 #include "stride/x3d/humanoid.hpp"
+#include "stride/x3d/shape.hpp"
 #include "stride/x3d/timeline.hpp"
 
 namespace stride::x3d {
 
-// One Shape inside a Transform, scene frame (m). box/cylinder/sphere as in Primitive; faces: `points` with
-// `index` (counter-clockwise seen from outside, -1 ends a face); lines: one polyline through `points`, unlit.
-struct SceneShape {
-  enum class Kind { box, cylinder, sphere, faces, lines };
-  Kind kind = Kind::box;
-  glm::dvec3 translation{0};
-  glm::dvec3 axis{1, 0, 0};
-  double angle = 0;  // rad
-  glm::dvec3 size{1};
-  double radius = 0.5, height = 1;
-  std::vector<glm::dvec3> points;
-  std::vector<int> index;
-  glm::dvec3 colour{0.8};
-  double transparency = 0;
+// The X3D version a scene is written for. It picks the humanoid's name set (humanoid.hpp) and the file's
+// header; VRML97 files carry the names of the version the scene was built for.
+enum class X3dVersion {
+  v3_3,  // X3D 3.3: ISO 19774:2006 names (l_ankle), component H-Anim
+  v4_0,  // X3D 4.0: HAnim 2.0 names (l_talocrural), component HAnim
 };
+const char* to_string(X3dVersion version);  // "3.3", "4.0"
+std::optional<X3dVersion> x3d_version_from_string(std::string_view text);
+
+// What build_scene() is asked to make. Units are in the names; validate() states the ranges.
+struct SceneOptions {
+  X3dVersion x3d_version = X3dVersion::v3_3;
+  bool reduce_keys = true;            // drop keys the browser's interpolation reproduces within the bounds
+  double joint_tolerance_deg = 0.25;  // per joint angle, degrees, in (0, 10]
+  double foot_tolerance_m = 0.002;    // at the feet (ankle, heel and toe), m, in (0, 0.1]
+  bool markers = false;               // footstep markers (a flat disc at each foothold)
+  bool pelvis_path = false;           // the pelvis path as a line (paper's Fig. 15-17)
+  bool loop = true;                   // TimeSensor loop
+  double terrain_width_m = 1.2;       // the terrain's extent across the walk (scene x), m, in (0, 100]; world
+                                      // files carry it as <terrain width>
+  std::string title = "stride walk";  // no control characters
+};
+// The bounds key reduction works to, in the units it takes (radians, metres).
+ReductionBounds reduction_bounds(const SceneOptions& options);
+// Rules: the version is one of the enum's; the tolerances and the terrain width finite and in the ranges
+// above; the title without control characters. The first broken rule as an invalid_argument Error naming the
+// field ("joint_tolerance_deg").
+stride::Status validate(const SceneOptions& options);
 
 struct ViewpointModel {
   std::string name;         // DEF
@@ -57,12 +71,13 @@ struct ViewpointModel {
 
 struct Scene {
   std::string title;
+  X3dVersion x3d_version = X3dVersion::v3_3;
   HumanoidModel humanoid;
   Timelines timelines;  // reduced or not, as the options said
   bool loop = true;
-  std::vector<SceneShape> terrain;  // terrain pieces, then the ground
-  std::vector<SceneShape> markers;  // footstep markers (empty unless asked for)
-  std::optional<SceneShape> pelvis_path;
+  std::vector<Shape> terrain;  // terrain pieces, then the ground
+  std::vector<Shape> markers;  // footstep markers (empty unless asked for)
+  std::optional<Shape> pelvis_path;
   std::vector<ViewpointModel> viewpoints;      // the first is bound first
   glm::dvec3 light_direction{0.5, -1.0, 0.6};  // lights the tops, the risers (facing -Z) and the -X sides
   glm::dvec3 sky_colour{0.78, 0.86, 0.95};
@@ -70,7 +85,7 @@ struct Scene {
 
 // Builds the scene. Fails (invalid_argument) on invalid options, an invalid body, or a motion without frames
 // or with a non-positive duration.
-Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const ExportOptions& options);
+Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const SceneOptions& options);
 
 // The axis-angle orientation of a camera at `position` looking at `target` with +Y up.
 ViewpointModel look_at(std::string name, std::string description, glm::dvec3 position, glm::dvec3 target);

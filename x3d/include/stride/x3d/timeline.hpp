@@ -62,12 +62,12 @@ double evaluate(const AngleTrack& track, double fraction);
 HumanoidPose evaluate_pose(const Timelines& timelines, double fraction);
 
 struct ReductionBounds {
-  double joint = 0.25 * degrees;  // rad, per joint angle
-  double foot = 0.002;            // m, ankle, heel and toe positions
+  double joint_rad = 0.25 * degrees;  // per joint angle, radians
+  double foot_m = 0.002;              // ankle, heel and toe positions, m
 };
 
 // Drops keys the interpolation reproduces: at every key of `full`, each reduced joint angle is within
-// bounds.joint of the full one, and each foot's ankle, heel and toe (foot_points) within bounds.foot of where
+// bounds.joint_rad of the full one, and each foot's ankle, heel and toe (foot_points) within bounds.foot_m of where
 // the full timelines put them. First and last keys are always kept. Method: per track, Douglas-Peucker on the
 // interpolation error (the root with half the foot bound); then forward kinematics at every key, and wherever
 // a foot is off by more than its bound, the key at the worst frame of that stretch is put back in the root

@@ -25,7 +25,6 @@
 #include <string>
 
 #include "stride/result.hpp"
-#include "stride/x3d/export.hpp"
 #include "stride/x3d/scene.hpp"
 
 namespace stride::x3d {
@@ -36,10 +35,18 @@ inline constexpr const char* default_x3dom_css = "https://www.x3dom.org/download
 inline constexpr const char* default_x_ite_script =
     "https://cdn.jsdelivr.net/npm/x_ite@15.0.1/dist/x_ite.min.js";
 
-stride::Status write_x3d(std::ostream& out, const Scene& scene, const std::string& x3d_version);
+// The HTML pages' script and style sheet addresses; empty: the projects' published addresses above.
+struct PageOptions {
+  std::string x3dom_script, x3dom_css, x_ite_script;
+};
+// Rules: no address contains a quote, '<', '>' or a control character.
+stride::Status validate(const PageOptions& options);
+
+// The X3D version is the scene's (Scene::x3d_version).
+stride::Status write_x3d(std::ostream& out, const Scene& scene);
 stride::Status write_vrml(std::ostream& out, const Scene& scene);
-stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const ExportOptions& options);
-stride::Status write_xite_page(std::ostream& out, const Scene& scene, const ExportOptions& options);
+stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const PageOptions& options);
+stride::Status write_xite_page(std::ostream& out, const Scene& scene, const PageOptions& options);
 
 // "0.25", "-1.5", "0": fixed `decimals`, trailing zeros dropped, never "-0".
 std::string format_number(double value, int decimals);

@@ -1,0 +1,265 @@
+// The scene as X3D nodes (scene_tree.hpp).
+#include "stride/x3d/scene_tree.hpp"
+
+#include <algorithm>
+
+namespace stride::x3d::tree {
+
+Node Node::reference(std::string type_name, std::string def_name) {
+  Node node(std::move(type_name));
+  node.use = std::move(def_name);
+  return node;
+}
+
+Node& Node::set(std::string name, Value value) {
+  fields.push_back({std::move(name), std::move(value)});
+  return *this;
+}
+
+Node& Node::add(const std::string& field, Node child) {
+  auto it =
+      std::find_if(children.begin(), children.end(), [&](const NodeField& f) { return f.name == field; });
+  if (it == children.end()) {
+    children.push_back({field, {}});
+    it = children.end() - 1;
+  }
+  it->nodes.push_back(std::move(child));
+  return *this;
+}
+
+const Field* Node::field(const std::string& name) const {
+  auto it = std::find_if(fields.begin(), fields.end(), [&](const Field& f) { return f.name == name; });
+  return it == fields.end() ? nullptr : &*it;
+}
+
+Field* Node::field(const std::string& name) {
+  return const_cast<Field*>(static_cast<const Node&>(*this).field(name));
+}
+
+const NodeField* Node::child_field(const std::string& name) const {
+  auto it =
+      std::find_if(children.begin(), children.end(), [&](const NodeField& f) { return f.name == name; });
+  return it == children.end() ? nullptr : &*it;
+}
+
+namespace {
+
+Node material(const Shape& s) {
+  Node m("Material");
+  if (s.kind == Shape::Kind::lines) {
+    m.set("diffuseColor", Colour{{0, 0, 0}}).set("emissiveColor", Colour{s.colour});
+  } else {
+    m.set("diffuseColor", Colour{s.colour});
+  }
+  if (s.transparency > 0) m.set("transparency", Number{s.transparency, 3});
+  return m;
+}
+
+Node coordinate(const Shape& s) { return std::move(Node("Coordinate").set("point", Vec3s{s.points, 5})); }
+
+Node geometry(const Shape& s) {
+  switch (s.kind) {
+    case Shape::Kind::box:
+      return std::move(Node("Box").set("size", Vec3{s.size, 5}));
+    case Shape::Kind::cylinder:
+      return std::move(
+          Node("Cylinder").set("radius", Number{s.radius, 5}).set("height", Number{s.height, 5}));
+    case Shape::Kind::sphere:
+      return std::move(Node("Sphere").set("radius", Number{s.radius, 5}));
+    case Shape::Kind::faces:
+      return std::move(Node("IndexedFaceSet")
+                           .set("coordIndex", Int32s{{s.index.begin(), s.index.end()}})
+                           .set("solid", false)
+                           .add("coord", coordinate(s)));
+    case Shape::Kind::lines: {
+      Int32s index;
+      for (std::size_t i = 0; i < s.points.size(); ++i) index.values.push_back(static_cast<std::int32_t>(i));
+      index.values.push_back(-1);
+      return std::move(
+          Node("IndexedLineSet").set("coordIndex", std::move(index)).add("coord", coordinate(s)));
+    }
+  }
+  return Node("Box");
+}
+
+// Transform > Shape > Appearance > Material, and the geometry.
+Node shape_node(const Shape& s) {
+  Node transform("Transform");
+  if (s.translation != glm::dvec3{0}) transform.set("translation", Vec3{s.translation, 5});
+  if (s.angle != 0) transform.set("rotation", Rotation{s.axis, s.angle});
+  Node shape("Shape");
+  shape.add("appearance", std::move(Node("Appearance").add("material", material(s))));
+  shape.add("geometry", geometry(s));
+  return std::move(transform.add("children", std::move(shape)));
+}
+
+std::string hanim_def(const std::string& name) { return "hanim_" + name; }
+
+Node segment_node(const SegmentModel& segment) {
+  Node node("HAnimSegment", hanim_def(segment.name));
+  node.set("name", segment.name);
+  for (const Shape& s : segment.shapes) node.add("children", shape_node(s));
+  for (const SiteModel& site : segment.sites) {
+    node.add("children", std::move(Node("HAnimSite", hanim_def(site.name))
+                                       .set("name", site.name)
+                                       .set("translation", Vec3{site.position, 5})));
+  }
+  return node;
+}
+
+Node joint_node(const HumanoidModel& h, std::size_t i) {
+  const JointModel& j = h.joints[i];
+  Node node("HAnimJoint", hanim_def(j.name));
+  node.set("name", j.name).set("center", Vec3{j.center, 5});
+  if (!j.segment.name.empty()) node.add("children", segment_node(j.segment));
+  for (std::size_t c = 0; c < h.joints.size(); ++c) {
+    if (h.joints[c].parent == static_cast<int>(i)) node.add("children", joint_node(h, c));
+  }
+  return node;
+}
+
+// The skeleton, then every joint, segment and site again by USE (in skeleton order).
+Node humanoid_node(const HumanoidModel& h) {
+  Node node("HAnimHumanoid", hanim_def(h.name));
+  node.set("name", h.name).set("version", std::string("2.0"));
+  node.set("info", Strings{{"authorName=stride", "humanoidVersion=1"}});
+  node.add("skeleton", joint_node(h, 0));
+  std::vector<Node> segments, sites;
+  for (const JointModel& j : h.joints) {
+    node.add("joints", Node::reference("HAnimJoint", hanim_def(j.name)));
+    if (!j.segment.name.empty())
+      segments.push_back(Node::reference("HAnimSegment", hanim_def(j.segment.name)));
+    for (const SiteModel& site : j.segment.sites)
+      sites.push_back(Node::reference("HAnimSite", hanim_def(site.name)));
+  }
+  for (Node& n : segments) node.add("segments", std::move(n));
+  for (Node& n : sites) node.add("sites", std::move(n));
+  return node;
+}
+
+Node group_node(const char* name, const std::vector<const Shape*>& shapes) {
+  Node group("Group", name);
+  for (const Shape* s : shapes) group.add("children", shape_node(*s));
+  return group;
+}
+
+// WorldInfo, NavigationInfo, Background, the viewpoints and the light.
+void environment(const Scene& scene, std::vector<Node>& nodes) {
+  nodes.push_back(std::move(Node("WorldInfo")
+                                .set("title", scene.title)
+                                .set("info", Strings{{"Walk synthesised by stride; H-Anim humanoid driven by "
+                                                      "interpolators."}})));
+  nodes.push_back(std::move(Node("NavigationInfo").set("type", Strings{{"EXAMINE", "ANY"}})));
+  nodes.push_back(std::move(Node("Background").set("skyColor", Colours{{scene.sky_colour}})));
+  for (const ViewpointModel& v : scene.viewpoints) {
+    nodes.push_back(std::move(Node("Viewpoint", v.name)
+                                  .set("description", v.description)
+                                  .set("position", Vec3{v.position, 4})
+                                  .set("orientation", Rotation{v.axis, v.angle})
+                                  .set("fieldOfView", Number{v.field_of_view, 6})));
+  }
+  nodes.push_back(std::move(Node("DirectionalLight")
+                                .set("direction", Vec3{scene.light_direction, 4})
+                                .set("intensity", Number{0.8, 3})
+                                .set("ambientIntensity", Number{0.3, 3})));
+}
+
+// The terrain (always), the footstep markers (when there are any), the pelvis path (when there is one).
+void shape_groups(const Scene& scene, std::vector<Node>& nodes) {
+  std::vector<const Shape*> terrain, markers;
+  for (const Shape& s : scene.terrain) terrain.push_back(&s);
+  for (const Shape& s : scene.markers) markers.push_back(&s);
+  nodes.push_back(group_node("terrain", terrain));
+  if (!markers.empty()) nodes.push_back(group_node("footstep_markers", markers));
+  if (scene.pelvis_path) nodes.push_back(group_node("pelvis_path", {&*scene.pelvis_path}));
+}
+
+// The clock, the start sensor when it does not loop, the interpolators and their routes.
+void animation(const Scene& scene, Document& doc) {
+  const Timelines& t = scene.timelines;
+  doc.nodes.push_back(std::move(
+      Node("TimeSensor", "walk_clock").set("cycleInterval", Number{t.duration, 6}).set("loop", scene.loop)));
+  if (!scene.loop) {
+    doc.nodes.push_back(
+        std::move(Node("ProximitySensor", "walk_start").set("size", Vec3{glm::dvec3{100000}, 5})));
+    doc.routes.push_back({"walk_start", "enterTime", "walk_clock", "startTime"});
+  }
+  doc.nodes.push_back(std::move(Node("PositionInterpolator", "humanoid_root_translation")
+                                    .set("key", Numbers{t.root.key, 8})
+                                    .set("keyValue", Vec3s{t.root.value, 5})));
+  doc.routes.push_back({"walk_clock", "fraction_changed", "humanoid_root_translation", "set_fraction"});
+  doc.routes.push_back({"humanoid_root_translation", "value_changed", "hanim_humanoid_root", "translation"});
+  for (const AngleTrack& track : t.rotations) {
+    const std::string& joint = scene.humanoid.joint(track.joint).name;
+    Rotations values;
+    for (double angle : track.angle) values.values.push_back({{1, 0, 0}, angle});
+    doc.nodes.push_back(std::move(Node("OrientationInterpolator", joint + "_rotation")
+                                      .set("key", Numbers{track.key, 8})
+                                      .set("keyValue", std::move(values))));
+    doc.routes.push_back({"walk_clock", "fraction_changed", joint + "_rotation", "set_fraction"});
+    doc.routes.push_back({joint + "_rotation", "value_changed", hanim_def(joint), "rotation"});
+  }
+}
+
+// Renames node types through the tree; `rename` returns the new type or the old one.
+template <class Rename>
+void retype(Node& node, Rename&& rename) {
+  node.type = rename(node);
+  for (NodeField& field : node.children) {
+    for (Node& child : field.nodes) retype(child, rename);
+  }
+}
+
+void drop_field(Node& node, const std::string& name) {
+  std::erase_if(node.fields, [&](const Field& f) { return f.name == name; });
+}
+
+}  // namespace
+
+Document build_document(const Scene& scene) {
+  Document doc;
+  doc.version = scene.x3d_version;
+  doc.component = scene.x3d_version == X3dVersion::v4_0 ? "HAnim" : "H-Anim";
+  doc.meta = {{"title", scene.title}, {"generator", "stride exporter"}};
+  environment(scene, doc.nodes);
+  shape_groups(scene, doc.nodes);
+  doc.nodes.push_back(humanoid_node(scene.humanoid));
+  animation(scene, doc);
+  return doc;
+}
+
+Document for_vrml97(Document doc) {
+  doc.hanim_1_1_protos = true;
+  for (Node& node : doc.nodes) {
+    if (node.type == "WorldInfo") node.field("info")->value = Strings{{"Walk synthesised by stride"}};
+    if (node.type != "HAnimHumanoid") continue;
+    node.field("version")->value = std::string("1.1");
+    node.field("info")->value = Strings{{"authorName=stride"}};
+    for (NodeField& field : node.children) {
+      if (field.name == "skeleton") field.name = "humanoidBody";
+    }
+    retype(node, [](const Node& n) { return n.type.rfind("HAnim", 0) == 0 ? n.type.substr(5) : n.type; });
+  }
+  return doc;
+}
+
+Document for_x3dom(Document doc) {
+  for (Node& node : doc.nodes) {
+    if (node.type != "HAnimHumanoid") continue;
+    // The humanoid becomes a Group holding the skeleton; its name, version, info and USE lists go.
+    Node group("Group", node.def);
+    for (NodeField& field : node.children) {
+      if (field.name == "skeleton") group.children.push_back({"children", std::move(field.nodes)});
+    }
+    retype(group, [](Node& n) {
+      drop_field(n, "name");
+      if (n.type == "HAnimJoint" || n.type == "HAnimSite") return std::string("Transform");
+      if (n.type == "HAnimSegment") return std::string("Group");
+      return n.type;
+    });
+    node = std::move(group);
+  }
+  return doc;
+}
+
+}  // namespace stride::x3d::tree
