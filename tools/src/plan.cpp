@@ -34,7 +34,7 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
-std::string table(const x3d::World& world, const TimedWalk& walked) {
+std::string table(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
   char line[160];
@@ -54,7 +54,7 @@ std::string table(const x3d::World& world, const TimedWalk& walked) {
   return out.str();
 }
 
-std::string json(const x3d::World& world, const TimedWalk& walked) {
+std::string json(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
   out.precision(10);
@@ -79,7 +79,8 @@ int run_plan(const PlanCommandOptions& options) {
   int exit_code = exit_ok;
   auto walked = load_and_walk(options.world, options.overrides, exit_code);
   if (!walked) return exit_code;
-  std::cout << (options.json ? json(walked->world, walked->walked) : table(walked->world, walked->walked));
+  std::cout << (options.json ? json(walked->loaded.world(), walked->walked)
+                             : table(walked->loaded.world(), walked->walked));
   std::cout.flush();
   return std::cout ? exit_ok : exit_failure;
 }
