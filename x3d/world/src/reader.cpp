@@ -1,6 +1,6 @@
 // The world reader: XML text -> World. Order of checks: size, DOCTYPE (refused), well-formedness (libxml2, no
 // network, no entity substitution, no DTD loading), the schema (worlds/world.xsd, built in), the values
-// (finite numbers), then the engine's rules (world_reader_check.cpp).
+// (finite numbers), then the engine's rules (engine_rules.cpp).
 
 #include <libxml/parser.h>
 #include <libxml/tree.h>
@@ -25,6 +25,10 @@ namespace stride {
 namespace world_detail {
 std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) + ": " : file + ": ";
+}
+std::string attribute_problem(const std::string& element, const std::string& attribute,
+                              const std::string& what) {
+  return element + " attribute '" + attribute + "': " + what;
 }
 }  // namespace world_detail
 
@@ -213,7 +217,8 @@ class ElementReader {
     return result;
   }
   void fail(const char* name, const std::string& what) {
-    problems_.push_back(where(file_, line()) + element_name(node_) + " attribute '" + name + "': " + what);
+    problems_.push_back(where(file_, line()) +
+                        world_detail::attribute_problem(element_name(node_), name, what));
   }
 
  private:
