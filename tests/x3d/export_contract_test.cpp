@@ -90,7 +90,7 @@ TEST(ExportContract, WriteSceneRefusesEmptyMotionBadBodyAndBadOptions) {
     EXPECT_EQ(x3d::write_scene(out, w.terrain, Motion{}, format, {}).error().kind,
               ErrorKind::invalid_argument);
     Motion bad_body = w.motion;
-    bad_body.body.thigh = nan_value;
+    bad_body.body.geometry.thigh = nan_value;
     EXPECT_EQ(x3d::write_scene(out, w.terrain, bad_body, format, {}).error().kind,
               ErrorKind::invalid_argument);
     x3d::ExportOptions bad_options;

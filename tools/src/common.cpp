@@ -21,9 +21,9 @@ std::string number_text(double value) { return files::general(value); }
 }  // namespace
 
 int exit_code_for(const Error& error) {
-  if (error.field == "io")
-    return exit_failure;  // stride::files marks I/O failures so (ErrorKind::io to come)
   switch (error.kind) {
+    case ErrorKind::io:
+      return exit_failure;
     case ErrorKind::invalid_argument:
       return exit_usage;
     case ErrorKind::unreachable:
@@ -67,14 +67,14 @@ void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std
       command
           ->add_option("--speed", overrides.speed,
                        "Preferred walking speed on level ground, m/s, 0.1..5 (default: " + defaults +
-                           number_text(body.speed) + ")")
+                           number_text(body.gait.speed) + ")")
           ->check(CLI::Range(0.1, 5.0))
           ->group(group);
   overrides.step_length_option =
       command
           ->add_option("--step-length", overrides.step_length,
                        "Preferred step length on level ground, m, 0.1..3 (default: " + defaults +
-                           number_text(body.step_length) + ")")
+                           number_text(body.gait.step_length) + ")")
           ->check(CLI::Range(0.1, 3.0))
           ->group(group);
 }
@@ -87,9 +87,9 @@ void apply_overrides(const WorldOverrides& overrides, World& world) {
   if (!overrides.search.empty()) {
     world.planner.search = overrides.search == "optimal" ? Search::optimal : Search::paper;
   }
-  if (overrides.speed_option && overrides.speed_option->count() > 0) world.body.speed = overrides.speed;
+  if (overrides.speed_option && overrides.speed_option->count() > 0) world.body.gait.speed = overrides.speed;
   if (overrides.step_length_option && overrides.step_length_option->count() > 0) {
-    world.body.step_length = overrides.step_length;
+    world.body.gait.step_length = overrides.step_length;
   }
 }
 

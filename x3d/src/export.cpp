@@ -14,7 +14,7 @@ namespace stride::x3d {
 
 namespace {
 Error invalid(std::string message, std::string field = {}) {
-  return Error{ErrorKind::invalid_argument, std::move(message), std::move(field), std::nan(""), -1};
+  return Error::invalid_argument(std::move(field), std::move(message));
 }
 bool ends_with(const std::string& text, const std::string& suffix) {
   return text.size() >= suffix.size() &&

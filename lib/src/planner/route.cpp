@@ -76,7 +76,7 @@ namespace {
 Status check_inputs(const Body& body, const PlannerSettings& settings, const Route& route) {
   if (Status s = validate(settings); !s) return s.error();
   if (Status s = validate(route); !s) return s.error();
-  if (const std::vector<Error> errors = body.validate(); !errors.empty()) return errors.front();
+  if (auto status = body.validate(); !status) return status.error();
   return Ok{};
 }
 
@@ -86,7 +86,7 @@ Result<Plan> run_planner(detail::RoutePlanner& planner, const Route& route) {
   if (!start) {
     char text[160];
     std::snprintf(text, sizeof text, "no foot can stand at the route's start x = %.3f m", route.from);
-    return Error{ErrorKind::invalid_argument, text, "route.from", route.from, -1};
+    return Error::invalid_argument("route.from", text).at_x(route.from);
   }
   plan.footholds.push_back(*start);
   while (!planner.at_goal()) {
@@ -117,9 +117,8 @@ Result<Plan> plan_route(const Terrain& terrain, const Body& body, const PlannerS
                         const Route& route, StepCache& cache) {
   if (Status s = check_inputs(body, settings, route); !s) return s.error();
   if (!cache.fits(terrain, body, route.from, settings.resolution, settings.reuse_feasibility)) {
-    return Error{ErrorKind::invalid_argument,
-                 "the step cache was made for another terrain, start, resolution or body", "cache",
-                 std::nan(""), -1};
+    return Error::invalid_argument("cache",
+                                   "the step cache was made for another terrain, start, resolution or body");
   }
   detail::RoutePlanner planner(terrain, body, settings, route, cache);
   return run_planner(planner, route);
