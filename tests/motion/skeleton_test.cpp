@@ -104,7 +104,8 @@ TEST(Skeleton, HumanGaitDeterminantsFromThePoints) {
       expect_near(p.ankle, points.leg(foot).ankle, y, 1e-6);
       expect_near(p.heel, points.leg(foot).heel, y, 1e-6);
       expect_near(p.toe, points.leg(foot).toe, y, 1e-6);
-      EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.geometry.thigh), 1e-9);
+      EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.geometry.thigh),
+                1e-9);
     }
   }
   const std::vector<testing::PointsSample> s = samples_of(m);
