@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "human_gait.hpp"
+
 namespace stride {
 
 const char* to_string(Foot f) { return f == Foot::left ? "left" : "right"; }
@@ -56,16 +58,25 @@ constexpr double start_time = 0.4;  // s to lift the first swing foot from stand
 constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
 
 // One leg standing flat at `ankle`, the other `lift` (0..1) of the way from its place beside it up to
-// `raised` (its keyframe-1 place): the start and stop phases.
+// `raised` (its keyframe-1 place): the start and stop phases. The human gait's keyframe-1 join (step.hpp) is
+// ramped in (or out) with the lift: the pelvis lowered by `lift` of its offset, the standing knee bent for it,
+// and the raised foot pitched toe-down by `lift` of the join's.
 Frame standing_frame(const Body& body, glm::dvec2 ankle, glm::dvec2 raised_at_kf1, Foot raised_foot,
-                     double lift, Phase phase) {
+                     double lift, Phase phase, HumanJoin join = {}) {
+  const double pelvis_offset = lift * join.pelvis;
   Frame f;
   f.phase = phase;
-  f.pelvis = ankle + glm::dvec2{0, body.leg_length()};
+  f.pelvis = ankle + glm::dvec2{0, body.leg_length() + pelvis_offset};
+  if (pelvis_offset != 0) {
+    // A lowered pelvis over the flat foot is always within reach.
+    (raised_foot == Foot::left ? f.right : f.left) = solve_leg(body, f.pelvis, ankle, 0.0).value();
+  }
   const glm::dvec2 raised = ankle + lift * (raised_at_kf1 - ankle);
   // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
   const LegAngles raised_leg =
-      solve_leg(body, f.pelvis, raised, flat_as_the_ankle_allows(body, f.pelvis, raised)).value();
+      solve_leg(body, f.pelvis, raised,
+                flat_as_the_ankle_allows(body, f.pelvis, raised) - lift * join.toe_down)
+          .value();
   (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
   (raised_foot == Foot::left ? f.left_contact : f.right_contact) =
       lift > 1e-9 ? Contact::none : Contact::flat;
@@ -99,6 +110,10 @@ MotionBuilder::MotionBuilder(const Body& body, Foothold start, double fps, Gait 
 }
 
 namespace {
+// The join the start phase ramps in: where the first step starts.
+HumanJoin end_join_of_start(const StepGeometry& step) {
+  return step.human.on ? HumanJoin{step.human.pelvis_start, step.human.toe_down_start} : HumanJoin{};
+}
 // The largest turn of any joint of either leg between two frames, rad.
 double largest_turn(const Frame& a, const Frame& b) {
   return std::max(largest_turn(a.left, b.left), largest_turn(a.right, b.right));
@@ -133,17 +148,20 @@ void MotionBuilder::emit(double t0, const PhaseClock& clock, const std::function
   motion_.duration = t1;
 }
 
-std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) {
+std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_step,
+                                    const Terrain* terrain) {
   const std::size_t first = motion_.frames.size();
   if (finished_) return first;
-  const StepClocks clocks = step_clocks(body, step);
   const bool human = gait_ == Gait::human;
+  const HumanJoin joined = steps_ == 0 ? detail::human_keyframe1_join(terrain != nullptr) : join_;
+  const StepGeometry step = human ? with_human_gait(body, paper_step, joined, terrain) : paper_step;
+  const StepClocks clocks = step_clocks(body, step);
   StepCycle cycle{other(leading_), 0.0, clocks.land.duration() / clocks.total(), trunk_lean_,
                   trunk_lean_for(step.kind)};
   if (steps_ == 0) {
     const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
     const std::function<Frame(double)> lifting = [&](double s) {
-      Frame f = standing_frame(body, ankle, raised, leading_, s * s, Phase::start);
+      Frame f = standing_frame(body, ankle, raised, leading_, s * s, Phase::start, end_join_of_start(step));
       if (human) add_determinants(f, body, cycle, s * s);
       return f;
     };
@@ -187,6 +205,7 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& step) 
   last_ = step.to;
   last_raised_ = step.raised_beside_leading;
   last_cycle_end_ = cycle_at(Phase::pass, 1.0);
+  join_ = end_join(step);
   trunk_lean_ = cycle.lean_to;
   leading_ = trailing;
   return first;
@@ -202,7 +221,7 @@ std::size_t MotionBuilder::finish() {
   const Foot lowering = leading_;
   const bool human = gait_ == Gait::human && steps_ > 0;
   const std::function<Frame(double)> lowering_foot = [&](double s) {
-    Frame f = standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop);
+    Frame f = standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop, join_);
     if (human) add_determinants(f, body, last_cycle_end_, (1 - s) * (1 - s));
     return f;
   };
@@ -255,7 +274,7 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
                   std::to_string(holds[i].x) + "): " + e.message;
       return e;
     }
-    builder.add_step(body, *step);
+    builder.add_step(body, *step, &terrain);
   }
   builder.finish();
   return builder.motion();

@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "human_gait.hpp"
+
 namespace stride {
 
 const char* to_string(StepCase c) {
@@ -418,6 +420,9 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     case Phase::start:
     case Phase::stop:
       return Error::invalid_argument("phase", "step_pose takes the land, double_support or pass phase");
+  }
+  if (g.human.on) {
+    if (Status st = detail::apply_human_overlay(body, g, phase, s, p); !st) return st.error();
   }
   const Result<LegAngles> trailing = solve_leg(body, p.pelvis, p.trailing.ankle, p.trailing.pitch);
   if (!trailing) return trailing.error();

@@ -75,20 +75,44 @@ TEST(Skeleton, ThreeDimensionalIkAgreesWithTheSagittalAngles) {
   }
 }
 
-// The paper gait's sagittal frames are the human gait's too (the human gait adds out-of-plane values only),
-// and the paper's frames carry none of them.
+// The paper gait's frames are the paper's step poses (step_pose of synthesise_step's geometry, with no human
+// overlay), and carry no out-of-plane values: each step frame is matched to the progress s at which the paper's
+// pose has the frame's pelvis x (it moves forward through every phase) and must then agree in every angle. The
+// human gait's sagittal frames differ from them (its pelvis is lowered and raised, its feet rock).
 TEST(Skeleton, PaperGaitKeepsItsFrames) {
   const Motion paper = flat_walk(Gait::paper), human = flat_walk(Gait::human);
-  ASSERT_EQ(paper.frames.size(), human.frames.size());
-  for (std::size_t k = 0; k < paper.frames.size(); ++k) {
-    const Frame &a = paper.frames[k], &b = human.frames[k];
-    EXPECT_EQ(a.pelvis, b.pelvis);
-    EXPECT_EQ(a.left.knee, b.left.knee);
-    EXPECT_EQ(a.right.hip, b.right.hip);
-    EXPECT_EQ(a.pelvis_rotation, 0);
-    EXPECT_EQ(a.pelvis_list, 0);
-    EXPECT_EQ(a.pelvis_shift, 0);
+  const Body& body = paper.body;
+  const Terrain terrain = Terrain::from_features(std::vector{F::flat(10)}).value();
+  int matched = 0;
+  for (const Frame& f : paper.frames) {
+    EXPECT_EQ(f.pelvis_rotation, 0);
+    EXPECT_EQ(f.pelvis_list, 0);
+    EXPECT_EQ(f.pelvis_shift, 0);
+    EXPECT_NE(f.left_contact, Contact::heel);
+    if (f.phase == Phase::start || f.phase == Phase::stop) continue;
+    const double from = 0.5 + body.gait.step_length * (f.step - 1);
+    const StepGeometry g =
+        synthesise_step(terrain, body, {from, 0.0}, {from + body.gait.step_length, 0.0}).value();
+    ASSERT_FALSE(g.human.on);
+    double lo = 0, hi = 1;
+    for (int i = 0; i < 60; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (step_pose(body, g, f.phase, mid).value().pelvis.x < f.pelvis.x ? lo : hi) = mid;
+    }
+    const StepPose p = step_pose(body, g, f.phase, 0.5 * (lo + hi)).value();
+    const Foot leading = f.step % 2 == 1 ? Foot::right : Foot::left;
+    EXPECT_NEAR(p.pelvis.y, f.pelvis.y, 1e-6);
+    EXPECT_NEAR(p.leading_leg.knee, f.leg(leading).knee, 1e-5);
+    EXPECT_NEAR(p.trailing_leg.hip, f.leg(other(leading)).hip, 1e-5);
+    EXPECT_NEAR(p.trailing_leg.ankle, f.leg(other(leading)).ankle, 1e-5);
+    ++matched;
   }
+  EXPECT_GT(matched, 100);
+  double largest_difference = 0;
+  for (std::size_t k = 0; k < std::min(paper.frames.size(), human.frames.size()); ++k)
+    largest_difference =
+        std::max(largest_difference, std::abs(paper.frames[k].pelvis.y - human.frames[k].pelvis.y));
+  EXPECT_GT(largest_difference, 0.005);
 }
 
 // The human gait's feet stand where the sagittal engine put them (x, z), at the step width, and the pelvis

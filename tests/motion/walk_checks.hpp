@@ -1,7 +1,7 @@
 #pragma once
 // Per-frame checks of a synthesised walk, shared by the engine and planner tests:
 //   no sole point below the terrain by more than 1 mm; a foot in flat contact keeps heel and toe where they
-//   were set down (0.5 mm), one on its toe keeps the toe; no joint outside its range; no joint angle changes
+//   were set down (0.5 mm), one on its toe keeps the toe, one on its heel (the heel rocker) the heel; no joint outside its range; no joint angle changes
 //   by more than 10 degrees from one frame to the next (at 30 fps). Returns a list of failures, empty when
 //   the walk is sound.
 
@@ -49,22 +49,23 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
         fail(k, (std::string(to_string(foot)) + " " + limit_violation(body, a)).c_str(), 0);
       Anchor& anchor = anchors[foot == Foot::left ? 0 : 1];
       const Contact c = f.contact(foot);
+      // The points a contact holds still: flat both heel and toe, toe the toe tip, heel the heel.
+      auto holds_heel = [](Contact x) { return x == Contact::flat || x == Contact::heel; };
+      auto holds_toe = [](Contact x) { return x == Contact::flat || x == Contact::toe; };
       if (c == Contact::none) {
         anchor.contact = Contact::none;
-      } else if (anchor.contact == Contact::none || (anchor.contact == Contact::flat && c == Contact::toe) ||
-                 (anchor.contact == Contact::toe && c == Contact::flat)) {
-        // A new contact (or a change between flat and toe): from here on this is where the foot must stay.
-        if (anchor.contact == Contact::flat && c == Contact::toe) {
-          if (glm::length(p.toe - anchor.toe) > limits.slide)
-            fail(k, "toe moved at heel rise (m)", glm::length(p.toe - anchor.toe));
-        }
-        anchor = {c, p.heel, p.toe};
+      } else if (anchor.contact == Contact::none) {
+        anchor = {c, p.heel, p.toe};  // a new contact: from here on this is where the foot must stay
       } else {
-        const double moved =
-            c == Contact::flat ? std::max(glm::length(p.heel - anchor.heel), glm::length(p.toe - anchor.toe))
-                               : glm::length(p.toe - anchor.toe);
+        // Held points must stay; at a change of contact (heel rise, heel rocker, forefoot landing), the points
+        // both contacts hold.
+        const bool heel = holds_heel(c) && holds_heel(anchor.contact);
+        const bool toe = holds_toe(c) && holds_toe(anchor.contact);
+        const double moved = std::max(heel ? glm::length(p.heel - anchor.heel) : 0.0,
+                                      toe ? glm::length(p.toe - anchor.toe) : 0.0);
         if (moved > limits.slide)
           fail(k, (std::string(to_string(foot)) + " stance foot slid (m)").c_str(), moved);
+        if (c != anchor.contact) anchor = {c, p.heel, p.toe};
       }
       if (k > 0) {
         const LegAngles& b = motion.frames[k - 1].leg(foot);

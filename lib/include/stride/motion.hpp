@@ -101,7 +101,9 @@ class MotionBuilder {
   // Appends a step; its frames are in motion().frames from the returned index on. The step and body are not
   // checked (they come from synthesise_step and a validated body); after finish() it adds nothing and
   // returns motion().frames.size().
-  std::size_t add_step(const Body& body, const StepGeometry& step);
+  // In the human gait the step is made human first (with_human_gait, step.hpp), its soles checked against
+  // `terrain` (the one the step was synthesised on) when given.
+  std::size_t add_step(const Body& body, const StepGeometry& step, const Terrain* terrain = nullptr);
   // Appends the stop phase; after it no more steps can be added. A second call adds nothing.
   std::size_t finish();
   const Motion& motion() const { return motion_; }
@@ -123,6 +125,7 @@ class MotionBuilder {
   Gait gait_ = Gait::human;
   StepCycle last_cycle_end_;  // where the last step's cycle ended: the stop ramps the human gait out from it
   double trunk_lean_ = 0;     // the trunk lean the last step ended with, rad
+  HumanJoin join_;            // where the last step left the human gait's keyframe-1 values (step.hpp)
   bool finished_ = false;
 };
 

@@ -67,11 +67,9 @@ enum class Phase {
   pass,
   stop
 };  // start/stop: standing; land/pass: paper's 1 and 3
-enum class Contact {
-  none,
-  flat,
-  toe
-};  // how a foot touches the ground: not, with the whole sole, on its toe
+// How a foot touches the ground: not, with the whole sole, on its toe (the paper: the toe tip stays put),
+// on its heel (the human gait's heel rocker: the foot turns about the fixed heel).
+enum class Contact { none, flat, toe, heel };
 
 // Names ("flat", "land", ...); "?" for a value outside the enum.
 const char* to_string(StepCase c);
@@ -109,6 +107,28 @@ StepTiming step_timing(const Body& body, Foothold from, Foothold to);
 inline constexpr int pieces_per_phase = 32;
 double piece_edge(int i);  // s at the start of piece i (piece_edge(pieces_per_phase) = 1); clamped to 0..1
 
+// The human gait's sagittal changes to the paper's step (human_gait.cpp has the rules and their sources). All 0
+// (`on` false) in the paper gait, where step_pose gives the paper's poses exactly.
+struct HumanOverlay {
+  bool on = false;
+  double share = 0;  // how much of the human amplitudes the step uses (1 unless its joints needed less)
+  // The pelvis's height offset from the paper's, m: at the step's start (keyframe 1), at landing (keyframe 2),
+  // at toe-off (keyframe 3) and at the step's end (the next keyframe 1). Negative: lower (the stance knee bends).
+  double pelvis_start = 0, pelvis_kf2 = 0, pelvis_kf3 = 0, pelvis_end = 0;
+  double landing_pitch = 0;  // leading foot's pitch at contact, rad: > 0 heel first (about the heel), < 0
+                             // forefoot first (about the toe tip)
+  double swing_lift = 0;     // extra rise of the passing swing foot in initial swing, m
+  // Toe-down pitch of the swing foot as it passes the stance foot (keyframe 1), at the step's start (the
+  // landing swing) and at its end (the passing swing), rad.
+  double toe_down_start = 0, toe_down_end = 0;
+};
+
+// What one step of the human gait hands to the next at keyframe 1, so the walk stays continuous.
+struct HumanJoin {
+  double pelvis = 0;    // pelvis offset, m
+  double toe_down = 0;  // swing foot's toe-down pitch, rad
+};
+
 // Everything needed to evaluate the step at any moment: plain data, computed once per step.
 struct StepGeometry {
   Foothold from, to;
@@ -130,6 +150,7 @@ struct StepGeometry {
   // progress s, rad: what the clocks need to keep every joint within max_joint_speed. (Independent of the
   // body's speed, so a step synthesised once serves any speed.)
   std::vector<double> land_turns, double_support_turns, pass_turns;
+  HumanOverlay human;  // the human gait's changes (off: the paper's step)
 };
 
 // How a phase's progress s advances with time: knots[i] is the time from the phase's start at which s
@@ -175,6 +196,17 @@ struct StepPose {
 // each piece's joint turns for the clocks. A non-finite foothold or a step that does not go forward is
 // infeasible too, with the reason.
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
+
+// The step made for the human gait (human_gait.cpp): the paper's step with the HumanOverlay at the largest share
+// (1, 1/2, 1/4, then 0) with which both legs stay within reach and their joint ranges, and no sole comes more
+// than 0.5 mm into the terrain, at every phase's piece edges; it starts where the previous step's join left
+// it (`start`) so the walk stays continuous, and ends with the human gait's keyframe-1 values, or with none
+// where those break a rule; its joint turns are recomputed for the clocks. Without a terrain (nullptr) the
+// changes that may bring a sole lower than the paper's (the toe-down in mid-swing) are left out. Never fails:
+// if even share 0 breaks a rule, the overlay is off (the paper's step; the start's join then jumps).
+StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin start, const Terrain* terrain);
+// The join a human-gait step hands on (its end values; none for a step with the overlay off).
+HumanJoin end_join(const StepGeometry& step);
 
 // The pose at progress s in [0, 1] through the given phase (land, double_support or pass) of the step.
 // Pure: the same geometry, phase and s give the same pose. s is clamped to [0, 1]; the start and stop phases

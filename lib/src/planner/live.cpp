@@ -118,7 +118,7 @@ Result<LiveStep> LiveWalker::next_step() {
   s.plan.stats.seconds_per_step.push_back(out.planning_seconds);
   out.foot = s.builder.next_swing_foot();
   out.to = step->to;
-  out.first_frame = s.builder.add_step(s.planner.body(), *step);
+  out.first_frame = s.builder.add_step(s.planner.body(), *step, &s.planner.cache().terrain());
   out.end_frame = s.builder.motion().frames.size();
   s.planner.advance(*k);
   s.plan.footholds.push_back(step->to);

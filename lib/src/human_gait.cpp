@@ -1,0 +1,313 @@
+// The human gait (Gait::human): the paper's step (step.hpp) with the sagittal determinants of gait and the
+// foot rockers, as an overlay on the paper's poses. The rules, and where their numbers come from:
+//
+// - Stance knee (Saunders, Inman and Eberhart 1953; Perry and Burnfield 2010, loading response): the pelvis
+//   sits lower than the paper's straight-legged pelvis, so the stance knee takes 15-20 deg just after the
+//   landing (keyframe 3, toe-off of the other foot) and extends toward mid-stance (keyframe 1), and higher at
+//   landing, where the heel rocker gives the leg its length: the pelvis's vertical excursion shrinks toward
+//   people's 2-5 cm. Offsets from the paper's pelvis height, by keyframe (pelvis_offset_*).
+// - Heel rocker (Perry): on level steps the foot lands heel first, pitched toe up (landing_pitch_level, people
+//   5-10 deg at initial contact), its heel exactly where the paper's lands, and lowers flat about the fixed heel
+//   over the first part of double support (heel_rocker_share; foot flat at about 8 % of the cycle in Perry).
+//   Going down stairs the forefoot lands first (Riener 2002, McFadyen and Winter 1988) and the heel lowers about
+//   the fixed toe; going up the foot lands flat (the paper's).
+// - Swing (Winter 1991: knee 60-70 deg at its peak in initial swing; minimum toe clearance 1-2 cm in mid-swing,
+//   Winter, Moosabhoy and Gard 2006): the passing foot rises above the paper's path in initial swing (its ankle
+//   raised by swing_lift_level at a third of the phase, the foot's pitch unchanged), so the knee folds further
+//   and the toe leaves the ground upward; as it passes the stance foot it pitches toe-down by mid_swing_pitch
+//   about its ankle, its toe then about 1.5 cm above the ground it clears by the body's lift height.
+// Every change keeps the feet on or above the paper's paths (the paper checked those against the terrain): the
+// landing foot turns toe up about the paper's heel (or heel up about its toe), the swing foot is lifted, and
+// the toe-down pitch in mid-swing stays within the lift above the terrain under keyframe 1.
+
+#include "human_gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "stride/terrain.hpp"
+
+namespace stride {
+
+namespace {
+
+constexpr double pi = 3.14159265358979323846;
+
+// Pelvis offsets from the paper's height, m: at keyframe 1 (every step's start and end, so steps join), and by
+// step case at keyframe 2 (landing) and keyframe 3 (toe-off of the other foot).
+constexpr double pelvis_offset_keyframe1 = -0.002;
+struct PelvisOffsets {
+  double kf2, kf3;
+};
+constexpr PelvisOffsets pelvis_offsets_level{0.012, -0.010};
+constexpr PelvisOffsets pelvis_offsets_up{0.0, -0.006};
+constexpr PelvisOffsets pelvis_offsets_down{0.006, -0.004};
+constexpr double landing_pitch_level = 9.5 * degrees;  // heel first, toe up
+constexpr double landing_pitch_down = -10 * degrees;   // forefoot first going down
+constexpr double heel_rocker_share = 0.6;              // of double support until the foot is flat
+constexpr double landing_pitch_start = 0.5;            // of the landing phase where the foot starts to pitch
+constexpr double swing_lift_level = 0.08;              // m
+// The swing ankle dorsiflexes at most this share of its range (the lifted foot pitches toe-down for it).
+constexpr double swing_ankle_share = 0.95;
+constexpr double mid_swing_pitch = 4 * degrees;  // toe down (and 4 deg of margin for the ankle at KF1)
+constexpr double mid_swing_window = 0.2;         // of the land / pass phase next to keyframe 1
+// The standing trailing knee never straightens past this (terminal stance, Perry: about 5 deg): the heel rises
+// instead, so the knee never snaps straight (its turning speed grows without bound as a leg nears straight).
+constexpr double stance_knee_least = 5 * degrees;
+constexpr double stance_knee_ramp = 0.3;  // of the landing phase over which it comes in
+// The shares tried for a step whose joints would leave their ranges at the full amplitudes.
+constexpr double shares[] = {1.0, 0.5, 0.25, 0.0};
+
+double smooth(double u) {
+  u = std::clamp(u, 0.0, 1.0);
+  return u * u * (3 - 2 * u);
+}
+glm::dvec2 rotate(glm::dvec2 v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x - s * v.y, s * v.x + c * v.y};
+}
+// The swing lift's shape over the passing phase: 0 at both ends, 1 at s = 1/3, leaving steeply.
+double lift_shape(double s) { return 6.75 * s * (1 - s) * (1 - s); }
+
+double pelvis_offset(const HumanOverlay& h, Phase phase, double s) {
+  switch (phase) {
+    case Phase::land:
+      return h.pelvis_start + (h.pelvis_kf2 - h.pelvis_start) * smooth(s);
+    case Phase::double_support:
+      return h.pelvis_kf2 + (h.pelvis_kf3 - h.pelvis_kf2) * smooth(s);
+    case Phase::pass:
+      return h.pelvis_kf3 + (h.pelvis_end - h.pelvis_kf3) * smooth(s);
+    default:
+      return 0.0;
+  }
+}
+
+// A foot turned by `extra` pitch about its heel (extra > 0) or its toe tip (extra < 0), those points fixed.
+FootState rock(const Body& body, FootState foot, double extra) {
+  if (extra == 0) return foot;
+  const double pitch = foot.pitch + extra;
+  if (extra > 0) {
+    const glm::dvec2 heel = heel_point(body, foot.ankle, foot.pitch);
+    foot.ankle = heel - rotate({-body.geometry.heel_length, -body.geometry.ankle_height}, pitch);
+  } else {
+    foot.ankle = ankle_from_toe(body, toe_point(body, foot.ankle, foot.pitch), pitch);
+  }
+  foot.pitch = pitch;
+  return foot;
+}
+
+// rock(), with as much of `extra` as keeps the swinging foot's ankle within its range (bisection: the ankle's
+// bend grows steadily with the rocking over the small angles used).
+FootState rock_within_range(const Body& body, glm::dvec2 pelvis, const FootState& foot, double extra) {
+  auto fits = [&](double e) {
+    const FootState f = rock(body, foot, e);
+    const Result<LegAngles> leg = solve_leg(body, pelvis, f.ankle, f.pitch);
+    return !leg || body.limits.ankle.contains(leg->ankle, 0.0);  // out of reach: the step's checks report it
+  };
+  if (extra == 0 || fits(extra)) return rock(body, foot, extra);
+  double ok = 0, bad = extra;
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (ok + bad);
+    (fits(mid) ? ok : bad) = mid;
+  }
+  return rock(body, foot, ok);
+}
+
+// The least heel rise (pitch closest to 0, not below -max_heel_rise) with which a foot rolling about its toe
+// tip `toe` brings its ankle within `reach` of the pelvis; nothing when even the highest heel does not.
+std::optional<double> heel_rise_to_reach(const Body& body, glm::dvec2 toe, glm::dvec2 pelvis, double reach) {
+  const glm::dvec2 v{body.geometry.toe_length, -body.geometry.ankle_height};
+  auto reaches = [&](double pitch) {
+    return glm::length(pelvis - (toe - rotate(v, pitch))) <= reach + reach_tolerance;
+  };
+  if (reaches(0.0)) return 0.0;
+  if (!reaches(-body.limits.max_heel_rise)) return std::nullopt;
+  const glm::dvec2 d = toe - pelvis;
+  const double rho = glm::length(v), distance = glm::length(d);
+  const double phi0 = std::atan2(v.y, v.x), psi = std::atan2(d.y, d.x);
+  const double k =
+      std::clamp((distance * distance + rho * rho - reach * reach) / (2 * rho * distance), -1.0, 1.0);
+  double best = -body.limits.max_heel_rise;
+  for (double sign : {1.0, -1.0}) {
+    const double p = std::remainder(psi + sign * std::acos(k) - phi0, 2 * pi);
+    if (p <= 0 && p > best && reaches(p)) best = p;
+  }
+  return best;
+}
+
+double reach_with_knee(const Body& body, double knee) {
+  const double a = body.geometry.thigh, b = body.geometry.shank;
+  return std::sqrt(a * a + b * b + 2 * a * b * std::cos(knee));
+}
+
+// The standing trailing foot: the paper's, its heel raised further (about the toe tip) where the moved pelvis
+// is beyond the leg's reach with its knee bent `knee_min`.
+Status raise_trailing_heel(const Body& body, StepPose& pose, double knee_min) {
+  if (pose.trailing.contact == Contact::none) return Ok{};
+  const glm::dvec2 toe = toe_point(body, pose.trailing.ankle, pose.trailing.pitch);
+  const std::optional<double> needed =
+      heel_rise_to_reach(body, toe, pose.pelvis, reach_with_knee(body, knee_min));
+  if (!needed) return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
+  if (*needed < pose.trailing.pitch) {
+    pose.trailing.pitch = *needed;
+    pose.trailing.ankle = ankle_from_toe(body, toe, *needed);
+    pose.trailing.contact = Contact::toe;
+  }
+  return Ok{};
+}
+
+// The passing swing foot raised by `lift`, its pitch kept unless the ankle would then pass swing_ankle_share of
+// its dorsiflexion (the shank leans back further as the knee folds): then toe-down as far as that needs, but
+// never so far that the toe tip comes lower than the paper's.
+void lift_swing_foot(const Body& body, StepPose& pose, double lift) {
+  if (lift <= 0) return;
+  const FootState paper = pose.trailing;
+  pose.trailing.ankle.y += lift;
+  const Result<LegAngles> flat = solve_leg(body, pose.pelvis, pose.trailing.ankle, 0.0);
+  if (!flat) return;  // out of reach: the step's checks report it
+  const double most = flat->hip - flat->knee + swing_ankle_share * body.limits.ankle.max;
+  if (pose.trailing.pitch <= most) return;
+  // The toe tip's height above the ankle is rho sin(pitch + phi0).
+  const double rho = std::hypot(body.geometry.toe_length, body.geometry.ankle_height);
+  const double phi0 = std::atan2(-body.geometry.ankle_height, body.geometry.toe_length);
+  const double lowest = std::asin(std::clamp(std::sin(paper.pitch + phi0) - lift / rho, -1.0, 1.0)) - phi0;
+  pose.trailing.pitch = std::max(most, std::min(paper.pitch, lowest));
+}
+
+// A swinging foot whose ankle the lowered pelvis would turn past its range: pitched just enough to keep it at
+// the range's edge (as the paper's flat_as_the_ankle_allows does at the paper's pelvis; a fraction of a degree).
+void keep_swing_ankle_in_range(const Body& body, glm::dvec2 pelvis, FootState& foot) {
+  if (foot.contact != Contact::none) return;
+  const Result<LegAngles> flat = solve_leg(body, pelvis, foot.ankle, 0.0);
+  if (!flat) return;  // out of reach: the step's checks report it
+  const double shank = flat->hip - flat->knee;
+  foot.pitch = std::clamp(foot.pitch, shank + body.limits.ankle.min, shank + body.limits.ankle.max);
+}
+
+Contact rocker_contact(double pitch) { return pitch > 0 ? Contact::heel : Contact::toe; }
+
+}  // namespace
+
+namespace detail {
+
+Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase, double s, StepPose& pose) {
+  const HumanOverlay& h = g.human;
+  pose.pelvis.y += pelvis_offset(h, phase, s);
+  // At toe-off the trailing knee has bent this much (step.cpp's knee_at_toe_off).
+  constexpr double knee_at_toe_off = 25 * degrees;
+  switch (phase) {
+    case Phase::land: {
+      // From keyframe 1 (the stance leg as the last step left it, straight or bent) the least knee bend grows
+      // to stance_knee_least.
+      const double knee_min = stance_knee_least * smooth(s / stance_knee_ramp);
+      if (Status st = raise_trailing_heel(body, pose, knee_min); !st) return st;
+      const double toe_down = h.toe_down_start * (1 - smooth(s / mid_swing_window));
+      pose.leading.pitch -= toe_down;
+      keep_swing_ankle_in_range(body, pose.pelvis, pose.leading);
+      const double w = smooth((s - landing_pitch_start) / (1 - landing_pitch_start));
+      pose.leading = rock_within_range(body, pose.pelvis, pose.leading, w * h.landing_pitch);
+      if (s >= 1 && h.landing_pitch != 0) pose.leading.contact = rocker_contact(h.landing_pitch);
+      break;
+    }
+    case Phase::double_support: {
+      const double knee_min = stance_knee_least + s * (knee_at_toe_off - stance_knee_least);
+      if (Status st = raise_trailing_heel(body, pose, knee_min); !st) return st;
+      const double w = 1 - smooth(s / heel_rocker_share);
+      pose.leading = rock(body, pose.leading, w * h.landing_pitch);
+      if (w > 0 && h.landing_pitch != 0) pose.leading.contact = rocker_contact(h.landing_pitch);
+      break;
+    }
+    case Phase::pass: {
+      lift_swing_foot(body, pose, h.swing_lift * lift_shape(s));
+      pose.trailing.pitch -= h.toe_down_end * smooth((s - (1 - mid_swing_window)) / mid_swing_window);
+      keep_swing_ankle_in_range(body, pose.pelvis, pose.trailing);
+      break;
+    }
+    default:
+      break;
+  }
+  return Ok{};
+}
+
+HumanJoin human_keyframe1_join(bool with_terrain) {
+  return {pelvis_offset_keyframe1, with_terrain ? mid_swing_pitch : 0.0};
+}
+
+}  // namespace detail
+
+namespace {
+
+// The overlay at a share of the human amplitudes for the step's case, between the given joins.
+HumanOverlay overlay_for(const StepGeometry& g, double share, HumanJoin start, HumanJoin end) {
+  const PelvisOffsets& o = g.kind == StepCase::up     ? pelvis_offsets_up
+                           : g.kind == StepCase::down ? pelvis_offsets_down
+                                                      : pelvis_offsets_level;
+  HumanOverlay h;
+  h.on = true;
+  h.share = share;
+  h.pelvis_start = start.pelvis;
+  h.pelvis_end = end.pelvis;
+  h.toe_down_start = start.toe_down;
+  h.toe_down_end = end.toe_down;
+  h.pelvis_kf2 = share * o.kf2;
+  h.pelvis_kf3 = share * o.kf3;
+  h.landing_pitch = share * (g.kind == StepCase::flat   ? landing_pitch_level
+                             : g.kind == StepCase::down ? landing_pitch_down
+                                                        : 0.0);
+  h.swing_lift = g.kind == StepCase::flat ? share * swing_lift_level : 0.0;
+  return h;
+}
+
+double largest_turn(const StepPose& a, const StepPose& b) {
+  return std::max(largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg));
+}
+
+// How far a foot's sole (heel to toe) is above the terrain (negative: into it), m.
+double sole_clearance(const Body& body, const Terrain& terrain, const FootState& foot) {
+  return terrain.lowest_clearance(heel_point(body, foot.ankle, foot.pitch),
+                                  toe_point(body, foot.ankle, foot.pitch));
+}
+constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets pass (rounding at contact)
+
+// True when every phase's piece edges are reachable, within the joint ranges and (with a terrain) no sole
+// into it; fills the step's turns.
+bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
+  for (Phase phase : {Phase::land, Phase::double_support, Phase::pass}) {
+    std::vector<double>& turns = phase == Phase::land             ? g.land_turns
+                                 : phase == Phase::double_support ? g.double_support_turns
+                                                                  : g.pass_turns;
+    turns.clear();
+    std::optional<StepPose> last;
+    for (int i = 0; i <= pieces_per_phase; ++i) {
+      const Result<StepPose> pose = step_pose(body, g, phase, piece_edge(i));
+      if (!pose || !within_limits(body, pose->trailing_leg) || !within_limits(body, pose->leading_leg))
+        return false;
+      if (terrain && std::min(sole_clearance(body, *terrain, pose->trailing),
+                              sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
+        return false;
+      if (last) turns.push_back(largest_turn(*last, *pose));
+      last = *pose;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin start, const Terrain* terrain) {
+  const StepGeometry paper = step;
+  for (HumanJoin end : {detail::human_keyframe1_join(terrain != nullptr), HumanJoin{}}) {
+    for (double share : shares) {
+      step.human = overlay_for(paper, share, start, end);
+      if (sound(body, step, terrain)) return step;
+    }
+  }
+  return paper;
+}
+
+HumanJoin end_join(const StepGeometry& step) {
+  return step.human.on ? HumanJoin{step.human.pelvis_end, step.human.toe_down_end} : HumanJoin{};
+}
+
+}  // namespace stride

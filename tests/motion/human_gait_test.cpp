@@ -1,0 +1,116 @@
+// The human gait's sagittal measures (issue 11), from skeleton_points samples alone (gait_measures.hpp says how
+// each is measured), on level ground at 1.0, 1.3 and 1.6 m/s and on 17 / 29 cm stairs up and down; and the
+// paper gait beside it, whose frames the human gait leaves as they were.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <vector>
+
+#include "gait_measures.hpp"
+#include "walk_checks.hpp"
+
+namespace stride {
+namespace {
+
+using F = TerrainFeature;
+
+struct Walked {
+  Terrain terrain;
+  Motion motion;
+  std::vector<testing::PointsSample> samples;
+};
+
+// Measures are taken at 120 samples per second, so a landing's first contact is seen within 8 ms.
+constexpr double measure_fps = 120;
+
+Walked walked(Terrain terrain, const Body& body, const std::vector<double>& holds, Gait gait) {
+  WalkOptions options;
+  options.gait = gait;
+  options.fps = measure_fps;
+  Motion m = walk(terrain, body, holds, options).value();
+  std::vector<testing::PointsSample> samples;
+  for (const Frame& f : m.frames)
+    samples.push_back({f.time, skeleton_points(m.body, skeleton_pose(m.body, f))});
+  return {std::move(terrain), std::move(m), std::move(samples)};
+}
+
+Walked level_walk(Gait gait, double speed, int steps = 10) {
+  Body body;
+  body.gait.speed = speed;
+  std::vector<double> holds;
+  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.gait.step_length * i);
+  return walked(Terrain::from_features(std::vector{F::flat(12)}).value(), body, holds, gait);
+}
+
+// rise 0.17 m, tread 0.29 m, 8 risers, one tread per step (issue 12's placement: the heel 5 mm in from the
+// riser behind, as the stairs tests of walk_test.cpp).
+Walked stairs_walk(Gait gait, bool down) {
+  const Body body;
+  constexpr int count = 8;
+  constexpr double rise = 0.17, tread = 0.29;
+  const double start = 2.0;
+  std::vector<double> holds{0.5, 1.1, start - body.gait.edge_margin - body.geometry.toe_length};
+  for (int i = 0; i < count; ++i)
+    holds.push_back(start + tread * i + body.gait.edge_margin + body.geometry.heel_length);
+  const double top = start + tread * count;
+  holds.push_back(top + 0.3);
+  holds.push_back(top + 0.9);
+  std::vector<F> features{F::flat(start), F::stairs(count, down ? -rise : rise, tread), F::flat(2)};
+  return walked(Terrain::from_features(features).value(), body, holds, gait);
+}
+
+std::function<double(double)> ground_of(const Terrain& t) {
+  return [&t](double x) { return t.height_at(x); };
+}
+
+TEST(HumanGait, PrintStairs) {
+  for (Gait gait : {Gait::human, Gait::paper}) {
+    for (bool down : {false, true}) {
+      const Walked w = stairs_walk(gait, down);
+      const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+      std::printf("%s %s: %s\n", to_string(gait), down ? "down" : "up", testing::describe(m).c_str());
+      std::printf("  checks: %s\n", testing::join(testing::check_walk(w.terrain, w.motion)).c_str());
+    }
+  }
+}
+
+// Level ground: the issue's ranges for people (Winter 1991, Perry and Burnfield 2010, Moosabhoy and Gard 2006).
+TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
+  for (double speed : {1.0, 1.3, 1.6}) {
+    SCOPED_TRACE(::testing::Message() << speed << " m/s");
+    const Walked w = level_walk(Gait::human, speed);
+    const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+    SCOPED_TRACE(testing::describe(m));
+    ASSERT_GE(m.landings, 5);
+    EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
+    EXPECT_LE(m.stance_knee_peak.hi, 20 * degrees);
+    EXPECT_LE(m.mid_stance_knee.hi, m.stance_knee_peak.lo - 5 * degrees) << "extends toward mid-stance";
+    EXPECT_GE(m.swing_knee_peak.lo, 60 * degrees);
+    EXPECT_LE(m.swing_knee_peak.hi, 70 * degrees);
+    EXPECT_GE(m.pelvis_excursion, 0.02);
+    EXPECT_LE(m.pelvis_excursion, 0.05);
+    EXPECT_EQ(m.heel_first, m.landings);
+    EXPECT_GE(m.contact_pitch.lo, 5 * degrees);
+    EXPECT_LE(m.contact_pitch.hi, 10 * degrees);
+    EXPECT_GE(m.toe_clearance.lo, 0.010);
+    EXPECT_LE(m.toe_clearance.hi, 0.020);
+    EXPECT_LE(m.drag, 0.002);
+    EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty());
+  }
+}
+
+// The paper gait as it was (its outputs are byte-identical; tools/output-digest.sh): the measures the issue
+// found, which the human gait changes.
+TEST(HumanGait, PaperGaitMeasuresAsTheIssueFoundThem) {
+  const Walked w = level_walk(Gait::paper, 1.3);
+  const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+  SCOPED_TRACE(testing::describe(m));
+  EXPECT_EQ(m.heel_first, 0);
+  EXPECT_NEAR(m.contact_pitch.hi, 0, 1e-6);
+  EXPECT_LT(m.swing_knee_peak.hi, 45 * degrees);
+  EXPECT_GT(m.pelvis_excursion, 0.06);
+  EXPECT_GT(m.drag, 0.005);
+}
+
+}  // namespace
+}  // namespace stride
