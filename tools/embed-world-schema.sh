@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# Regenerates x3d/world/src/schema.cpp from worlds/world.xsd: the schema built into the library, so that
-# the world reader never looks for files at run time. Run it after editing worlds/world.xsd; a test
-# (WorldSchema.BuiltInMatchesFile) fails while the two differ.
+# Regenerates worlds/world.xsd's settings types from the field tables (lib/include/stride/fields.hpp, with
+# build/tests/world/world_schema_tool, built here), then x3d/world/src/schema.cpp from worlds/world.xsd: the
+# schema built into the library, so that the world reader never looks for files at run time. Run it after
+# adding or changing a table row or editing worlds/world.xsd; the tests WorldSchema.BuiltInMatchesFile and
+# WorldSchema.SettingsComeFromTheFieldTables fail while they differ.
+#   STRIDE_BUILD_DIR=build   the configured build directory
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source=worlds/world.xsd
 target=x3d/world/src/schema.cpp
+build=${STRIDE_BUILD_DIR:-build}
+cmake --build "$build" --target world_schema_tool >/dev/null
+"$build/tests/world/world_schema_tool" "$source" >"$source.tmp"
+mv "$source.tmp" "$source"
+echo "embed-world-schema: wrote the settings types of $source"
 if grep -q ')xsd"' "$source"; then
   echo "embed-world-schema: $source contains the raw-string delimiter )xsd\"" >&2
   exit 1

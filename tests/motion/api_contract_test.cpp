@@ -278,8 +278,8 @@ TEST(BodyContract, ValidateIsOneStatusWithALinePerBrokenRule) {
   EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
   EXPECT_EQ(status.error().field, "body.thigh");
   EXPECT_EQ(status.error().message, rules[0].message + "\n" + rules[1].message);
-  EXPECT_EQ(rules[0].message, "body thigh is 3; it must be in [0.1, 2]");
-  EXPECT_EQ(rules[1].message, "body speed is 9; it must be in [0.1, 5]");
+  EXPECT_EQ(rules[0].message, "body thigh is 3 m; it must be in [0.1, 2] m");
+  EXPECT_EQ(rules[1].message, "body speed is 9 m/s; it must be in [0.1, 5] m/s");
 }
 
 TEST(BodyContract, EveryFieldMustBeFinite) {

@@ -7,3 +7,8 @@ if(WORLD_TEST_SOURCES AND TARGET stride_world)
   target_compile_definitions(world_tests PRIVATE STRIDE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(world_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS world)
 endif()
+# world_schema_tool: rewrites the schema's settings types from the field tables (tools/embed-world-schema.sh).
+if(TARGET stride_world)
+  add_executable(world_schema_tool ${CMAKE_CURRENT_SOURCE_DIR}/tool/world_schema_tool.cpp)
+  target_link_libraries(world_schema_tool PRIVATE stride::world stride_warnings)
+endif()

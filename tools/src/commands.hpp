@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <functional>
+#include <list>
 #include <optional>
 #include <string>
 
@@ -24,17 +26,16 @@ int exit_code_for(const Error& error);
 // Prints "stride: MESSAGE" to stderr and returns exit_code_for(error).
 int report(const Error& error);
 
-// Options every command that walks a world accepts; each overrides the world's value when given.
+// Options every command that walks a world accepts (--fps, --lookahead, --search, --gait, --speed,
+// --step-length); each overrides the world's value when given. Each is a row of a field table
+// (stride/fields.hpp), which gives its help (doc, unit, range, default), its check and how it is set.
 struct WorldOverrides {
-  double fps = 30;
-  std::string lookahead;   // "1".."6" or "auto"
-  std::string search;      // "paper" or "optimal"
-  std::string gait;        // "human" or "paper"
-  double speed = 0;        // only used when given (speed_option)
-  double step_length = 0;  // only used when given (step_length_option)
-  CLI::Option* fps_option = nullptr;
-  CLI::Option* speed_option = nullptr;
-  CLI::Option* step_length_option = nullptr;
+  struct Given {
+    std::string text;  // as on the command line, in the file's units (degrees for angles)
+    CLI::Option* option = nullptr;
+    std::function<void(const std::string& text, World& world)> apply;  // sets the row's field
+  };
+  std::list<Given> options;  // a list: CLI11 keeps a reference to each text
 };
 // `group` heads the options in --help; `defaults` says where a value left out comes from, before the
 // engine's default ("the world's, else ").
@@ -45,8 +46,8 @@ void apply_overrides(const WorldOverrides& overrides, World& world);
 
 // Scene options of walk (and stairs when it writes a scene).
 struct SceneOptions {
-  std::string format;  // empty: from the output's extension
-  std::string x3d_version = "3.3";
+  std::string format;       // empty: from the output's extension
+  std::string x3d_version;  // one of x3d::scene_option_fields' choices (add_scene_options sets the default)
   bool no_reduce = false;
   bool markers = false;
   bool pelvis_path = false;

@@ -2,14 +2,19 @@
 
 #include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <span>
+#include <variant>
 
 #include "commands.hpp"
+#include "stride/fields.hpp"
 #include "stride/files/number_text.hpp"
 #include "stride/planner.hpp"
+#include "stride/x3d/export_fields.hpp"
 
 namespace stride::cli {
 
@@ -39,81 +44,119 @@ int report(const Error& error) {
   return exit_code_for(error);
 }
 
+namespace {
+
+// A number as the command line gives it ("1.25", "1e3", "nan"), or nothing when it is not one.
+std::optional<double> parse_number(const std::string& text) {
+  double value = 0;
+  const char* end = text.data() + text.size();
+  auto [stop, error] = std::from_chars(text.data(), end, value);
+  if (error != std::errc() || stop != end) return std::nullopt;
+  return value;
+}
+
+// The row's value for `text` (file units, as the command line takes them), in engine units, or why not.
+template <class S>
+std::variant<double, std::string> value_of(const Field<S>& row, const std::string& text) {
+  if (row.kind == Kind::choice) {
+    if (auto value = choice_value(row, text)) return *value;
+    return "'" + text + "' is not one of " + choices_text(row.choices);
+  }
+  if (row.zero_name && text == row.zero_name) return 0.0;
+  const auto number = parse_number(text);
+  Range range{row.min, row.max};
+  if (row.zero_name) range.min = closed_bound(1);
+  const double value = number ? from_file_units(row.unit, *number) : std::nan("");
+  const bool whole = row.kind != Kind::integer || std::floor(value) == value;
+  if (number && std::isfinite(value) && whole && range.contains(value)) return value;
+  if (!number) return "'" + text + "' is not a number";
+  const std::string word = row.zero_name ? std::string(" or ") + row.zero_name : "";
+  return what_is_wrong(row.kind, row.unit, row.choices, value, range, true) + word;
+}
+
+// "--speed": the row's doc, unit and range (its constant bounds: the rule is checked with the world), and
+// the default.
+template <class S>
+std::string help_text(const Field<S>& row, const std::string& defaults) {
+  std::string text = row.doc;
+  text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
+  const double value = row.member.get(S{});
+  std::string default_text;
+  if (row.kind == Kind::choice) {
+    default_text = choice_name(row, value);
+  } else {
+    text += "; " + range_doc(row);
+    default_text = row.zero_name && value == 0 ? std::string(row.zero_name)
+                                               : number_text(to_file_units(row.unit, value));
+  }
+  return text + " (default: " + defaults + default_text + ")";
+}
+
+// "NUMBER", "INT", "{paper,optimal}" in --help.
+template <class S>
+std::string type_name(const Field<S>& row) {
+  if (row.kind == Kind::number) return "NUMBER";
+  if (row.kind != Kind::choice) return "INT";
+  return "{" + choices_text(row.choices, ",") + "}";
+}
+
+// Declares `option` for the field `name` of a table whose struct is `part` of a World.
+template <class S>
+void add_field_option(CLI::App* command, WorldOverrides& overrides, const std::string& option,
+                      std::span<const Field<S>> table, const char* name, S World::*part,
+                      const std::string& group, const std::string& defaults) {
+  const Field<S>* row = find_field(table, name);
+  WorldOverrides::Given& given = overrides.options.emplace_back();
+  const CLI::Validator check(
+      [row](std::string& text) {
+        const auto value = value_of(*row, text);
+        return std::holds_alternative<double>(value) ? std::string() : std::get<std::string>(value);
+      },
+      "", "");
+  given.option = command->add_option(option, given.text, help_text(*row, defaults))
+                     ->check(check)
+                     ->type_name(type_name(*row))
+                     ->group(group);
+  given.apply = [row, part](const std::string& text, World& world) {
+    if (auto value = value_of(*row, text); std::holds_alternative<double>(value))
+      row->member.set(world.*part, std::get<double>(value));
+  };
+}
+
+}  // namespace
+
 void add_world_overrides(CLI::App* command, WorldOverrides& overrides, const std::string& group,
                          const std::string& defaults) {
-  const Body body;
-  const PlannerSettings planner;
-  overrides.fps_option = command
-                             ->add_option("--fps", overrides.fps,
-                                          "Frames per second of the motion, 1..1000 (default: " + defaults +
-                                              number_text(WalkOptions{}.fps) + ")")
-                             ->check(CLI::Range(1.0, 1000.0))
-                             ->group(group);
-  command
-      ->add_option("--lookahead", overrides.lookahead,
-                   "Steps the planner looks ahead: 1..6, or auto (chosen before each step from the terrain "
-                   "ahead) (default: " +
-                       defaults + lookahead_text(planner) + ")")
-      ->check(CLI::IsMember({"1", "2", "3", "4", "5", "6", "auto"}))
-      ->group(group);
-  command
-      ->add_option("--search", overrides.search,
-                   "Planner: paper (the paper's depth-first look-ahead) or optimal (least cost over the "
-                   "whole route); default: " +
-                       defaults + std::string(to_string(planner.search)))
-      ->check(CLI::IsMember({"paper", "optimal"}))
-      ->group(group);
-  command
-      ->add_option(
-          "--gait", overrides.gait,
-          "Gait: human (the determinants of gait: pelvis rotation, list and sideways shift, a normal "
-          "step width) or paper (the paper's keyframes, to reproduce its figures); default: " +
-              defaults + to_string(WalkOptions{}.gait))
-      ->check(CLI::IsMember({"human", "paper"}))
-      ->group(group);
-  overrides.speed_option =
-      command
-          ->add_option("--speed", overrides.speed,
-                       "Preferred walking speed on level ground, m/s, 0.1..5 (default: " + defaults +
-                           number_text(body.gait.speed) + ")")
-          ->check(CLI::Range(0.1, 5.0))
-          ->group(group);
-  overrides.step_length_option =
-      command
-          ->add_option("--step-length", overrides.step_length,
-                       "Preferred step length on level ground, m, 0.1..3 (default: " + defaults +
-                           number_text(body.gait.step_length) + ")")
-          ->check(CLI::Range(0.1, 3.0))
-          ->group(group);
+  const auto add = [&](auto part, const auto& table, const char* name, const std::string& option) {
+    using S = std::remove_cvref_t<decltype(std::declval<World>().*part)>;
+    add_field_option<S>(command, overrides, option, table, name, part, group, defaults);
+  };
+  add(&World::walk, walk_fields, "fps", "--fps");
+  add(&World::planner, planner_fields, "lookahead", "--lookahead");
+  add(&World::planner, planner_fields, "search", "--search");
+  add(&World::walk, walk_fields, "gait", "--gait");
+  add(&World::body, body_fields, "speed", "--speed");
+  add(&World::body, body_fields, "step_length", "--step-length");
 }
 
 void apply_overrides(const WorldOverrides& overrides, World& world) {
-  if (overrides.fps_option && overrides.fps_option->count() > 0) world.walk.fps = overrides.fps;
-  if (!overrides.lookahead.empty()) {
-    world.planner.lookahead = overrides.lookahead == "auto" ? 0 : std::stoi(overrides.lookahead);
-  }
-  if (!overrides.gait.empty()) world.walk.gait = gait_from_string(overrides.gait).value_or(Gait::human);
-  if (!overrides.search.empty()) {
-    world.planner.search = overrides.search == "optimal" ? Search::optimal : Search::paper;
-  }
-  if (overrides.speed_option && overrides.speed_option->count() > 0) world.body.gait.speed = overrides.speed;
-  if (overrides.step_length_option && overrides.step_length_option->count() > 0) {
-    world.body.gait.step_length = overrides.step_length;
+  for (const WorldOverrides::Given& given : overrides.options) {
+    if (given.option->count() > 0) given.apply(given.text, world);
   }
 }
 
 void add_scene_options(CLI::App* command, SceneOptions& options) {
-  const x3d::ExportOptions exporter;
+  const x3d::SceneOptions exporter;
+  const auto& version = *find_field<x3d::SceneOptions>(x3d::scene_option_fields, "x3d_version");
+  options.x3d_version = choice_name(version, version.member.get(exporter));
   command
       ->add_option("--format", options.format,
                    "Scene format (default: from the output's extension: .x3d, .wrl, .html for X3DOM, "
                    ".xite.html for X_ITE)")
       ->check(CLI::IsMember({"x3d", "vrml", "x3dom-html", "xite-html"}))
       ->group("Scene");
-  command
-      ->add_option("--x3d", options.x3d_version,
-                   "X3D version: 3.3 (ISO 19774 joint names, l_ankle) or 4.0 (HAnim 2.0 names, l_talocrural)")
-      ->check(CLI::IsMember({"3.3", "4.0"}))
+  command->add_option("--x3d", options.x3d_version, help_text(version, ""))
+      ->check(CLI::IsMember(std::vector<std::string>(version.choices.begin(), version.choices.end())))
       ->capture_default_str()
       ->group("Scene");
   command
@@ -205,8 +248,9 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
     return exit_usage;
   }
   x3d::ExportOptions exporter;
-  // --x3d accepts only the versions x3d_version_from_string knows.
-  exporter.x3d_version = x3d::x3d_version_from_string(options.x3d_version).value_or(x3d::X3dVersion::v3_3);
+  // --x3d accepts only the row's choices.
+  const auto& version = *find_field<x3d::SceneOptions>(x3d::scene_option_fields, "x3d_version");
+  version.member.set(exporter, choice_value(version, options.x3d_version).value_or(0));
   exporter.reduce_keys = !options.no_reduce;
   exporter.markers = options.markers;
   exporter.pelvis_path = options.pelvis_path;

@@ -82,22 +82,9 @@ struct Body {
   double leg_length() const { return geometry.thigh + geometry.shank; }  // hip to ankle, leg straight
   double foot_length() const { return geometry.heel_length + geometry.toe_length; }
 
-  // Rules (each broken rule is one Error, naming the field as "body.<name>", e.g. "body.thigh", "body.knee_max"):
-  //   every field finite;
-  //   thigh, shank        in [0.1, 2] m
-  //   ankle_height        in [0.01, 0.5] m
-  //   heel_length         in [0, 0.5] m
-  //   toe_length          in (0, 0.6] m
-  //   hip_width           in [0, 1] m
-  //   each joint range    min < max; hip containing 0; knee with min = 0 and max in (0, 170 deg];
-  //                       ankle containing 0
-  //   max_heel_rise       in (0, 80 deg]
-  //   max_joint_speed     in [30, 2000] deg/s
-  //   step_length         in [0.1, 1.6 * leg_length]
-  //   lift_height         in [0, leg_length / 2]
-  //   speed               in [0.1, 5] m/s
-  //   clearance           in [0, 0.2] m
-  //   edge_margin         in [0, 0.1] m
+  // Rules: the ranges of body_fields (stride/fields.hpp), one row per field with its unit, range (some
+  // depending on other fields: step_length <= 1.6 leg length) and doc. Each broken rule is one Error,
+  // naming the field as "body.<name>" ("body.thigh", "body.knee_max"), in the table's order.
   std::vector<Error> broken_rules() const;
   // Ok, or one invalid_argument Error: its message has one line per broken rule (the messages of
   // broken_rules(), in that order), its field is the first broken rule's.

@@ -149,9 +149,11 @@ struct Plan {
   PlanStats stats;
 };
 
-// Rules: settings: search one of Search's values; lookahead in 0..6; stair_stride 1 or 2; resolution in [0.005, 0.2] m; every
-// weight finite and >= 0; node_budget >= 1; time_budget finite, > 0 and <= 3600 s. route: both ends finite
-// and within max_terrain_extent. A broken rule is ErrorKind::invalid_argument naming the field.
+// Rules: settings: the ranges of planner_fields and cost_weight_fields (stride/fields.hpp: search one of
+// Search's values, lookahead 0..6, stair_stride 1 or 2, resolution in [0.005, 0.2] m, every weight finite
+// and >= 0, node_budget >= 1, time_budget in (0, 3600] s); the first broken one, naming the field
+// ("resolution", "weights.climb"). route: both ends finite and within max_terrain_extent ("route.from").
+// A broken rule is ErrorKind::invalid_argument.
 Status validate(const PlannerSettings& settings);
 Status validate(const Route& route);
 

@@ -1,6 +1,7 @@
 #pragma once
 // Everything of the motion engine in one include.
 #include "stride/body.hpp"
+#include "stride/fields.hpp"
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
 #include "stride/planner.hpp"

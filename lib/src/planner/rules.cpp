@@ -5,6 +5,7 @@
 #include <string>
 
 #include "internal.hpp"
+#include "stride/fields.hpp"
 #include "stride/planner.hpp"
 
 namespace stride {
@@ -25,30 +26,15 @@ Error invalid(const std::string& message, const std::string& field) {
 }
 }  // namespace
 
+// The first broken row of planner_fields, then of cost_weight_fields (fields.hpp).
 Status validate(const PlannerSettings& s) {
-  if (s.search != Search::paper && s.search != Search::optimal) {
-    return invalid("search must be paper or optimal (got " + std::to_string(static_cast<int>(s.search)) + ")",
-                   "search");
+  for (const BrokenField<PlannerSettings>& broken : check_fields<PlannerSettings>(planner_fields, s)) {
+    return invalid("planner " + std::string(broken.row->name) + " " + what_is_wrong(broken, false),
+                   broken.row->name);
   }
-  if (s.lookahead < 0 || s.lookahead > 6)
-    return invalid("lookahead must be in 0..6 (0: automatic)", "lookahead");
-  if (s.stair_stride != 1 && s.stair_stride != 2)
-    return invalid("stair_stride must be 1 or 2 (risers per step on stairs)", "stair_stride");
-  if (!std::isfinite(s.resolution) || s.resolution < 0.005 || s.resolution > 0.2) {
-    return invalid("resolution must be in [0.005, 0.2] m", "resolution");
-  }
-  const std::pair<double, const char*> weights[] = {{s.weights.per_step, "weights.per_step"},
-                                                    {s.weights.length_deviation, "weights.length_deviation"},
-                                                    {s.weights.climb, "weights.climb"},
-                                                    {s.weights.drop, "weights.drop"},
-                                                    {s.weights.stair_stride, "weights.stair_stride"},
-                                                    {s.weights.length_change, "weights.length_change"}};
-  for (const auto& [w, name] : weights) {
-    if (!std::isfinite(w) || w < 0) return invalid("cost weights must be finite and >= 0", name);
-  }
-  if (s.node_budget < 1) return invalid("node_budget must be at least 1", "node_budget");
-  if (!std::isfinite(s.time_budget) || s.time_budget <= 0 || s.time_budget > 3600) {
-    return invalid("time_budget must be in (0, 3600] s", "time_budget");
+  for (const BrokenField<CostWeights>& broken : check_fields<CostWeights>(cost_weight_fields, s.weights)) {
+    const std::string name = std::string("weights.") + broken.row->name;
+    return invalid("planner " + name + " " + what_is_wrong(broken, false), name);
   }
   return Ok{};
 }

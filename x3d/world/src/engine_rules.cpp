@@ -1,11 +1,11 @@
 // The engine's rules applied to a world read from a file, each broken rule reported with the file, the line
 // of the element it concerns and the world-file name of the field; and load_world for worlds built in memory.
 
-#include <cctype>
 #include <cmath>
 #include <optional>
 
 #include "internal.hpp"
+#include "stride/fields.hpp"
 #include "stride/files/number_text.hpp"
 #include "stride/step.hpp"
 #include "stride/world/world.hpp"
@@ -16,44 +16,19 @@ namespace world_detail {
 
 namespace {
 
-// step_length -> stepLength
-std::string camel_case(const std::string& snake) {
-  std::string out;
-  bool upper = false;
-  for (char c : snake) {
-    if (c == '_') {
-      upper = true;
-    } else {
-      out += upper ? static_cast<char>(std::toupper(static_cast<unsigned char>(c))) : c;
-      upper = false;
-    }
+// Each broken row of a settings table (fields.hpp) as "FILE:LINE: element attribute 'name': what is wrong",
+// in the file's units (degrees for angles).
+template <class S>
+void add_broken_fields(std::span<const Field<S>> table, const S& settings, const std::string& at,
+                       const char* element, std::vector<std::string>& problems) {
+  for (const BrokenField<S>& broken : check_fields(table, settings)) {
+    problems.push_back(at + attribute_problem(element, broken.row->attribute, what_is_wrong(broken, true)));
   }
-  return out;
 }
 
-bool is_angle(const std::string& field) {
-  return field == "hip" || field == "knee" || field == "ankle" || field == "max_heel_rise" ||
-         field == "max_joint_speed" || field.ends_with("_min") || field.ends_with("_max");
-}
-
-// The world-file attribute for an engine field name ("body.step_length" -> "stepLength"; "body.hip" ->
-// "hipMin/hipMax").
-std::string attribute_for(const std::string& engine_field) {
-  std::string field = engine_field;
-  if (auto dot = field.rfind('.'); dot != std::string::npos) field = field.substr(dot + 1);
-  if (field == "hip" || field == "knee" || field == "ankle") return field + "Min/" + field + "Max";
-  return camel_case(field);
-}
-
-std::string body_problem(const std::string& prefix, const std::string& element, const Error& e) {
-  std::string field = e.field;
-  if (auto dot = field.rfind('.'); dot != std::string::npos) field = field.substr(dot + 1);
-  std::string message = prefix + attribute_problem(element, attribute_for(e.field), e.message);
-  if (is_angle(field) && message.find(" is ") != std::string::npos &&
-      message.find_first_of("0123456789", message.find(" is ")) != std::string::npos) {
-    message += " (the engine states angles in radians; the world file takes degrees)";
-  }
-  return message;
+// "route.from" -> "from".
+std::string route_attribute(const std::string& engine_field) {
+  return engine_field.substr(engine_field.rfind('.') + 1);
 }
 
 // The problems of one check, each already "FILE:LINE: ...".
@@ -78,19 +53,12 @@ void check_settings(const World& world, const WorldLines& lines, Problems& probl
     problems.push_back(where(lines.file, lines.terrain) +
                        attribute_problem("terrain", "width", "must be in (0, 100] m"));
   }
-  if (auto status = validate(world.planner); !status) {
-    const Error& e = status.error();
-    const bool weight = e.field.find("weights") != std::string::npos;
-    const int line = weight && lines.weights ? lines.weights : line_or_world(lines.planner, lines);
-    problems.push_back(where(lines.file, line) +
-                       attribute_problem(weight ? "weights" : "planner", attribute_for(e.field), e.message));
-  }
-  if (!std::isfinite(world.walk.fps) || world.walk.fps < 1 || world.walk.fps > 1000) {
-    problems.push_back(where(lines.file, line_or_world(lines.motion, lines)) +
-                       attribute_problem("motion", "fps",
-                                         "is " + files::general(world.walk.fps) +
-                                             "; it must be in [1, 1000] frames per second"));
-  }
+  const std::string planner_at = where(lines.file, line_or_world(lines.planner, lines));
+  add_broken_fields<PlannerSettings>(planner_fields, world.planner, planner_at, "planner", problems);
+  const std::string weights_at = lines.weights ? where(lines.file, lines.weights) : planner_at;
+  add_broken_fields<CostWeights>(cost_weight_fields, world.planner.weights, weights_at, "weights", problems);
+  add_broken_fields<WalkOptions>(walk_fields, world.walk,
+                                 where(lines.file, line_or_world(lines.motion, lines)), "motion", problems);
 }
 
 // Valid by the planner's rules, inside the terrain, and the start standable (that last only when nothing
@@ -101,7 +69,7 @@ void check_route(const World& world, const Terrain* terrain, const WorldLines& l
   const Route& route = world.route;
   if (auto status = validate(route); !status) {
     problems.push_back(
-        at + attribute_problem("route", attribute_for(status.error().field), status.error().message));
+        at + attribute_problem("route", route_attribute(status.error().field), status.error().message));
   } else if (!terrain && lines.route == 0) {
     // The terrain did not build, so the route's defaults could not be set: nothing more to say about it.
   } else if (route.to <= route.from) {
@@ -142,7 +110,7 @@ void check_inputs(const World& world, const Terrain* terrain, const WorldLines& 
     if (input.speed) body.gait.speed = *input.speed;
     if (input.step_length) body.gait.step_length = *input.step_length;
     if (input.lift_height) body.gait.lift_height = *input.lift_height;
-    for (const Error& e : body.broken_rules()) problems.push_back(body_problem(at, "input", e));
+    add_broken_fields<Body>(body_fields, body, at, "input", problems);
     if (input.goal) {
       if (auto status = validate(Route{world.route.from, *input.goal}); !status) {
         problems.push_back(at + attribute_problem("input", "goal", status.error().message));
@@ -166,9 +134,8 @@ Error world_error(const std::vector<std::string>& problems, std::string field) {
 
 Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, const WorldLines& lines) {
   Problems problems;
-  for (const Error& e : world.body.broken_rules()) {
-    problems.push_back(body_problem(where(lines.file, line_or_world(lines.body, lines)), "body", e));
-  }
+  add_broken_fields<Body>(body_fields, world.body, where(lines.file, line_or_world(lines.body, lines)),
+                          "body", problems);
   if (!terrain) problems.push_back(terrain_problem(terrain.error(), lines));
   const Terrain* built = terrain ? &*terrain : nullptr;
   check_settings(world, lines, problems);

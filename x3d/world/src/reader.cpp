@@ -17,6 +17,7 @@
 #include <string_view>
 
 #include "internal.hpp"
+#include "stride/fields.hpp"
 #include "stride/files/files.hpp"
 #include "stride/world/world.hpp"
 
@@ -169,9 +170,9 @@ class ElementReader {
   int line() const { return line_of(node_); }
 
   // Sets `out` from the attribute when present; the schema has checked its form already.
-  void number(const char* name, double& out, double scale = 1.0) {
+  void number(const char* name, double& out) {
     if (auto text = attribute(node_, name)) {
-      if (auto value = parse_number(name, *text)) out = *value * scale;
+      if (auto value = parse_number(name, *text)) out = *value;
     }
   }
   void optional_number(const char* name, std::optional<double>& out) {
@@ -179,9 +180,9 @@ class ElementReader {
       if (auto value = parse_number(name, *text)) out = *value;
     }
   }
-  void integer(const char* name, long long& out, long long lo, long long hi) {
+  bool integer(const char* name, long long& out, long long lo, long long hi) {
     auto text = attribute(node_, name);
-    if (!text) return;
+    if (!text) return false;
     const std::string_view digits = trim(*text);
     long long value = 0;
     auto [end, error] = std::from_chars(digits.data() + (digits.starts_with('+') ? 1 : 0),
@@ -189,9 +190,10 @@ class ElementReader {
     if (error != std::errc() || end != digits.data() + digits.size() || value < lo || value > hi) {
       fail(name, "'" + *text + "' is not a whole number in [" + std::to_string(lo) + ", " +
                      std::to_string(hi) + "]");
-      return;
+      return false;
     }
     out = value;
+    return true;
   }
   std::optional<std::vector<glm::dvec2>> points(const char* name) {
     auto text = attribute(node_, name);
@@ -220,8 +222,8 @@ class ElementReader {
     problems_.push_back(where(file_, line()) +
                         world_detail::attribute_problem(element_name(node_), name, what));
   }
+  std::optional<std::string> text(const char* name) const { return attribute(node_, name); }
 
- private:
   std::optional<double> parse_number(const char* name, const std::string& text) {
     std::string_view digits = trim(text);
     if (digits.starts_with('+')) digits.remove_prefix(1);
@@ -237,6 +239,8 @@ class ElementReader {
     }
     return value;
   }
+
+ private:
   const xmlNode* node_;
   const std::string& file_;
   std::vector<std::string>& problems_;
@@ -259,50 +263,49 @@ int doctype_line(const std::string& text) {
   return 0;
 }
 
-void read_body(ElementReader& r, Body& body) {
-  r.number("thigh", body.geometry.thigh);
-  r.number("shank", body.geometry.shank);
-  r.number("ankleHeight", body.geometry.ankle_height);
-  r.number("heelLength", body.geometry.heel_length);
-  r.number("toeLength", body.geometry.toe_length);
-  r.number("hipWidth", body.geometry.hip_width);
-  r.number("hipMin", body.limits.hip.min, degrees);
-  r.number("hipMax", body.limits.hip.max, degrees);
-  r.number("kneeMin", body.limits.knee.min, degrees);
-  r.number("kneeMax", body.limits.knee.max, degrees);
-  r.number("ankleMin", body.limits.ankle.min, degrees);
-  r.number("ankleMax", body.limits.ankle.max, degrees);
-  r.number("maxHeelRise", body.limits.max_heel_rise, degrees);
-  r.number("maxJointSpeed", body.limits.max_joint_speed, degrees);
-  r.number("stepLength", body.gait.step_length);
-  r.number("liftHeight", body.gait.lift_height);
-  r.number("speed", body.gait.speed);
-  r.number("clearance", body.gait.clearance);
-  r.number("edgeMargin", body.gait.edge_margin);
+// A whole number of a row's range as files write it (0 is the row's zero_name, when it has one).
+void read_integer(ElementReader& r, const char* name, double min, double max, double& out) {
+  const auto limit = [](double v) { return static_cast<long long>(std::clamp(v, -9.2e18, 9.2e18)); };
+  long long value = 0;
+  if (r.integer(name, value, limit(std::ceil(min)), limit(std::floor(max)))) out = static_cast<double>(value);
 }
 
-void read_planner(ElementReader& r, const xmlNode* node, PlannerSettings& planner) {
-  if (auto search = attribute(node, "search")) {
-    planner.search = trim(*search) == "optimal" ? Search::optimal : Search::paper;
+// One field of a settings table from its attribute, when present, in the file's units (fields.hpp). The
+// schema has checked the attribute's form; the engine's rules check its range afterwards.
+template <class S>
+void read_field(ElementReader& r, const Field<S>& row, S& settings) {
+  const auto text = r.text(row.attribute);
+  if (!text) return;
+  const std::string_view value = trim(*text);
+  double number = row.member.get ? row.member.get(settings) : 0;
+  switch (row.kind) {
+    case Kind::number:
+      if (auto v = r.parse_number(row.attribute, *text)) number = from_file_units(row.unit, *v);
+      break;
+    case Kind::integer:
+      if (row.zero_name && value == row.zero_name) {
+        number = 0;
+      } else {
+        read_integer(r, row.attribute, row.zero_name ? std::max(1.0, row.min.value) : row.min.value,
+                     row.max.value, number);
+      }
+      break;
+    case Kind::choice:
+      number = choice_value(row, value).value_or(number);
+      break;
+    case Kind::flag:
+      number = value == "true" || value == "1";
+      break;
+    case Kind::text:
+      row.member.set_text(settings, *text);
+      return;
   }
-  if (auto lookahead = attribute(node, "lookahead")) {
-    if (trim(*lookahead) == "auto") {
-      planner.lookahead = 0;
-    } else {
-      long long value = planner.lookahead;
-      r.integer("lookahead", value, 1, 6);
-      planner.lookahead = static_cast<int>(value);
-    }
-  }
-  r.number("resolution", planner.resolution);
-  long long budget = static_cast<long long>(planner.node_budget);
-  r.integer("nodeBudget", budget, 1, 1'000'000'000'000LL);
-  planner.node_budget = static_cast<std::size_t>(budget);
-  r.number("timeBudget", planner.time_budget);
-  if (auto reuse = attribute(node, "reuseFeasibility")) {
-    const std::string_view value = trim(*reuse);
-    planner.reuse_feasibility = value == "true" || value == "1";
-  }
+  row.member.set(settings, number);
+}
+
+template <class S>
+void read_fields(ElementReader& r, std::span<const Field<S>> table, S& settings) {
+  for (const Field<S>& row : table) read_field(r, row, settings);
 }
 
 // One terrain feature, made by TerrainFeature's own constructors (Terrain::from_features checks the values).
@@ -355,24 +358,19 @@ Result<LoadedWorld> convert(const xmlNode* root, const std::string& file) {
     ElementReader r(node, file, problems);
     if (name == "body") {
       lines.body = r.line();
-      read_body(r, world.body);
+      read_fields<Body>(r, body_fields, world.body);
     } else if (name == "planner") {
       lines.planner = r.line();
-      read_planner(r, node, world.planner);
+      read_fields<PlannerSettings>(r, planner_fields, world.planner);
       for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
         if (child->type != XML_ELEMENT_NODE) continue;
         ElementReader w(child, file, problems);
         lines.weights = w.line();
-        w.number("perStep", world.planner.weights.per_step);
-        w.number("lengthDeviation", world.planner.weights.length_deviation);
-        w.number("climb", world.planner.weights.climb);
-        w.number("drop", world.planner.weights.drop);
+        read_fields<CostWeights>(w, cost_weight_fields, world.planner.weights);
       }
     } else if (name == "motion") {
       lines.motion = r.line();
-      r.number("fps", world.walk.fps);
-      if (auto gait = attribute(node, "gait"))
-        world.walk.gait = gait_from_string(trim(*gait)).value_or(Gait::human);
+      read_fields<WalkOptions>(r, walk_fields, world.walk);
     } else if (name == "terrain") {
       lines.terrain = r.line();
       r.number("startX", world.start_x);

@@ -27,33 +27,6 @@ const char* world_schema() {
       <xs:minInclusive value="0"/>
     </xs:restriction>
   </xs:simpleType>
-  <xs:simpleType name="lookahead">
-    <xs:union>
-      <xs:simpleType>
-        <xs:restriction base="xs:integer">
-          <xs:minInclusive value="1"/>
-          <xs:maxInclusive value="6"/>
-        </xs:restriction>
-      </xs:simpleType>
-      <xs:simpleType>
-        <xs:restriction base="xs:string">
-          <xs:enumeration value="auto"/>
-        </xs:restriction>
-      </xs:simpleType>
-    </xs:union>
-  </xs:simpleType>
-  <xs:simpleType name="gait">
-    <xs:restriction base="xs:string">
-      <xs:enumeration value="human"/>
-      <xs:enumeration value="paper"/>
-    </xs:restriction>
-  </xs:simpleType>
-  <xs:simpleType name="search">
-    <xs:restriction base="xs:string">
-      <xs:enumeration value="paper"/>
-      <xs:enumeration value="optimal"/>
-    </xs:restriction>
-  </xs:simpleType>
   <!-- "x h  x h ...": at least two pairs of numbers, separated by white space (and optionally commas). -->
   <xs:simpleType name="points">
     <xs:restriction base="xs:string">
@@ -83,55 +56,104 @@ const char* world_schema() {
     </xs:complexType>
   </xs:element>
 
+  <!-- Generated from the field tables (lib/include/stride/fields.hpp) by tools/embed-world-schema.sh: edit the tables, not this part. -->
   <xs:complexType name="body">
-    <xs:annotation><xs:documentation>The walker (stride::Body). Defaults and rules: lib/include/stride/body.hpp (Body, Body::validate). An absent attribute keeps the engine default.</xs:documentation></xs:annotation>
-    <xs:attribute name="thigh" type="number"><xs:annotation><xs:documentation>hip to knee, m, [0.1, 2]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="shank" type="number"><xs:annotation><xs:documentation>knee to ankle, m, [0.1, 2]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleHeight" type="number"><xs:annotation><xs:documentation>ankle above the sole, m, [0.01, 0.5]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="heelLength" type="number"><xs:annotation><xs:documentation>heel behind the ankle, m, [0, 0.5]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="toeLength" type="number"><xs:annotation><xs:documentation>toe tip ahead of the ankle, m, (0, 0.6]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipWidth" type="number"><xs:annotation><xs:documentation>between the hip joint centres (scene only), m, [0, 1]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipMin" type="number"><xs:annotation><xs:documentation>hip extension limit, deg, at most 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="hipMax" type="number"><xs:annotation><xs:documentation>hip flexion limit, deg, at least 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="kneeMin" type="number"><xs:annotation><xs:documentation>knee limit, deg, must be 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="kneeMax" type="number"><xs:annotation><xs:documentation>knee flexion limit, deg, (0, 170]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit, deg, at most 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit, deg, at least 0</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe, deg, (0, 80]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns, deg/s, [30, 2000]; a step that would turn faster takes longer</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground, m, [0.1, 1.6 leg length]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground at mid-swing, m, [0, leg length / 2]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground, m/s, [0.1, 5]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="clearance" type="number"><xs:annotation><xs:documentation>least gap between swing sole and terrain, m, [0, 0.2]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="edgeMargin" type="number"><xs:annotation><xs:documentation>a foot keeps this far from an edge, m, [0, 0.1]</xs:documentation></xs:annotation></xs:attribute>
+    <xs:annotation><xs:documentation>The walker (stride::Body, body_fields). An absent attribute keeps the engine default.</xs:documentation></xs:annotation>
+    <xs:attribute name="thigh" type="number"><xs:annotation><xs:documentation>hip to knee; in [0.1, 2] m, default 0.425</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="shank" type="number"><xs:annotation><xs:documentation>knee to ankle; in [0.1, 2] m, default 0.421</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleHeight" type="number"><xs:annotation><xs:documentation>ankle above the sole; in [0.01, 0.5] m, default 0.066</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="heelLength" type="number"><xs:annotation><xs:documentation>heel behind the ankle; in [0, 0.5] m, default 0.05</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="toeLength" type="number"><xs:annotation><xs:documentation>toe tip ahead of the ankle; in (0, 0.6] m, default 0.19</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipWidth" type="number"><xs:annotation><xs:documentation>between the hip joint centres (scene only); in [0, 1] m, default 0.18</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipMin" type="number"><xs:annotation><xs:documentation>hip extension limit; in [-170, 0] deg, default -30</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="hipMax" type="number"><xs:annotation><xs:documentation>hip flexion limit; in [0, 170] deg, greater than the hip minimum, default 100</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="kneeMin" type="number"><xs:annotation><xs:documentation>knee limit (a knee does not bend backwards); must be 0 deg, default 0</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="kneeMax" type="number"><xs:annotation><xs:documentation>knee flexion limit; in (0, 170] deg, default 135</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit; in [-90, 0] deg, default -40</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit; in [0, 90] deg, greater than the ankle minimum, default 30</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe; in (0, 80] deg, default 50</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns; a step that would turn faster takes longer; in [30, 2000] deg/s, default 250</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground; at least 0.1 m, at most 1.6 leg length, default 0.65</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground as it passes the stance foot; at least 0 m, at most leg length / 2, default 0.03</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground; in [0.1, 5] m/s, default 1.25</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="clearance" type="number"><xs:annotation><xs:documentation>least gap between the swing sole and the terrain; in [0, 0.2] m, default 0.02</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="edgeMargin" type="number"><xs:annotation><xs:documentation>a foot keeps this far from the edge of its surface; in [0, 0.1] m, default 0.005</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="planner">
-    <xs:annotation><xs:documentation>The footstep planner (stride::PlannerSettings). Defaults and rules: lib/include/stride/planner.hpp.</xs:documentation></xs:annotation>
+    <xs:annotation><xs:documentation>The footstep planner (stride::PlannerSettings, planner_fields).</xs:documentation></xs:annotation>
     <xs:sequence>
       <xs:element name="weights" minOccurs="0">
-        <xs:annotation><xs:documentation>Cost weights of Search::optimal (stride::CostWeights), dimensionless per unit.</xs:documentation></xs:annotation>
+        <xs:annotation><xs:documentation>Cost weights of Search::optimal (stride::CostWeights, cost_weight_fields).</xs:documentation></xs:annotation>
         <xs:complexType>
-          <xs:attribute name="perStep" type="number"><xs:annotation><xs:documentation>per step</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="lengthDeviation" type="number"><xs:annotation><xs:documentation>per m of |step - preferred step|</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="climb" type="number"><xs:annotation><xs:documentation>per m climbed</xs:documentation></xs:annotation></xs:attribute>
-          <xs:attribute name="drop" type="number"><xs:annotation><xs:documentation>per m dropped</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="perStep" type="number"><xs:annotation><xs:documentation>per step; at least 0, default 1</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="lengthDeviation" type="number"><xs:annotation><xs:documentation>per m of |step length - preferred step length|; at least 0, default 2</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="climb" type="number"><xs:annotation><xs:documentation>per m climbed; at least 0, default 3</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="drop" type="number"><xs:annotation><xs:documentation>per m dropped; at least 0, default 1.5</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="stairStride" type="number"><xs:annotation><xs:documentation>per riser a stair step is off the planner's stairStride; at least 0, default 10</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="lengthChange" type="number"><xs:annotation><xs:documentation>per 0.15 m of length change between two level steps that differ by more than that; at least 0, default 10</xs:documentation></xs:annotation></xs:attribute>
         </xs:complexType>
       </xs:element>
     </xs:sequence>
-    <xs:attribute name="search" type="search"><xs:annotation><xs:documentation>paper (the paper's depth-first look-ahead) or optimal (least cost over the route), default paper</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="lookahead" type="lookahead"><xs:annotation><xs:documentation>steps planned ahead, 1..6 or auto</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="resolution" type="positive"><xs:annotation><xs:documentation>spacing of candidate footholds, m</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="nodeBudget" type="xs:positiveInteger"><xs:annotation><xs:documentation>search nodes per planning call</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="reuseFeasibility" type="xs:boolean"><xs:annotation><xs:documentation>keep each step's feasibility once computed (true) or the paper's plain search (false); same plans, different time</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="timeBudget" type="positive"><xs:annotation><xs:documentation>planning time per call, s</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="search">
+      <xs:annotation><xs:documentation>paper (the paper's depth-first look-ahead) or optimal (least cost over the route); default paper</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:restriction base="xs:string">
+          <xs:enumeration value="paper"/>
+          <xs:enumeration value="optimal"/>
+        </xs:restriction>
+      </xs:simpleType>
+    </xs:attribute>
+    <xs:attribute name="lookahead">
+      <xs:annotation><xs:documentation>steps planned ahead; auto (0): chosen before each step from the terrain ahead; in [1, 6] or auto, default 3</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:union>
+          <xs:simpleType>
+            <xs:restriction base="xs:integer">
+              <xs:minInclusive value="1"/>
+              <xs:maxInclusive value="6"/>
+            </xs:restriction>
+          </xs:simpleType>
+          <xs:simpleType><xs:restriction base="xs:string"><xs:enumeration value="auto"/></xs:restriction></xs:simpleType>
+        </xs:union>
+      </xs:simpleType>
+    </xs:attribute>
+    <xs:attribute name="resolution" type="number"><xs:annotation><xs:documentation>spacing of candidate footholds along x; in [0.005, 0.2] m, default 0.02</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="nodeBudget">
+      <xs:annotation><xs:documentation>search nodes per planning call; at least 1, default 2000000</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:restriction base="xs:integer">
+          <xs:minInclusive value="1"/>
+        </xs:restriction>
+      </xs:simpleType>
+    </xs:attribute>
+    <xs:attribute name="timeBudget" type="number"><xs:annotation><xs:documentation>planning time per call; in (0, 3600] s, default 10</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="reuseFeasibility" type="xs:boolean"><xs:annotation><xs:documentation>keep each step's feasibility once computed (false: the paper's plain search; same plans); default true</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="stairStride">
+      <xs:annotation><xs:documentation>risers a step on stairs should climb or descend; in [1, 2], default 1</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:restriction base="xs:integer">
+          <xs:minInclusive value="1"/>
+          <xs:maxInclusive value="2"/>
+        </xs:restriction>
+      </xs:simpleType>
+    </xs:attribute>
   </xs:complexType>
 
   <xs:complexType name="motion">
-    <xs:annotation><xs:documentation>Sampling of the walk (stride::WalkOptions).</xs:documentation></xs:annotation>
-    <xs:attribute name="fps" type="positive"><xs:annotation><xs:documentation>frames per second, [1, 1000]</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="gait" type="gait"><xs:annotation><xs:documentation>human (default: the determinants of gait, pelvis rotation, list and shift) or paper (the paper's keyframes, to reproduce its figures)</xs:documentation></xs:annotation></xs:attribute>
+    <xs:annotation><xs:documentation>The walk's options (stride::WalkOptions, walk_fields).</xs:documentation></xs:annotation>
+    <xs:attribute name="fps" type="number"><xs:annotation><xs:documentation>frames per second of the motion; in [1, 1000] frames/s, default 30</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="gait">
+      <xs:annotation><xs:documentation>human (the determinants of gait: pelvis rotation, list and shift) or paper (the paper's keyframes); default human</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:restriction base="xs:string">
+          <xs:enumeration value="human"/>
+          <xs:enumeration value="paper"/>
+        </xs:restriction>
+      </xs:simpleType>
+    </xs:attribute>
   </xs:complexType>
+  <!-- End of the generated part. -->
 
   <xs:complexType name="terrain">
     <xs:annotation><xs:documentation>Features laid end to end along x (stride::TerrainFeature, terrain.hpp).</xs:documentation></xs:annotation>

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "internal.hpp"
+#include "stride/fields.hpp"
 #include "stride/files/files.hpp"
 #include "stride/files/number_text.hpp"
 #include "stride/world/world.hpp"
@@ -64,9 +65,6 @@ class Attributes {
   void number_if(const char* name, double value, double default_value) {
     if (value != default_value) number(name, value);
   }
-  void degrees_if(const char* name, double value, double default_value) {
-    if (value != default_value) add(name, format_degrees(value));
-  }
   bool empty() const { return text_.empty(); }
   const std::string& text() const { return text_; }
 
@@ -74,23 +72,53 @@ class Attributes {
   std::string text_;
 };
 
+// A whole number as files write it: "2000000", not "2e+06".
+std::string integer_text(double value) {
+  if (std::abs(value) < 9e18) return std::to_string(static_cast<long long>(value));
+  return format_number(value);
+}
+
+// A row's value as its attribute's text, in the file's units (fields.hpp).
+template <class S>
+std::string field_text(const Field<S>& row, double value) {
+  switch (row.kind) {
+    case Kind::number:
+      return row.unit == Unit::radian || row.unit == Unit::radian_per_second ? format_degrees(value)
+                                                                             : format_number(value);
+    case Kind::integer:
+      return row.zero_name && value == 0 ? std::string(row.zero_name) : integer_text(value);
+    case Kind::choice: {
+      const char* name = choice_name(row, value);
+      return name ? name : integer_text(value);
+    }
+    case Kind::flag:
+      return value != 0 ? "true" : "false";
+    case Kind::text:
+      break;
+  }
+  return "";
+}
+
+// The fields of a settings table that differ from their defaults, in the table's order.
+template <class S>
+Attributes changed_fields(std::span<const Field<S>> table, const S& settings) {
+  const S defaults{};
+  Attributes attributes;
+  for (const Field<S>& row : table) {
+    if (row.kind == Kind::text) {
+      if (row.member.text(settings) != row.member.text(defaults))
+        attributes.add(row.attribute, escape(row.member.text(settings)));
+    } else if (const double value = row.member.get(settings); value != row.member.get(defaults)) {
+      attributes.add(row.attribute, field_text(row, value));
+    }
+  }
+  return attributes;
+}
+
 // <planner> (and its <weights>) with the fields that differ from the defaults; nothing when none does.
-void write_planner(std::ostream& out, const PlannerSettings& planner_settings) {
-  const PlannerSettings p = planner_settings, pd{};
-  Attributes planner;
-  if (p.search != pd.search) planner.add("search", to_string(p.search));
-  if (p.lookahead != pd.lookahead)
-    planner.add("lookahead", p.lookahead == 0 ? "auto" : std::to_string(p.lookahead));
-  planner.number_if("resolution", p.resolution, pd.resolution);
-  if (p.node_budget != pd.node_budget) planner.add("nodeBudget", std::to_string(p.node_budget));
-  planner.number_if("timeBudget", p.time_budget, pd.time_budget);
-  if (p.reuse_feasibility != pd.reuse_feasibility)
-    planner.add("reuseFeasibility", p.reuse_feasibility ? "true" : "false");
-  Attributes weights;
-  weights.number_if("perStep", p.weights.per_step, pd.weights.per_step);
-  weights.number_if("lengthDeviation", p.weights.length_deviation, pd.weights.length_deviation);
-  weights.number_if("climb", p.weights.climb, pd.weights.climb);
-  weights.number_if("drop", p.weights.drop, pd.weights.drop);
+void write_planner(std::ostream& out, const PlannerSettings& settings) {
+  const Attributes planner = changed_fields<PlannerSettings>(planner_fields, settings);
+  const Attributes weights = changed_fields<CostWeights>(cost_weight_fields, settings.weights);
   if (!weights.empty()) {
     out << "  <planner" << planner.text() << ">\n    <weights" << weights.text() << "/>\n  </planner>\n";
   } else if (!planner.empty()) {
@@ -136,35 +164,11 @@ std::string write_world(const World& world) {
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<world name=\"" << escape(world.name) << "\">\n";
 
-  const Body b = world.body, d{};
-  Attributes body;
-  body.number_if("thigh", b.geometry.thigh, d.geometry.thigh);
-  body.number_if("shank", b.geometry.shank, d.geometry.shank);
-  body.number_if("ankleHeight", b.geometry.ankle_height, d.geometry.ankle_height);
-  body.number_if("heelLength", b.geometry.heel_length, d.geometry.heel_length);
-  body.number_if("toeLength", b.geometry.toe_length, d.geometry.toe_length);
-  body.number_if("hipWidth", b.geometry.hip_width, d.geometry.hip_width);
-  body.degrees_if("hipMin", b.limits.hip.min, d.limits.hip.min);
-  body.degrees_if("hipMax", b.limits.hip.max, d.limits.hip.max);
-  body.degrees_if("kneeMin", b.limits.knee.min, d.limits.knee.min);
-  body.degrees_if("kneeMax", b.limits.knee.max, d.limits.knee.max);
-  body.degrees_if("ankleMin", b.limits.ankle.min, d.limits.ankle.min);
-  body.degrees_if("ankleMax", b.limits.ankle.max, d.limits.ankle.max);
-  body.degrees_if("maxHeelRise", b.limits.max_heel_rise, d.limits.max_heel_rise);
-  body.degrees_if("maxJointSpeed", b.limits.max_joint_speed, d.limits.max_joint_speed);
-  body.number_if("stepLength", b.gait.step_length, d.gait.step_length);
-  body.number_if("liftHeight", b.gait.lift_height, d.gait.lift_height);
-  body.number_if("speed", b.gait.speed, d.gait.speed);
-  body.number_if("clearance", b.gait.clearance, d.gait.clearance);
-  body.number_if("edgeMargin", b.gait.edge_margin, d.gait.edge_margin);
-  if (!body.empty()) out << "  <body" << body.text() << "/>\n";
-
+  if (const Attributes body = changed_fields<Body>(body_fields, world.body); !body.empty())
+    out << "  <body" << body.text() << "/>\n";
   write_planner(out, world.planner);
-
-  Attributes motion;
-  motion.number_if("fps", world.walk.fps, WalkOptions{}.fps);
-  if (world.walk.gait != WalkOptions{}.gait) motion.add("gait", to_string(world.walk.gait));
-  if (!motion.empty()) out << "  <motion" << motion.text() << "/>\n";
+  if (const Attributes motion = changed_fields<WalkOptions>(walk_fields, world.walk); !motion.empty())
+    out << "  <motion" << motion.text() << "/>\n";
 
   Attributes terrain;
   terrain.number_if("startX", world.start_x, 0.0);

@@ -3,11 +3,11 @@
 // the body, the planner, the route and the user's commands while walking.
 //
 //   <world name="staircase">
-//     <body thigh="0.425" stepLength="0.65" maxHeelRise="35"/>    every Body field, camelCase, angles in degrees
-//     <planner lookahead="3" search="paper">                      every PlannerSettings field
-//       <weights perStep="1" lengthDeviation="2" climb="3" drop="1.5"/>
+//     <body thigh="0.425" stepLength="0.65" maxHeelRise="35"/>    every Body field (body_fields), degrees
+//     <planner lookahead="3" search="paper">                      every PlannerSettings field (planner_fields)
+//       <weights perStep="1" lengthDeviation="2" climb="3" drop="1.5"/>       (cost_weight_fields)
 //     </planner>
-//     <motion fps="30"/>                                          WalkOptions
+//     <motion fps="30"/>                                          WalkOptions (walk_fields)
 //     <terrain startX="0" startHeight="0" width="1.2">            features laid end to end (terrain.hpp)
 //       <flat length="2"/> <stairs count="8" rise="0.17" tread="0.30"/> <step rise="-0.3"/>
 //       <block length="0.1" height="0.15"/> <gap length="0.4"/> <profile points="0 0  1 0  1 0.2  2 0.2"/>
@@ -16,7 +16,9 @@
 //     <input at="4.0" speed="0.9"/>                               WalkInput, any number, `at` ascending
 //   </world>
 //
-// Children come in that order; only <terrain> is required. Units: metres, seconds, degrees for angles.
+// Children come in that order; only <terrain> is required. Units: metres, seconds, degrees for angles. The
+// settings elements' attributes, units, ranges and defaults are the rows of the field tables
+// (stride/fields.hpp), which the reader, the writer, the engine's rules and the schema all use.
 // Reading checks the file twice: against the schema (structure, types, no unknown elements or attributes, no
 // NaN or infinity), then by the engine's own rules (Body::broken_rules, Terrain::from_features, validate() of the
 // planner settings and the route, inputs in time order). Every message reads "FILE:LINE: element attribute:
@@ -96,5 +98,10 @@ Status write_world_file(const std::string& path, const World& world);
 
 // The schema (worlds/world.xsd), built into the library.
 const char* world_schema();
+// `xsd` with its settings types (<body>, <planner> and its <weights>, <motion>) made anew from the field
+// tables (stride/fields.hpp): the part between the markers "Generated from the field tables" and "End of
+// the generated part" replaced; `xsd` itself when it has no markers. worlds/world.xsd is its own result
+// (WorldSchema.SettingsComeFromTheFieldTables; tools/embed-world-schema.sh rewrites it).
+std::string with_generated_settings_schema(const std::string& xsd);
 
 }  // namespace stride
