@@ -93,14 +93,14 @@ std::string range_text(const Range& range, Unit unit, bool in_file_units) {
   return text;
 }
 
-std::string what_is_wrong(Kind kind, Unit unit, std::span<const char* const> choices, double value,
+std::string what_is_wrong(FieldKind kind, Unit unit, std::span<const char* const> choices, double value,
                           const Range& range, bool in_file_units) {
   if (!std::isfinite(value)) return "must be a finite number";
-  if (kind == Kind::choice)
+  if (kind == FieldKind::choice)
     return "is " + message_number(value) + "; it must be one of " + choices_text(choices);
   const double shown = in_file_units ? to_file_units(unit, value) : value;
   const std::string is = "is " + message_number(shown) + unit_suffix(unit, in_file_units) + "; it must be ";
-  if (kind == Kind::integer) return is + "a whole number " + range_text(range, unit, in_file_units);
+  if (kind == FieldKind::integer) return is + "a whole number " + range_text(range, unit, in_file_units);
   return is + range_text(range, unit, in_file_units);
 }
 

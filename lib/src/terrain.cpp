@@ -8,46 +8,6 @@
 
 namespace stride {
 
-TerrainFeature TerrainFeature::flat(double length) {
-  TerrainFeature f;
-  f.kind = Kind::flat;
-  f.length = length;
-  return f;
-}
-TerrainFeature TerrainFeature::step(double rise) {
-  TerrainFeature f;
-  f.kind = Kind::step;
-  f.rise = rise;
-  return f;
-}
-TerrainFeature TerrainFeature::stairs(int count, double rise, double tread) {
-  TerrainFeature f;
-  f.kind = Kind::stairs;
-  f.count = count;
-  f.rise = rise;
-  f.tread = tread;
-  return f;
-}
-TerrainFeature TerrainFeature::block(double length, double height) {
-  TerrainFeature f;
-  f.kind = Kind::block;
-  f.length = length;
-  f.height = height;
-  return f;
-}
-TerrainFeature TerrainFeature::gap(double length) {
-  TerrainFeature f;
-  f.kind = Kind::gap;
-  f.length = length;
-  return f;
-}
-TerrainFeature TerrainFeature::profile(std::vector<glm::dvec2> points) {
-  TerrainFeature f;
-  f.kind = Kind::profile;
-  f.points = std::move(points);
-  return f;
-}
-
 const char* to_string(TerrainFeature::Kind kind) {
   switch (kind) {
     case TerrainFeature::Kind::flat:
@@ -68,12 +28,12 @@ const char* to_string(TerrainFeature::Kind kind) {
 
 namespace {
 
-Error feature_error(std::size_t index, const TerrainFeature& f, const std::string& field,
-                    const std::string& what) {
-  const std::string name = "terrain feature " + std::to_string(index + 1) + " (" + to_string(f.kind) + ")" +
-                           (field.empty() ? "" : ": " + field);
-  return Error::invalid_argument(name, name + " " + what);
-}
+using Flat = TerrainFeature::Flat;
+using Step = TerrainFeature::Step;
+using Stairs = TerrainFeature::Stairs;
+using Block = TerrainFeature::Block;
+using Gap = TerrainFeature::Gap;
+using Profile = TerrainFeature::Profile;
 
 bool finite_in_range(double v) { return std::isfinite(v) && std::abs(v) <= max_terrain_extent; }
 
@@ -89,36 +49,117 @@ std::string range_problem(double v) {
   return text;
 }
 
-bool valid_kind(TerrainFeature::Kind kind) {
-  switch (kind) {
-    case TerrainFeature::Kind::flat:
-    case TerrainFeature::Kind::step:
-    case TerrainFeature::Kind::stairs:
-    case TerrainFeature::Kind::block:
-    case TerrainFeature::Kind::gap:
-    case TerrainFeature::Kind::profile:
-      return true;
-  }
-  return false;
+// A feature's field and what is wrong with it.
+struct Problem {
+  std::string field, what;
+};
+using MaybeProblem = std::optional<Problem>;
+
+MaybeProblem positive(double v, const char* field) {
+  if (!std::isfinite(v)) return Problem{field, "must be a finite number"};
+  if (v <= 0) return Problem{field, "must be greater than 0 (got " + std::to_string(v) + ")"};
+  if (v > max_terrain_extent) return Problem{field, "is too large (over 100 km)"};
+  return std::nullopt;
 }
 
-// Appends the segments of a run of absolute points (x not decreasing) to `out`.
-void append_polyline(std::vector<TerrainSegment>& out, const std::vector<glm::dvec2>& points, bool solid,
-                     int feature) {
+MaybeProblem nonzero_rise(double rise) {
+  if (!finite_in_range(rise)) return Problem{"rise", range_problem(rise)};
+  if (rise == 0) return Problem{"rise", "must not be 0"};
+  return std::nullopt;
+}
+
+// Each kind's rules (terrain.hpp): the first broken one.
+MaybeProblem problem(const Flat& f) { return positive(f.length, "length"); }
+MaybeProblem problem(const Gap& f) { return positive(f.length, "length"); }
+MaybeProblem problem(const Step& f) { return nonzero_rise(f.rise); }
+MaybeProblem problem(const Stairs& f) {
+  if (f.count < 1) return Problem{"count", "must be at least 1"};
+  if (static_cast<std::size_t>(f.count) > max_terrain_segments) return Problem{"count", "is too large"};
+  if (auto bad = nonzero_rise(f.rise)) return bad;
+  return positive(f.tread, "tread");
+}
+MaybeProblem problem(const Block& f) {
+  if (auto bad = positive(f.length, "length")) return bad;
+  return positive(f.height, "height");
+}
+MaybeProblem problem(const Profile& f) {
+  if (f.points.size() < 2) return Problem{"points", "needs at least two x h pairs"};
+  for (std::size_t k = 0; k < f.points.size(); ++k) {
+    for (double v : {f.points[k].x, f.points[k].y}) {
+      if (!finite_in_range(v))
+        return Problem{"points", "pair " + std::to_string(k + 1) + " " + range_problem(v)};
+    }
+    if (k > 0 && f.points[k].x < f.points[k - 1].x) {
+      return Problem{"points", "x decreases at pair " + std::to_string(k + 1)};
+    }
+  }
+  if (f.points.front().x != 0) return Problem{"points", "must start at x = 0"};
+  if (f.points.back().x <= 0) return Problem{"points", "must span a positive length"};
+  return std::nullopt;
+}
+
+// How many segments a valid feature adds (at most), counted before any is made.
+std::size_t segment_count(const Flat&) { return 1; }
+std::size_t segment_count(const Gap&) { return 1; }
+std::size_t segment_count(const Step&) { return 0; }
+std::size_t segment_count(const Stairs& f) { return static_cast<std::size_t>(f.count); }
+std::size_t segment_count(const Block&) { return 1; }
+std::size_t segment_count(const Profile& f) { return f.points.size(); }
+
+// The profile being laid: where the next feature starts and the segments so far.
+struct Layer {
+  double x = 0, z = 0;
+  int feature = -1;  // the index of the feature being laid
+  std::vector<TerrainSegment> segments;
+
+  void level(double length, double height, bool solid = true) {
+    segments.push_back({x, x + length, height, height, solid, feature});
+    x += length;
+  }
+};
+
+// Appends the segments of a run of absolute points (x not decreasing).
+void append_polyline(Layer& layer, const std::vector<glm::dvec2>& points) {
   for (std::size_t i = 1; i < points.size(); ++i) {
     const glm::dvec2 a = points[i - 1], b = points[i];
     if (b.x == a.x) continue;  // a vertical jump: the two neighbouring segments meet at this x
-    out.push_back(TerrainSegment{a.x, b.x, a.y, b.y, solid, feature});
+    layer.segments.push_back(TerrainSegment{a.x, b.x, a.y, b.y, true, layer.feature});
   }
 }
 
-}  // namespace
-
-Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features, double start_x,
-                                       double start_height) {
-  if (features.empty()) {
-    return Error::invalid_argument("terrain", "terrain has no features");
+// Each kind laid at the layer's end.
+void lay(const Flat& f, Layer& layer) { layer.level(f.length, layer.z); }
+void lay(const Gap& f, Layer& layer) { layer.level(f.length, layer.z - gap_depth, false); }
+void lay(const Step& f, Layer& layer) { layer.z += f.rise; }
+void lay(const Stairs& f, Layer& layer) {
+  for (int k = 0; k < f.count; ++k) {
+    layer.z += f.rise;
+    layer.level(f.tread, layer.z);
   }
+}
+void lay(const Block& f, Layer& layer) { layer.level(f.length, layer.z + f.height); }
+void lay(const Profile& f, Layer& layer) {
+  std::vector<glm::dvec2> absolute;
+  absolute.reserve(f.points.size() + 1);
+  // The profile's heights are relative to where it starts; a first height other than 0 is a jump.
+  absolute.push_back({layer.x, layer.z + f.points.front().y});
+  for (const glm::dvec2& p : f.points) absolute.push_back({layer.x + p.x, layer.z + p.y});
+  append_polyline(layer, absolute);
+  layer.x += f.points.back().x;
+  layer.z += f.points.back().y;
+}
+
+Error feature_error(std::size_t index, const TerrainFeature& f, const std::string& field,
+                    const std::string& what) {
+  const std::string name = "terrain feature " + std::to_string(index + 1) + " (" + to_string(f.kind()) + ")" +
+                           (field.empty() ? "" : ": " + field);
+  return Error::invalid_argument(name, name + " " + what);
+}
+
+// The list as a whole and the start: what from_features refuses before looking at any feature.
+std::optional<Error> list_problem(std::span<const TerrainFeature> features, double start_x,
+                                  double start_height) {
+  if (features.empty()) return Error::invalid_argument("terrain", "terrain has no features");
   if (features.size() > max_terrain_features) {
     return Error::invalid_argument("terrain", "terrain has " + std::to_string(features.size()) +
                                                   " features; at most " +
@@ -129,115 +170,39 @@ Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features,
       return Error::invalid_argument(name, std::string("terrain ") + name + " " + range_problem(v));
     }
   }
-  std::vector<TerrainSegment> segments;
-  double x = start_x, z = start_height;
+  return std::nullopt;
+}
+
+}  // namespace
+
+Result<Terrain> Terrain::from_features(std::span<const TerrainFeature> features, double start_x,
+                                       double start_height) {
+  if (auto bad = list_problem(features, start_x, start_height)) return *bad;
+  Layer layer{start_x, start_height, -1, {}};
   std::size_t total_segments = 0;
   for (std::size_t i = 0; i < features.size(); ++i) {
     const TerrainFeature& f = features[i];
-    const int index = static_cast<int>(i);
-    if (!valid_kind(f.kind)) {
-      // An enum value cast from an out-of-range int: name the feature by its number and the value.
+    if (f.shape.valueless_by_exception()) {
       return Error::invalid_argument("terrain feature " + std::to_string(i + 1) + ": kind",
-                                     "terrain feature " + std::to_string(i + 1) + " has an invalid kind (" +
-                                         std::to_string(static_cast<int>(f.kind)) +
-                                         "; not flat, step, stairs, block, gap or profile)");
+                                     "terrain feature " + std::to_string(i + 1) + " has no kind");
     }
-    auto need_positive = [&](double v, const char* field) -> std::optional<Error> {
-      if (!std::isfinite(v)) return feature_error(i, f, field, "must be a finite number");
-      if (v <= 0) return feature_error(i, f, field, "must be greater than 0 (got " + std::to_string(v) + ")");
-      if (v > max_terrain_extent) return feature_error(i, f, field, "is too large (over 100 km)");
-      return std::nullopt;
-    };
-    std::optional<Error> bad;
-    switch (f.kind) {
-      case TerrainFeature::Kind::flat:
-      case TerrainFeature::Kind::gap:
-        if ((bad = need_positive(f.length, "length"))) return *bad;
-        total_segments += 1;
-        break;
-      case TerrainFeature::Kind::step:
-        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", range_problem(f.rise));
-        if (f.rise == 0) return feature_error(i, f, "rise", "must not be 0");
-        break;
-      case TerrainFeature::Kind::stairs:
-        if (f.count < 1) return feature_error(i, f, "count", "must be at least 1");
-        if (static_cast<std::size_t>(f.count) > max_terrain_segments) {
-          return feature_error(i, f, "count", "is too large");
-        }
-        if (!finite_in_range(f.rise)) return feature_error(i, f, "rise", range_problem(f.rise));
-        if (f.rise == 0) return feature_error(i, f, "rise", "must not be 0");
-        if ((bad = need_positive(f.tread, "tread"))) return *bad;
-        total_segments += static_cast<std::size_t>(f.count);
-        break;
-      case TerrainFeature::Kind::block:
-        if ((bad = need_positive(f.length, "length"))) return *bad;
-        if ((bad = need_positive(f.height, "height"))) return *bad;
-        total_segments += 1;
-        break;
-      case TerrainFeature::Kind::profile:
-        if (f.points.size() < 2) return feature_error(i, f, "points", "needs at least two x h pairs");
-        for (std::size_t k = 0; k < f.points.size(); ++k) {
-          for (double v : {f.points[k].x, f.points[k].y}) {
-            if (!finite_in_range(v)) {
-              return feature_error(i, f, "points", "pair " + std::to_string(k + 1) + " " + range_problem(v));
-            }
-          }
-          if (k > 0 && f.points[k].x < f.points[k - 1].x) {
-            return feature_error(i, f, "points", "x decreases at pair " + std::to_string(k + 1));
-          }
-        }
-        if (f.points.front().x != 0) return feature_error(i, f, "points", "must start at x = 0");
-        if (f.points.back().x <= 0) return feature_error(i, f, "points", "must span a positive length");
-        total_segments += f.points.size();
-        break;
-    }
+    const auto bad = std::visit([](const auto& kind) { return problem(kind); }, f.shape);
+    if (bad) return feature_error(i, f, bad->field, bad->what);
+    total_segments += std::visit([](const auto& kind) { return segment_count(kind); }, f.shape);
     if (total_segments > max_terrain_segments) {
       return feature_error(
           i, f, "", "makes the terrain longer than " + std::to_string(max_terrain_segments) + " segments");
     }
-    switch (f.kind) {
-      case TerrainFeature::Kind::flat:
-        segments.push_back({x, x + f.length, z, z, true, index});
-        x += f.length;
-        break;
-      case TerrainFeature::Kind::gap:
-        segments.push_back({x, x + f.length, z - gap_depth, z - gap_depth, false, index});
-        x += f.length;
-        break;
-      case TerrainFeature::Kind::step:
-        z += f.rise;
-        break;
-      case TerrainFeature::Kind::stairs:
-        for (int k = 0; k < f.count; ++k) {
-          z += f.rise;
-          segments.push_back({x, x + f.tread, z, z, true, index});
-          x += f.tread;
-        }
-        break;
-      case TerrainFeature::Kind::block:
-        segments.push_back({x, x + f.length, z + f.height, z + f.height, true, index});
-        x += f.length;
-        break;
-      case TerrainFeature::Kind::profile: {
-        std::vector<glm::dvec2> absolute;
-        absolute.reserve(f.points.size() + 1);
-        // The profile's heights are relative to where it starts; a first height other than 0 is a jump.
-        absolute.push_back({x, z + f.points.front().y});
-        for (const glm::dvec2& p : f.points) absolute.push_back({x + p.x, z + p.y});
-        append_polyline(segments, absolute, true, index);
-        x += f.points.back().x;
-        z += f.points.back().y;
-        break;
-      }
-    }
-    if (!finite_in_range(x) || !finite_in_range(z)) {
+    layer.feature = static_cast<int>(i);
+    std::visit([&](const auto& kind) { lay(kind, layer); }, f.shape);
+    if (!finite_in_range(layer.x) || !finite_in_range(layer.z)) {
       return feature_error(i, f, "", "takes the terrain beyond 100 km");
     }
   }
-  if (segments.empty()) {
+  if (layer.segments.empty()) {
     return Error::invalid_argument("terrain", "terrain has no length (only steps)");
   }
-  return Terrain(std::move(segments));
+  return Terrain(std::move(layer.segments));
 }
 
 Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
@@ -259,12 +224,12 @@ Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
           .at_x(points[k].x);
     }
   }
-  std::vector<TerrainSegment> segments;
-  append_polyline(segments, {points.begin(), points.end()}, true, -1);
-  if (segments.empty()) {
+  Layer layer;
+  append_polyline(layer, {points.begin(), points.end()});
+  if (layer.segments.empty()) {
     return Error::invalid_argument("terrain", "terrain points span no length");
   }
-  return Terrain(std::move(segments));
+  return Terrain(std::move(layer.segments));
 }
 
 std::size_t Terrain::segment_index(double x) const {

@@ -521,7 +521,7 @@ TEST(Stairs, WritesAWorldTheReaderAccepts) {
   EXPECT_EQ(w->world().planner.lookahead, 4);
   EXPECT_DOUBLE_EQ(w->world().width, 2);
   int flights = 0;
-  for (const auto& f : w->world().features) flights += f.kind == stride::TerrainFeature::Kind::stairs;
+  for (const auto& f : w->world().features) flights += f.kind() == stride::TerrainFeature::Kind::stairs;
   EXPECT_EQ(flights, 4);
   // Up 2 x 4 x 0.17 and down again.
   EXPECT_NEAR(w->terrain().height_at(w->terrain().end_x()), 0.0, 1e-9);

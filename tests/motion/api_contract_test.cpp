@@ -75,10 +75,10 @@ TEST(TerrainContract, NonFiniteAndHugeValuesAreRefusedNamingFeatureAndField) {
     for (const auto& [feature, field] : cases) {
       const TerrainFeature features[] = {TerrainFeature::flat(1.0), feature};
       auto t = Terrain::from_features(features);
-      ASSERT_FALSE(t.ok()) << to_string(feature.kind) << " " << field << " = " << v;
+      ASSERT_FALSE(t.ok()) << to_string(feature.kind()) << " " << field << " = " << v;
       EXPECT_EQ(t.error().kind, ErrorKind::invalid_argument);
       EXPECT_NE(t.error().field.find("terrain feature 2"), std::string::npos) << t.error().field;
-      EXPECT_NE(t.error().message.find(to_string(feature.kind)), std::string::npos) << t.error().message;
+      EXPECT_NE(t.error().message.find(to_string(feature.kind())), std::string::npos) << t.error().message;
     }
   }
 }
@@ -89,7 +89,7 @@ TEST(TerrainContract, ZeroAndNegativeSizesAreRefused) {
          {TerrainFeature::flat(v), TerrainFeature::gap(v), TerrainFeature::block(v, 0.1),
           TerrainFeature::block(0.2, v), TerrainFeature::stairs(2, 0.15, v)}) {
       const TerrainFeature features[] = {f};
-      EXPECT_FALSE(Terrain::from_features(features).ok()) << to_string(f.kind) << " " << v;
+      EXPECT_FALSE(Terrain::from_features(features).ok()) << to_string(f.kind()) << " " << v;
     }
   }
   for (int count : {0, -1, std::numeric_limits<int>::min()}) {
@@ -107,18 +107,26 @@ TEST(TerrainContract, ProfileWhoseXDecreasesIsRefused) {
   EXPECT_NE(t.error().message.find("decreases"), std::string::npos) << t.error().message;
 }
 
-TEST(TerrainContract, InvalidKindIsRefusedNamingTheFeature) {
-  for (int kind : {42, -1, 6}) {
-    TerrainFeature bad = TerrainFeature::flat(1.0);
-    bad.kind = static_cast<TerrainFeature::Kind>(kind);
-    const TerrainFeature features[] = {TerrainFeature::flat(1.0), bad, TerrainFeature::flat(1.0)};
+// A feature's kind is the type of its shape (a variant), so there is no invalid kind to refuse: each
+// constructor makes its own kind, named in the error of a bad value of it.
+TEST(TerrainContract, EachConstructorMakesItsKindNamedInErrors) {
+  const std::pair<TerrainFeature, TerrainFeature::Kind> made[] = {
+      {TerrainFeature::flat(-1), TerrainFeature::Kind::flat},
+      {TerrainFeature::step(0), TerrainFeature::Kind::step},
+      {TerrainFeature::stairs(0, 0.1, 0.3), TerrainFeature::Kind::stairs},
+      {TerrainFeature::block(0.1, -1), TerrainFeature::Kind::block},
+      {TerrainFeature::gap(0), TerrainFeature::Kind::gap},
+      {TerrainFeature::profile({{0, 0}}), TerrainFeature::Kind::profile}};
+  static_assert(std::variant_size_v<TerrainFeature::Shape> == 6);
+  for (const auto& [feature, kind] : made) {
+    EXPECT_EQ(feature.kind(), kind);
+    const TerrainFeature features[] = {TerrainFeature::flat(1.0), feature, TerrainFeature::flat(1.0)};
     auto t = Terrain::from_features(features);
-    ASSERT_FALSE(t.ok()) << "kind " << kind << " was accepted";
+    ASSERT_FALSE(t.ok()) << to_string(kind) << " was accepted";
     EXPECT_EQ(t.error().kind, ErrorKind::invalid_argument);
     EXPECT_NE(t.error().field.find("terrain feature 2"), std::string::npos) << t.error().field;
-    EXPECT_NE(t.error().message.find("terrain feature 2"), std::string::npos) << t.error().message;
-    EXPECT_NE(t.error().message.find("kind"), std::string::npos) << t.error().message;
-    EXPECT_NE(t.error().message.find(std::to_string(kind)), std::string::npos) << t.error().message;
+    const std::string named = std::string("terrain feature 2 (") + to_string(kind) + ")";
+    EXPECT_NE(t.error().message.find(named), std::string::npos) << t.error().message;
   }
 }
 

@@ -60,11 +60,10 @@ class CourseGenerator {
 
   void add(Course& c, const TerrainFeature& f, const std::string& what) {
     c.features.push_back(f);
-    if (f.kind == TerrainFeature::Kind::flat || f.kind == TerrainFeature::Kind::block ||
-        f.kind == TerrainFeature::Kind::gap) {
-      c.length += f.length;
-    }
-    if (f.kind == TerrainFeature::Kind::stairs) c.length += f.count * f.tread;
+    if (auto* flat = f.as<TerrainFeature::Flat>()) c.length += flat->length;
+    if (auto* block = f.as<TerrainFeature::Block>()) c.length += block->length;
+    if (auto* gap = f.as<TerrainFeature::Gap>()) c.length += gap->length;
+    if (auto* stairs = f.as<TerrainFeature::Stairs>()) c.length += stairs->count * stairs->tread;
     if (!what.empty()) c.description += (c.description.empty() ? "" : ", ") + what;
   }
 

@@ -22,7 +22,7 @@ void expect_rows_reach_their_own_members(std::span<const Field<S>> table) {
     EXPECT_TRUE(names.insert(row.name).second) << "two rows named " << row.name;
     EXPECT_TRUE(attributes.insert(row.attribute).second) << "two rows with attribute " << row.attribute;
     EXPECT_FALSE(std::string(row.doc).empty()) << row.name;
-    EXPECT_EQ(row.kind == Kind::choice, !row.choices.empty()) << row.name;
+    EXPECT_EQ(row.kind == FieldKind::choice, !row.choices.empty()) << row.name;
     S changed{};
     row.member.set(changed, row.member.get(changed) == 0 ? 1 : 0);
     for (const Field<S>& other : table) {
@@ -51,7 +51,7 @@ template <class S>
 void expect_ranges_enforced(std::span<const Field<S>> table,
                             const std::function<std::string(const S&)>& refusal, const std::string& prefix) {
   for (const Field<S>& row : table) {
-    if (row.kind != Kind::number && row.kind != Kind::integer) continue;
+    if (row.kind != FieldKind::number && row.kind != FieldKind::integer) continue;
     const Range range = effective_range(row, S{});
     const auto refused_as = [&](double value) {
       S s{};
@@ -59,7 +59,7 @@ void expect_ranges_enforced(std::span<const Field<S>> table,
       return refusal(s);
     };
     const std::string field = prefix + row.name;
-    const bool whole = row.kind == Kind::integer;
+    const bool whole = row.kind == FieldKind::integer;
     for (const auto& [bound, outward] : {std::pair{range.min, -1.0}, std::pair{range.max, 1.0}}) {
       if (!std::isfinite(bound.value)) continue;
       const double step = whole ? 1 : 1e-9 * std::max(1.0, std::abs(bound.value));

@@ -83,9 +83,9 @@ void expect_read(const std::string& element, const Field<S>& row, const std::str
 template <class S>
 void expect_ranges_hold(const std::string& element, std::span<const Field<S>> table) {
   for (const Field<S>& row : table) {
-    if (row.kind != Kind::number && row.kind != Kind::integer) continue;
+    if (row.kind != FieldKind::number && row.kind != FieldKind::integer) continue;
     const Range range = effective_range(row, S{});
-    const bool whole = row.kind == Kind::integer;
+    const bool whole = row.kind == FieldKind::integer;
     const auto check_end = [&](Bound bound, double outward) {
       if (!std::isfinite(bound.value)) return;
       const double end = to_file_units(row.unit, bound.value);
@@ -148,12 +148,12 @@ void expect_round_trip(std::span<const Field<S>> table, S World::*part) {
     world.route = {2, 8};
     const S defaults{};
     double value = row.member.get(defaults);
-    if (row.kind == Kind::choice || row.kind == Kind::flag) {
+    if (row.kind == FieldKind::choice || row.kind == FieldKind::flag) {
       value = value == 0 ? 1 : 0;
     } else {
       const Range range = effective_range(row, defaults);
       const double toward = std::isfinite(range.max.value) ? range.max.value : value + 1;
-      value = row.kind == Kind::integer ? std::floor((value + toward) / 2 + 0.5) : (value + toward) / 2;
+      value = row.kind == FieldKind::integer ? std::floor((value + toward) / 2 + 0.5) : (value + toward) / 2;
       if (value == row.member.get(defaults)) value = range.min.value;
     }
     if (value == row.member.get(defaults))

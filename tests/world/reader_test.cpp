@@ -93,18 +93,18 @@ TEST(WorldReader, ReadsEveryField) {
   EXPECT_DOUBLE_EQ(w.start_height, 0.5);
   EXPECT_DOUBLE_EQ(w.width, 2);
   ASSERT_EQ(w.features.size(), 7u);
-  EXPECT_EQ(w.features[1].kind, TerrainFeature::Kind::stairs);
-  EXPECT_EQ(w.features[1].count, 3);
-  EXPECT_DOUBLE_EQ(w.features[1].rise, 0.17);
-  EXPECT_DOUBLE_EQ(w.features[1].tread, 0.35);
-  EXPECT_EQ(w.features[3].kind, TerrainFeature::Kind::step);
-  EXPECT_DOUBLE_EQ(w.features[3].rise, -0.3);
-  EXPECT_EQ(w.features[4].kind, TerrainFeature::Kind::block);
-  EXPECT_DOUBLE_EQ(w.features[4].height, 0.15);
-  EXPECT_EQ(w.features[5].kind, TerrainFeature::Kind::gap);
-  ASSERT_EQ(w.features[6].points.size(), 4u);
-  EXPECT_DOUBLE_EQ(w.features[6].points[2].x, 1);
-  EXPECT_DOUBLE_EQ(w.features[6].points[2].y, 0.2);
+  EXPECT_EQ(w.features[1].kind(), TerrainFeature::Kind::stairs);
+  EXPECT_EQ(w.features[1], TerrainFeature::stairs(3, 0.17, 0.35));
+  EXPECT_EQ(w.features[3].kind(), TerrainFeature::Kind::step);
+  EXPECT_EQ(w.features[3], TerrainFeature::step(-0.3));
+  EXPECT_EQ(w.features[4].kind(), TerrainFeature::Kind::block);
+  EXPECT_EQ(w.features[4], TerrainFeature::block(0.1, 0.15));
+  EXPECT_EQ(w.features[5].kind(), TerrainFeature::Kind::gap);
+  const auto* profile = w.features[6].as<TerrainFeature::Profile>();
+  ASSERT_NE(profile, nullptr);
+  ASSERT_EQ(profile->points.size(), 4u);
+  EXPECT_DOUBLE_EQ(profile->points[2].x, 1);
+  EXPECT_DOUBLE_EQ(profile->points[2].y, 0.2);
   EXPECT_DOUBLE_EQ(w.route.from, -0.6);
   EXPECT_DOUBLE_EQ(w.route.to, 5.5);
   ASSERT_EQ(w.inputs.size(), 2u);
@@ -180,10 +180,8 @@ TEST(WorldWriter, RoundTripsEveryField) {
   EXPECT_EQ(a.width, b.width);
   ASSERT_EQ(a.features.size(), b.features.size());
   for (std::size_t i = 0; i < a.features.size(); ++i) {
-    EXPECT_EQ(a.features[i].kind, b.features[i].kind);
-    EXPECT_EQ(a.features[i].length, b.features[i].length);
-    EXPECT_EQ(a.features[i].rise, b.features[i].rise);
-    EXPECT_EQ(a.features[i].points.size(), b.features[i].points.size());
+    EXPECT_EQ(a.features[i].kind(), b.features[i].kind());
+    EXPECT_EQ(a.features[i], b.features[i]);
   }
   EXPECT_EQ(a.route.to, b.route.to);
   ASSERT_EQ(b.inputs.size(), 2u);

@@ -15,7 +15,7 @@ namespace {
 TEST(ExportFields, RangesAreTheOnesValidateEnforces) {
   ASSERT_TRUE(validate(SceneOptions{}).ok());
   for (const auto& row : scene_option_fields) {
-    if (row.kind != Kind::number) continue;
+    if (row.kind != FieldKind::number) continue;
     ASSERT_TRUE(std::isfinite(row.min.value) && std::isfinite(row.max.value)) << row.name;
     const auto accepted = [&](double value) {
       SceneOptions options;
@@ -52,7 +52,7 @@ TEST(ExportFields, EveryRowReachesItsOwnMember) {
     EXPECT_TRUE(attributes.insert(row.attribute).second) << row.attribute;
     EXPECT_FALSE(std::string(row.doc).empty()) << row.name;
     SceneOptions options;
-    if (row.kind == Kind::text) {
+    if (row.kind == FieldKind::text) {
       row.member.set_text(options, "changed");
       EXPECT_EQ(row.member.text(options), "changed");
     } else {
@@ -61,8 +61,9 @@ TEST(ExportFields, EveryRowReachesItsOwnMember) {
     // Exactly this row's member changed.
     for (const auto& other : scene_option_fields) {
       const SceneOptions defaults;
-      const bool same = other.kind == Kind::text ? other.member.text(options) == other.member.text(defaults)
-                                                 : other.member.get(options) == other.member.get(defaults);
+      const bool same = other.kind == FieldKind::text
+                            ? other.member.text(options) == other.member.text(defaults)
+                            : other.member.get(options) == other.member.get(defaults);
       EXPECT_EQ(same, &other != &row) << row.name << " changed " << other.name;
     }
   }

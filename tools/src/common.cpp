@@ -58,7 +58,7 @@ std::optional<double> parse_number(const std::string& text) {
 // The row's value for `text` (file units, as the command line takes them), in engine units, or why not.
 template <class S>
 std::variant<double, std::string> value_of(const Field<S>& row, const std::string& text) {
-  if (row.kind == Kind::choice) {
+  if (row.kind == FieldKind::choice) {
     if (auto value = choice_value(row, text)) return *value;
     return "'" + text + "' is not one of " + choices_text(row.choices);
   }
@@ -67,7 +67,7 @@ std::variant<double, std::string> value_of(const Field<S>& row, const std::strin
   Range range{row.min, row.max};
   if (row.zero_name) range.min = closed_bound(1);
   const double value = number ? from_file_units(row.unit, *number) : std::nan("");
-  const bool whole = row.kind != Kind::integer || std::floor(value) == value;
+  const bool whole = row.kind != FieldKind::integer || std::floor(value) == value;
   if (number && std::isfinite(value) && whole && range.contains(value)) return value;
   if (!number) return "'" + text + "' is not a number";
   const std::string word = row.zero_name ? std::string(" or ") + row.zero_name : "";
@@ -82,7 +82,7 @@ std::string help_text(const Field<S>& row, const std::string& defaults) {
   text[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(text[0])));
   const double value = row.member.get(S{});
   std::string default_text;
-  if (row.kind == Kind::choice) {
+  if (row.kind == FieldKind::choice) {
     default_text = choice_name(row, value);
   } else {
     text += "; " + range_doc(row);
@@ -95,8 +95,8 @@ std::string help_text(const Field<S>& row, const std::string& defaults) {
 // "NUMBER", "INT", "{paper,optimal}" in --help.
 template <class S>
 std::string type_name(const Field<S>& row) {
-  if (row.kind == Kind::number) return "NUMBER";
-  if (row.kind != Kind::choice) return "INT";
+  if (row.kind == FieldKind::number) return "NUMBER";
+  if (row.kind != FieldKind::choice) return "INT";
   return "{" + choices_text(row.choices, ",") + "}";
 }
 

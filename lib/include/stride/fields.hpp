@@ -67,7 +67,7 @@ double from_file_units(Unit unit, double file_value);
 
 // What a field holds: a number (double), a whole number (int, std::size_t), one of named values (an enum:
 // `choices` names them in the enum's order), a flag (bool) or a text (std::string).
-enum class Kind { number, integer, choice, flag, text };
+enum class FieldKind { number, integer, choice, flag, text };
 
 struct Bound {
   double value = 0;
@@ -176,13 +176,13 @@ struct Field {
   const char* name = "";       // the C++ name, in engine messages ("body.thigh"): "hip_min" for hip.min
   const char* attribute = "";  // the world-file attribute ("ankleHeight")
   Member<S> member{};
-  Kind kind = Kind::number;
+  FieldKind kind = FieldKind::number;
   Unit unit = Unit::none;
   Bound min = no_lower_bound, max = no_upper_bound;  // in engine units
   Rule<S> rule{};
   const char* doc = "";                    // one line, what the field is
-  std::span<const char* const> choices{};  // Kind::choice: the names of the enum's values, in order
-  const char* zero_name = nullptr;         // Kind::integer: 0 is written as this word ("auto")
+  std::span<const char* const> choices{};  // FieldKind::choice: the names of the enum's values, in order
+  const char* zero_name = nullptr;         // FieldKind::integer: 0 is written as this word ("auto")
 };
 
 // The range a value of the row must be in, given the struct's other fields (constant bounds and the rule,
@@ -223,11 +223,11 @@ struct BrokenField {
 
 template <class S>
 std::optional<BrokenField<S>> check_field(const Field<S>& row, const S& s) {
-  if (row.kind == Kind::text || row.kind == Kind::flag) return std::nullopt;
+  if (row.kind == FieldKind::text || row.kind == FieldKind::flag) return std::nullopt;
   const double value = row.member.get(s);
   Range range = effective_range(row, s);
-  if (row.kind == Kind::choice) range = {closed_bound(0), closed_bound(double(row.choices.size()) - 1)};
-  const bool whole = row.kind == Kind::number || std::floor(value) == value;
+  if (row.kind == FieldKind::choice) range = {closed_bound(0), closed_bound(double(row.choices.size()) - 1)};
+  const bool whole = row.kind == FieldKind::number || std::floor(value) == value;
   if (std::isfinite(value) && whole && range.contains(value)) return std::nullopt;
   return BrokenField<S>{&row, value, range};
 }
@@ -252,7 +252,7 @@ std::string message_number(double value);
 std::string range_text(const Range& range, Unit unit, bool in_file_units);
 // What is wrong with a value of a field of `kind`: "must be a finite number", "is 3 m; it must be in [0.1,
 // 2] m", "is 1.5; it must be a whole number in [0, 6]", "is 7; it must be one of paper, optimal".
-std::string what_is_wrong(Kind kind, Unit unit, std::span<const char* const> choices, double value,
+std::string what_is_wrong(FieldKind kind, Unit unit, std::span<const char* const> choices, double value,
                           const Range& range, bool in_file_units);
 template <class S>
 std::string what_is_wrong(const BrokenField<S>& b, bool in_file_units) {
@@ -263,7 +263,7 @@ std::string what_is_wrong(const BrokenField<S>& b, bool in_file_units) {
 // m", "must be 0 deg", "in [1, 6] or auto", "at least 0.1 m, at most 1.6 leg length"; "" for other kinds.
 template <class S>
 std::string range_doc(const Field<S>& row) {
-  if (row.kind != Kind::number && row.kind != Kind::integer) return "";
+  if (row.kind != FieldKind::number && row.kind != FieldKind::integer) return "";
   Range range{row.min, row.max};
   if (row.zero_name) range.min = closed_bound(1);
   const bool point = range.min.value == range.max.value;
@@ -469,13 +469,13 @@ inline constexpr Field<PlannerSettings> planner_fields[] = {
     {.name = "search",
      .attribute = "search",
      .member = member<&PlannerSettings::search>,
-     .kind = Kind::choice,
+     .kind = FieldKind::choice,
      .doc = "paper (the paper's depth-first look-ahead) or optimal (least cost over the route)",
      .choices = search_names},
     {.name = "lookahead",
      .attribute = "lookahead",
      .member = member<&PlannerSettings::lookahead>,
-     .kind = Kind::integer,
+     .kind = FieldKind::integer,
      .unit = Unit::count,
      .min = closed_bound(0),
      .max = closed_bound(6),
@@ -491,7 +491,7 @@ inline constexpr Field<PlannerSettings> planner_fields[] = {
     {.name = "node_budget",
      .attribute = "nodeBudget",
      .member = member<&PlannerSettings::node_budget>,
-     .kind = Kind::integer,
+     .kind = FieldKind::integer,
      .unit = Unit::count,
      .min = closed_bound(1),
      .doc = "search nodes per planning call"},
@@ -505,12 +505,12 @@ inline constexpr Field<PlannerSettings> planner_fields[] = {
     {.name = "reuse_feasibility",
      .attribute = "reuseFeasibility",
      .member = member<&PlannerSettings::reuse_feasibility>,
-     .kind = Kind::flag,
+     .kind = FieldKind::flag,
      .doc = "keep each step's feasibility once computed (false: the paper's plain search; same plans)"},
     {.name = "stair_stride",
      .attribute = "stairStride",
      .member = member<&PlannerSettings::stair_stride>,
-     .kind = Kind::integer,
+     .kind = FieldKind::integer,
      .unit = Unit::count,
      .min = closed_bound(1),
      .max = closed_bound(2),
@@ -569,7 +569,7 @@ inline constexpr Field<WalkOptions> walk_fields[] = {
     {.name = "gait",
      .attribute = "gait",
      .member = member<&WalkOptions::gait>,
-     .kind = Kind::choice,
+     .kind = FieldKind::choice,
      .doc =
          "human (the determinants of gait: pelvis rotation, list and shift) or paper (the paper's keyframes)",
      .choices = gait_names},

@@ -11,6 +11,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "stride/result.hpp"
@@ -20,32 +21,62 @@ namespace stride {
 // How far below the surrounding ground a gap's floor is, m. Deep enough that no swing curve touches it.
 inline constexpr double gap_depth = 1.0;
 
-// One piece of a terrain description, in order along the walk. Each kind reads only its own fields:
-//   flat    length L                         level ground
-//   step    rise R                           a vertical jump of R (negative: down), no length
-//   stairs  count N, rise R, tread T         N risers of R each followed by a tread of T (negative R: down)
-//   block   length L, height H               an obstacle L long and H high standing on the ground, then
-//                                            ground again
-//   gap     length L                         L of no support at the current height
-//   profile points (x h pairs)               explicit points relative to where the feature starts; x must not
-//                                            decrease; two points at the same x make a vertical jump
+// One piece of a terrain description, in order along the walk: one type per kind, each with only its own
+// fields (m; heights and x relative to where the feature starts):
+//   Flat     length L                         level ground
+//   Step     rise R                           a vertical jump of R (negative: down), no length
+//   Stairs   count N, rise R, tread T         N risers of R each followed by a tread of T (negative R: down)
+//   Block    length L, height H               an obstacle L long and H high standing on the ground, then
+//                                             ground again
+//   Gap      length L                         L of no support at the current height
+//   Profile  points (x h pairs)               explicit points relative to where the feature starts; x must
+//                                             not decrease; two points at the same x make a vertical jump
 struct TerrainFeature {
-  enum class Kind { flat, step, stairs, block, gap, profile };
-  Kind kind = Kind::flat;
-  double length = 0;               // m (flat, block, gap)
-  double rise = 0;                 // m (step, stairs)
-  double tread = 0;                // m (stairs)
-  double height = 0;               // m (block)
-  int count = 0;                   // (stairs)
-  std::vector<glm::dvec2> points;  // (profile) x forward, z up, relative to the feature's start, m
+  struct Flat {
+    double length = 0;
+    bool operator==(const Flat&) const = default;
+  };
+  struct Step {
+    double rise = 0;
+    bool operator==(const Step&) const = default;
+  };
+  struct Stairs {
+    int count = 0;
+    double rise = 0, tread = 0;
+    bool operator==(const Stairs&) const = default;
+  };
+  struct Block {
+    double length = 0, height = 0;
+    bool operator==(const Block&) const = default;
+  };
+  struct Gap {
+    double length = 0;
+    bool operator==(const Gap&) const = default;
+  };
+  struct Profile {
+    std::vector<glm::dvec2> points;  // x forward, z up, relative to the feature's start, m
+    bool operator==(const Profile&) const = default;
+  };
+  using Shape = std::variant<Flat, Step, Stairs, Block, Gap, Profile>;
+  enum class Kind { flat, step, stairs, block, gap, profile };  // Shape's alternatives, in order
 
-  // Shorthands that fill in one kind's fields. They check nothing: Terrain::from_features does.
-  static TerrainFeature flat(double length);
-  static TerrainFeature step(double rise);
-  static TerrainFeature stairs(int count, double rise, double tread);
-  static TerrainFeature block(double length, double height);
-  static TerrainFeature gap(double length);
-  static TerrainFeature profile(std::vector<glm::dvec2> points);
+  Shape shape;
+
+  Kind kind() const { return static_cast<Kind>(shape.index()); }
+  // The kind's fields, or null when the feature is of another kind: `if (auto* s = f.as<Stairs>())`.
+  template <class K>
+  const K* as() const {
+    return std::get_if<K>(&shape);
+  }
+
+  // The one way features are made (tools, the world reader, tests). They check nothing:
+  // Terrain::from_features does.
+  static TerrainFeature flat(double length) { return {Flat{length}}; }
+  static TerrainFeature step(double rise) { return {Step{rise}}; }
+  static TerrainFeature stairs(int count, double rise, double tread) { return {Stairs{count, rise, tread}}; }
+  static TerrainFeature block(double length, double height) { return {Block{length, height}}; }
+  static TerrainFeature gap(double length) { return {Gap{length}}; }
+  static TerrainFeature profile(std::vector<glm::dvec2> points) { return {Profile{std::move(points)}}; }
 
   bool operator==(const TerrainFeature&) const = default;
 };
@@ -71,8 +102,7 @@ inline constexpr double max_terrain_extent = 100000.0;  // m, in x and in |z|
 class Terrain {
  public:
   // Builds the profile from features laid end to end from (start_x, start_height). Fails with
-  // ErrorKind::invalid_argument, naming the feature (1-based) and field, on a kind that is none of Kind's
-  // values, a value that is not finite ("not a finite number") or beyond max_terrain_extent ("out of
+  // ErrorKind::invalid_argument, naming the feature (1-based) and field, on a value that is not finite ("not a finite number") or beyond max_terrain_extent ("out of
   // range"), a negative or zero length where one is needed, a stairs count below 1, a block height <= 0,
   // profile points whose x decreases, an empty list, or more than the limits above; a start_x or
   // start_height that is not finite or out of range is named as such.

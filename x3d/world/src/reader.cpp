@@ -279,10 +279,10 @@ void read_field(ElementReader& r, const Field<S>& row, S& settings) {
   const std::string_view value = trim(*text);
   double number = row.member.get ? row.member.get(settings) : 0;
   switch (row.kind) {
-    case Kind::number:
+    case FieldKind::number:
       if (auto v = r.parse_number(row.attribute, *text)) number = from_file_units(row.unit, *v);
       break;
-    case Kind::integer:
+    case FieldKind::integer:
       if (row.zero_name && value == row.zero_name) {
         number = 0;
       } else {
@@ -290,13 +290,13 @@ void read_field(ElementReader& r, const Field<S>& row, S& settings) {
                      row.max.value, number);
       }
       break;
-    case Kind::choice:
+    case FieldKind::choice:
       number = choice_value(row, value).value_or(number);
       break;
-    case Kind::flag:
+    case FieldKind::flag:
       number = value == "true" || value == "1";
       break;
-    case Kind::text:
+    case FieldKind::text:
       row.member.set_text(settings, *text);
       return;
   }

@@ -44,17 +44,17 @@ template <class S>
 std::string row_documentation(const Field<S>& row) {
   const S defaults{};
   std::string text = row.doc;
-  if (row.kind == Kind::number || row.kind == Kind::integer) text += "; " + range_doc(row);
+  if (row.kind == FieldKind::number || row.kind == FieldKind::integer) text += "; " + range_doc(row);
   const double value = row.member.get ? row.member.get(defaults) : 0;
-  if (row.kind == Kind::choice) {
+  if (row.kind == FieldKind::choice) {
     text += std::string("; default ") + choice_name(row, value);
-  } else if (row.kind == Kind::flag) {
+  } else if (row.kind == FieldKind::flag) {
     text += std::string("; default ") + (value != 0 ? "true" : "false");
-  } else if (row.kind == Kind::integer && row.zero_name && value == 0) {
+  } else if (row.kind == FieldKind::integer && row.zero_name && value == 0) {
     text += std::string("; default ") + row.zero_name;
-  } else if (row.kind == Kind::integer) {
+  } else if (row.kind == FieldKind::integer) {
     text += ", default " + std::to_string(static_cast<long long>(value));
-  } else if (row.kind != Kind::text) {
+  } else if (row.kind != FieldKind::text) {
     text += ", default " + message_number(to_file_units(row.unit, value));
   }
   return text;
@@ -78,12 +78,12 @@ template <class S>
 std::string attribute(const Field<S>& row, const std::string& indent) {
   const std::string head = indent + "<xs:attribute name=\"" + row.attribute + "\"";
   const std::string doc = documentation(row_documentation(row));
-  if (row.kind == Kind::number) return head + " type=\"number\">" + doc + "</xs:attribute>\n";
-  if (row.kind == Kind::flag) return head + " type=\"xs:boolean\">" + doc + "</xs:attribute>\n";
-  if (row.kind == Kind::text) return head + " type=\"xs:string\">" + doc + "</xs:attribute>\n";
+  if (row.kind == FieldKind::number) return head + " type=\"number\">" + doc + "</xs:attribute>\n";
+  if (row.kind == FieldKind::flag) return head + " type=\"xs:boolean\">" + doc + "</xs:attribute>\n";
+  if (row.kind == FieldKind::text) return head + " type=\"xs:string\">" + doc + "</xs:attribute>\n";
   const std::string in = indent + "  ";
   std::string type;
-  if (row.kind == Kind::choice) {
+  if (row.kind == FieldKind::choice) {
     type = in + "<xs:simpleType>\n" + in + "  <xs:restriction base=\"xs:string\">\n";
     for (const char* name : row.choices) type += in + "    <xs:enumeration value=\"" + name + "\"/>\n";
     type += in + "  </xs:restriction>\n" + in + "</xs:simpleType>\n";

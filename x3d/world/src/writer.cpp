@@ -82,18 +82,18 @@ std::string integer_text(double value) {
 template <class S>
 std::string field_text(const Field<S>& row, double value) {
   switch (row.kind) {
-    case Kind::number:
+    case FieldKind::number:
       return row.unit == Unit::radian || row.unit == Unit::radian_per_second ? format_degrees(value)
                                                                              : format_number(value);
-    case Kind::integer:
+    case FieldKind::integer:
       return row.zero_name && value == 0 ? std::string(row.zero_name) : integer_text(value);
-    case Kind::choice: {
+    case FieldKind::choice: {
       const char* name = choice_name(row, value);
       return name ? name : integer_text(value);
     }
-    case Kind::flag:
+    case FieldKind::flag:
       return value != 0 ? "true" : "false";
-    case Kind::text:
+    case FieldKind::text:
       break;
   }
   return "";
@@ -105,7 +105,7 @@ Attributes changed_fields(std::span<const Field<S>> table, const S& settings) {
   const S defaults{};
   Attributes attributes;
   for (const Field<S>& row : table) {
-    if (row.kind == Kind::text) {
+    if (row.kind == FieldKind::text) {
       if (row.member.text(settings) != row.member.text(defaults))
         attributes.add(row.attribute, escape(row.member.text(settings)));
     } else if (const double value = row.member.get(settings); value != row.member.get(defaults)) {
@@ -126,35 +126,29 @@ void write_planner(std::ostream& out, const PlannerSettings& settings) {
   }
 }
 
-// One terrain feature as its element, on one line.
-void write_feature(std::ostream& out, const TerrainFeature& f) {
-  switch (f.kind) {
-    case TerrainFeature::Kind::flat:
-      out << "<flat length=\"" << format_number(f.length) << "\"/>";
-      break;
-    case TerrainFeature::Kind::step:
-      out << "<step rise=\"" << format_number(f.rise) << "\"/>";
-      break;
-    case TerrainFeature::Kind::stairs:
-      out << "<stairs count=\"" << f.count << "\" rise=\"" << format_number(f.rise) << "\" tread=\""
-          << format_number(f.tread) << "\"/>";
-      break;
-    case TerrainFeature::Kind::block:
-      out << "<block length=\"" << format_number(f.length) << "\" height=\"" << format_number(f.height)
-          << "\"/>";
-      break;
-    case TerrainFeature::Kind::gap:
-      out << "<gap length=\"" << format_number(f.length) << "\"/>";
-      break;
-    case TerrainFeature::Kind::profile: {
-      out << "<profile points=\"";
-      for (std::size_t i = 0; i < f.points.size(); ++i) {
-        out << (i ? "  " : "") << format_number(f.points[i].x) << ' ' << format_number(f.points[i].y);
-      }
-      out << "\"/>";
-      break;
-    }
+// Each terrain feature kind as its element, on one line.
+std::string element(const TerrainFeature::Flat& f) {
+  return "<flat length=\"" + format_number(f.length) + "\"/>";
+}
+std::string element(const TerrainFeature::Step& f) {
+  return "<step rise=\"" + format_number(f.rise) + "\"/>";
+}
+std::string element(const TerrainFeature::Stairs& f) {
+  return "<stairs count=\"" + std::to_string(f.count) + "\" rise=\"" + format_number(f.rise) + "\" tread=\"" +
+         format_number(f.tread) + "\"/>";
+}
+std::string element(const TerrainFeature::Block& f) {
+  return "<block length=\"" + format_number(f.length) + "\" height=\"" + format_number(f.height) + "\"/>";
+}
+std::string element(const TerrainFeature::Gap& f) {
+  return "<gap length=\"" + format_number(f.length) + "\"/>";
+}
+std::string element(const TerrainFeature::Profile& f) {
+  std::string text = "<profile points=\"";
+  for (std::size_t i = 0; i < f.points.size(); ++i) {
+    text += (i ? "  " : "") + format_number(f.points[i].x) + ' ' + format_number(f.points[i].y);
   }
+  return text + "\"/>";
 }
 
 }  // namespace
@@ -176,9 +170,7 @@ std::string write_world(const World& world) {
   terrain.number_if("width", world.width, World{}.width);
   out << "  <terrain" << terrain.text() << ">\n";
   for (const TerrainFeature& f : world.features) {
-    out << "    ";
-    write_feature(out, f);
-    out << '\n';
+    out << "    " << std::visit([](const auto& kind) { return element(kind); }, f.shape) << '\n';
   }
   out << "  </terrain>\n";
   out << "  <route from=\"" << format_number(world.route.from) << "\" to=\"" << format_number(world.route.to)
