@@ -81,7 +81,8 @@ TEST(Export, EachFormatStartsAsItShould) {
     EXPECT_EQ(out.str().rfind(start, 0), 0u) << to_string(format);
     EXPECT_EQ(stats.bytes, out.str().size());
     EXPECT_GT(stats.frames, 10u);
-    EXPECT_EQ(stats.keys_per_interpolator.size(), 11u);  // root + hips, knees, ankles, shoulders, elbows
+    // root + pelvis, trunk, hips, knees, ankles, toes, shoulders, elbows
+    EXPECT_EQ(stats.keys_per_interpolator.size(), 15u);
   }
   // X3DOM: no HAnim nodes, explicit closing tags; X_ITE: HAnim nodes.
   std::ostringstream x3dom, xite;

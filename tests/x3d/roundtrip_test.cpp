@@ -14,9 +14,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
+#include "stride/planner.hpp"
+#include "stride/skeleton.hpp"
+#include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
 #include "test_walks.hpp"
 #include "xml_support.hpp"
@@ -256,24 +261,40 @@ std::string export_x3d(const testing::Walk& w, const ExportOptions& options) {
   return out.str();
 }
 
-// Largest distance between the file's feet and the engine's over every frame.
-double worst_foot_error(const testing::Walk& w, const ParsedScene& s, const std::string& ankle_name) {
+// The names a version's file uses for the ankle and toe joints and the toe-tip site.
+struct FootNames {
+  std::string ankle, toe, tip;
+};
+FootNames foot_names(const std::string& version) {
+  if (version == "4.0") return {"talocrural", "metatarsophalangeal_2", "tarsal_distal_phalanx_2_tip"};
+  return {"ankle", "metatarsal", "forefoot_tip"};
+}
+
+// Largest distance between the file's feet (heel and toe-tip sites, ankle and toe joint centres) and the
+// engine's 3D pose (skeleton_points, mapped to the scene: engine x -> scene z, y -> x, z -> y) over every
+// frame, or at `samples` evenly spaced times when it is not 0.
+double worst_foot_error(const testing::Walk& w, const ParsedScene& s, const std::string& version,
+                        std::size_t every = 1) {
   double worst = 0;
   const Body& body = w.motion.body;
-  for (const Frame& frame : w.motion.frames) {
+  const FootNames names = foot_names(version);
+  for (std::size_t k = 0; k < w.motion.frames.size(); k += every) {
+    const Frame& frame = w.motion.frames[k];
     std::map<std::string, Vec> joints;
     const auto sites = site_positions(s, frame.time / s.cycle, &joints);
+    const SkeletonPoints engine = skeleton_points(body, skeleton_pose(body, frame));
     for (const Foot foot : {Foot::left, Foot::right}) {
-      const LegPoints p = frame_leg(body, frame, foot);
-      const double x = (foot == Foot::left ? 1 : -1) * body.geometry.hip_width / 2;
+      const LegPoints3& p = engine.leg(foot);
       const std::string side = foot == Foot::left ? "l_" : "r_";
-      auto scene = [&](glm::dvec2 e) { return Vec{x, e.y, e.x}; };
+      auto scene = [&](glm::dvec3 e) { return Vec{e.y, e.z, e.x}; };
       const double heel = length(sites.at(side + "calcaneus_posterior_pt") - scene(p.heel));
-      const double toe = length(sites.at(side + "tarsal_distal_phalanx_2_tip") - scene(p.toe));
-      const double ankle = length(joints.at(side + ankle_name) - scene(p.ankle));
-      worst = std::max({worst, heel, toe, ankle});
-      if (std::getenv("STRIDE_DEBUG_ROUNDTRIP") && std::max({heel, toe, ankle}) > 0.002) {
-        std::printf("t %.4f %s heel %.4f toe %.4f ankle %.4f\n", frame.time, side.c_str(), heel, toe, ankle);
+      const double toe = length(sites.at(side + names.tip) - scene(p.toe));
+      const double ankle = length(joints.at(side + names.ankle) - scene(p.ankle));
+      const double ball = length(joints.at(side + names.toe) - scene(p.ball));
+      worst = std::max({worst, heel, toe, ankle, ball});
+      if (std::getenv("STRIDE_DEBUG_ROUNDTRIP") && std::max({heel, toe, ankle, ball}) > 0.002) {
+        std::printf("t %.4f %s heel %.4f toe %.4f ankle %.4f ball %.4f\n", frame.time, side.c_str(), heel,
+                    toe, ankle, ball);
       }
     }
   }
@@ -289,10 +310,11 @@ TEST_P(RoundTrip, FeetMatchTheEngineWithKeyReduction) {
     ExportOptions options;
     options.x3d_version = *x3d_version_from_string(version);
     const ParsedScene s = parse_scene(export_x3d(w, options));
-    ASSERT_EQ(s.joints.size(), 18u);
+    // 3.3: the 18 moving joints; 4.0: HAnim 2.0's hierarchy filled in (feet, spine, clavicles).
+    ASSERT_EQ(s.joints.size(), version == "3.3" ? 18u : 55u);
     ASSERT_EQ(s.sites.size(), 4u);
     EXPECT_NEAR(s.cycle, w.motion.duration, 1e-6);
-    EXPECT_LE(worst_foot_error(w, s, version == "3.3" ? "ankle" : "talocrural"), 0.002);
+    EXPECT_LE(worst_foot_error(w, s, version), 0.002);
   }
 }
 
@@ -302,7 +324,7 @@ TEST_P(RoundTrip, FeetMatchTheEngineExactlyWithoutReduction) {
   options.reduce_keys = false;
   const ParsedScene s = parse_scene(export_x3d(w, options));
   // Only the text rounding of the numbers remains (1e-5 m, 1e-6 rad).
-  EXPECT_LE(worst_foot_error(w, s, "ankle"), 5e-5);
+  EXPECT_LE(worst_foot_error(w, s, "3.3"), 5e-5);
 }
 
 TEST_P(RoundTrip, ReducedJointsStayWithinTheirBoundAndKeysAreSound) {
@@ -349,7 +371,39 @@ TEST_P(RoundTrip, ReducedJointsStayWithinTheirBoundAndKeysAreSound) {
   EXPECT_LT(reduced_keys * 10, full_keys * 9) << "key reduction should drop at least a tenth of the keys";
 }
 
-INSTANTIATE_TEST_SUITE_P(Walks, RoundTrip, ::testing::Values("flat", "stairs_up", "stairs_down"));
+INSTANTIATE_TEST_SUITE_P(Walks, RoundTrip,
+                         ::testing::Values("flat", "stairs_up", "stairs_down", "flat_paper",
+                                           "stairs_up_paper", "stairs_down_paper"));
+
+// The human gait's pose shows in the file: the pelvis turns, lists and shifts, so the hips move across the
+// walk and the feet land inside the hips' lines; the paper gait's pelvis stays level and square.
+TEST(RoundTripGaits, TheHumanGaitsPelvisShowsAndThePapersDoesNot) {
+  for (const std::string name : {"flat", "flat_paper"}) {
+    SCOPED_TRACE(name);
+    STRIDE_MAKE_WALK(w, name);
+    ExportOptions options;
+    options.reduce_keys = false;
+    const ParsedScene s = parse_scene(export_x3d(w, options));
+    double hip_across = 0, foot_across = 1, hip_height_swing = 0;
+    for (const Frame& frame : w.motion.frames) {
+      std::map<std::string, Vec> joints;
+      site_positions(s, frame.time / s.cycle, &joints);
+      const Vec l = joints.at("l_hip"), r = joints.at("r_hip");
+      hip_across = std::max(hip_across, std::abs(0.5 * (l.x + r.x)));      // sideways shift of the pelvis
+      hip_height_swing = std::max(hip_height_swing, std::abs(l.y - r.y));  // list
+      foot_across = std::min(foot_across, std::abs(joints.at("l_ankle").x - joints.at("r_ankle").x));
+    }
+    if (name == "flat") {
+      EXPECT_GT(hip_across, 0.01);
+      EXPECT_GT(hip_height_swing, 0.005);
+      EXPECT_LT(foot_across, w.motion.body.geometry.hip_width - 0.02);
+    } else {
+      EXPECT_LT(hip_across, 1e-5);
+      EXPECT_LT(hip_height_swing, 1e-5);
+      EXPECT_NEAR(foot_across, w.motion.body.geometry.hip_width, 1e-5);
+    }
+  }
+}
 
 // The sign conventions, one joint at a time, on a hand-made frame: each engine angle alone moves the foot the
 // way body.hpp says (hip flexion: the foot goes forward; knee flexion: the foot goes back and up;
@@ -376,10 +430,10 @@ TEST(RoundTripSigns, EachJointTurnsTheWayTheEngineSays) {
   ASSERT_TRUE(write_scene(out, terrain, motion, Format::x3d, options).ok());
   const ParsedScene s = parse_scene(out.str());
   testing::Walk w{"signs", terrain, motion};
-  EXPECT_LE(worst_foot_error(w, s, "ankle"), 5e-5);
+  EXPECT_LE(worst_foot_error(w, s, "3.3"), 5e-5);
   const auto rest = site_positions(s, 0.0, nullptr), hip = site_positions(s, 1.0 / 3, nullptr),
              knee = site_positions(s, 2.0 / 3, nullptr), ankle = site_positions(s, 1.0, nullptr);
-  const std::string toe = "l_tarsal_distal_phalanx_2_tip";
+  const std::string toe = "l_forefoot_tip";
   EXPECT_GT(hip.at(toe).z, rest.at(toe).z + 0.1);  // hip flexion: forward (+Z)
   const std::string heel = "l_calcaneus_posterior_pt";
   EXPECT_LT(knee.at(heel).z, rest.at(heel).z - 0.1);   // knee flexion: the foot goes back
@@ -387,6 +441,109 @@ TEST(RoundTripSigns, EachJointTurnsTheWayTheEngineSays) {
   EXPECT_GT(ankle.at(toe).y, rest.at(toe).y + 0.04);   // dorsiflexion: toe up
   EXPECT_LT(ankle.at(heel).y, rest.at(heel).y);        // and heel down
   EXPECT_GT(rest.at(toe).x, 0);                        // left foot on +X
+}
+
+}  // namespace
+}  // namespace stride::x3d
+
+namespace stride::x3d {
+namespace {
+
+// The shipped worlds (worlds/*.xml) and two generated staircases (17 / 29 cm up and 15 / 30 cm down), each
+// walked in both gaits.
+struct WorldWalk {
+  std::string name;
+  std::optional<LoadedWorld> loaded;
+};
+std::vector<WorldWalk> round_trip_worlds() {
+  std::vector<WorldWalk> worlds;
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_dir() / "worlds")) {
+    if (entry.path().extension() == ".xml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    auto loaded = read_world_file(file.string());
+    worlds.push_back(
+        {file.stem().string(), loaded ? std::optional<LoadedWorld>(std::move(*loaded)) : std::nullopt});
+  }
+  for (const double rise : {0.17, -0.15}) {
+    World world;
+    world.name = rise > 0 ? "generated-up" : "generated-down";
+    const double tread = rise > 0 ? 0.29 : 0.30;
+    world.features = {TerrainFeature::flat(2), TerrainFeature::stairs(5, rise, tread),
+                      TerrainFeature::flat(2)};
+    world.route.from = 0.3;
+    world.route.to = 2 + 5 * tread + 1.5;
+    auto loaded = load_world(world);
+    worlds.push_back({world.name, loaded ? std::optional<LoadedWorld>(std::move(*loaded)) : std::nullopt});
+  }
+  return worlds;
+}
+
+// How much deeper than the engine's the file puts any heel, ball or toe into the terrain (sink), and how far
+// from the engine's a standing foot's heel, ball or toe is (stand: a foot that stays within it of the
+// engine's slides at most twice as much more than the engine's), m.
+struct FileFootChecks {
+  double sink = 0, stand = 0;
+};
+FileFootChecks file_foot_checks(const testing::Walk& w, const ParsedScene& s, const std::string& version) {
+  const FootNames names = foot_names(version);
+  const Body& body = w.motion.body;
+  FileFootChecks worst;
+  for (const Frame& frame : w.motion.frames) {
+    std::map<std::string, Vec> joints;
+    const auto sites = site_positions(s, frame.time / s.cycle, &joints);
+    const SkeletonPoints engine = skeleton_points(body, skeleton_pose(body, frame));
+    for (const Foot foot : {Foot::left, Foot::right}) {
+      const LegPoints3& p = engine.leg(foot);
+      const std::string side = foot == Foot::left ? "l_" : "r_";
+      const std::pair<Vec, glm::dvec3> points[] = {{sites.at(side + "calcaneus_posterior_pt"), p.heel},
+                                                   {sites.at(side + names.tip), p.toe},
+                                                   {joints.at(side + names.toe), p.ball}};
+      for (const auto& [file, want] : points) {
+        const double file_depth = -w.terrain.clearance({file.z, file.y});
+        const double engine_depth = -w.terrain.clearance({want.x, want.z});
+        worst.sink = std::max(worst.sink, file_depth - std::max(0.0, engine_depth));
+        if (frame.contact(foot) != Contact::none)
+          worst.stand = std::max(worst.stand, length(file - Vec{want.y, want.z, want.x}));
+      }
+    }
+  }
+  return worst;
+}
+
+TEST(RoundTripWorlds, FeetMatchTheEngineOnEveryShippedWorldAndGeneratedStairsInBothGaits) {
+  double worst_error = 0, worst_sink = 0, worst_stand = 0;
+  for (WorldWalk& world : round_trip_worlds()) {
+    SCOPED_TRACE(world.name);
+    ASSERT_TRUE(world.loaded) << "the world does not load";
+    const World& wf = world.loaded->world();
+    for (const Gait gait : {Gait::human, Gait::paper}) {
+      SCOPED_TRACE(to_string(gait));
+      WalkOptions walk = wf.walk;
+      walk.gait = gait;
+      auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, walk);
+      ASSERT_TRUE(motion) << motion.error().message;
+      const testing::Walk w{world.name, world.loaded->terrain(), std::move(*motion)};
+      for (const std::string version : {"3.3", "4.0"}) {
+        SCOPED_TRACE(version);
+        ExportOptions options;
+        options.x3d_version = *x3d_version_from_string(version);
+        const ParsedScene s = parse_scene(export_x3d(w, options));
+        const double error = worst_foot_error(w, s, version, version == "3.3" ? 1 : 3);
+        EXPECT_LE(error, 0.002);
+        worst_error = std::max(worst_error, error);
+        const FileFootChecks checks = file_foot_checks(w, s, version);
+        EXPECT_LE(checks.sink, 0.0005) << "the reduced file sinks a sole point deeper than the engine";
+        EXPECT_LE(checks.stand, 0.0003) << "a standing foot in the file is off the engine's";
+        worst_sink = std::max(worst_sink, checks.sink);
+        worst_stand = std::max(worst_stand, checks.stand);
+      }
+    }
+  }
+  std::printf("worst foot error %.3f mm, worst extra sinking %.3f mm, standing foot off by %.3f mm\n",
+              worst_error * 1000, worst_sink * 1000, worst_stand * 1000);
 }
 
 }  // namespace

@@ -110,7 +110,8 @@ void walk_tree(xmlNodePtr node, const std::function<void(xmlNodePtr)>& visit) {
 }
 
 // H-Anim rules the schemas do not check.
-void expect_hanim_lists(xmlDocPtr doc) {
+// `joints`: how many joints the version's skeleton has (3.3: 18; 4.0: 55 with HAnim 2.0's hierarchy).
+void expect_hanim_lists(xmlDocPtr doc, std::size_t joints) {
   xmlNodePtr humanoid = nullptr;
   walk_tree(xmlDocGetRootElement(doc), [&](xmlNodePtr n) {
     if (xmlStrEqual(n->name, reinterpret_cast<const xmlChar*>("HAnimHumanoid"))) humanoid = n;
@@ -144,7 +145,7 @@ void expect_hanim_lists(xmlDocPtr doc) {
     EXPECT_EQ(defined[kind], listed[kind]) << kind;
     EXPECT_FALSE(defined[kind].empty()) << kind;
   }
-  EXPECT_EQ(defined["HAnimJoint"].size(), 18u);
+  EXPECT_EQ(defined["HAnimJoint"].size(), joints);
   EXPECT_EQ(defined["HAnimSite"].size(), 4u);
 }
 
@@ -178,7 +179,7 @@ TEST_P(SchemaTest, ValidatesAgainstXsdAndDtd) {
   ASSERT_TRUE(doc) << "not well-formed XML";
   EXPECT_EQ(xsd_errors(*schemas, doc.get()), "");
   EXPECT_EQ(dtd_errors(*schemas, doc.get()), "");
-  expect_hanim_lists(doc.get());
+  expect_hanim_lists(doc.get(), c.version == "4.0" ? 55u : 18u);
 }
 
 INSTANTIATE_TEST_SUITE_P(Walks, SchemaTest,

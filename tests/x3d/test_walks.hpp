@@ -25,12 +25,14 @@ struct Walk {
 };
 
 // Flat: 10 m of level ground, footholds 0.5 + 0.65 i.
-inline Walk flat_walk(int steps = 8) {
+inline Walk flat_walk(int steps = 8, Gait gait = Gait::human) {
   const std::vector<TerrainFeature> features{TerrainFeature::flat(10)};
   Terrain terrain = Terrain::from_features(features).value();
   std::vector<double> holds;
   for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + 0.65 * i);
-  auto motion = walk(terrain, Body{}, holds);
+  WalkOptions options;
+  options.gait = gait;
+  auto motion = walk(terrain, Body{}, holds, options);
   if (!motion) throw std::runtime_error("flat walk: " + motion.error().message);
   return {"flat", std::move(terrain), std::move(motion).value()};
 }
@@ -39,7 +41,7 @@ inline Walk flat_walk(int steps = 8) {
 // on the first flat, then the middle of each tread (ankle 0.09 m past the tread's start: heel 0.06 behind,
 // toe 0.20 ahead, 0.03 m to spare at each edge), then two on the last flat. (0.30 m treads leave the 0.26 m
 // foot with its 0.02 m margins exactly no slack, and the engine's support check then fails on rounding.)
-inline Walk stairs_walk(double rise) {
+inline Walk stairs_walk(double rise, Gait gait = Gait::human) {
   constexpr double tread = 0.32;
   const std::vector<TerrainFeature> features{TerrainFeature::flat(2), TerrainFeature::stairs(8, rise, tread),
                                              TerrainFeature::flat(3)};
@@ -48,7 +50,9 @@ inline Walk stairs_walk(double rise) {
   for (int i = 0; i < 8; ++i) holds.push_back(2.0 + tread * i + 0.09);
   holds.push_back(2.0 + tread * 8 + 0.3);
   holds.push_back(2.0 + tread * 8 + 0.9);
-  auto motion = walk(terrain, Body{}, holds);
+  WalkOptions options;
+  options.gait = gait;
+  auto motion = walk(terrain, Body{}, holds, options);
   if (!motion) {
     throw std::runtime_error(std::string(rise > 0 ? "stairs up" : "stairs down") +
                              ": the engine cannot walk the test course: " + motion.error().message);
@@ -56,15 +60,19 @@ inline Walk stairs_walk(double rise) {
   return {rise > 0 ? "stairs_up" : "stairs_down", std::move(terrain), std::move(motion).value()};
 }
 
-// A walk by name ("flat", "stairs_up", "stairs_down"), or why the engine could not make it.
+// A walk by name ("flat", "stairs_up", "stairs_down"; "_paper" appended for the paper gait, else the human
+// gait), or why the engine could not make it.
 struct MadeWalk {
   std::optional<Walk> walk;
   std::string why;
 };
 inline MadeWalk make_walk(const std::string& name) {
   try {
-    if (name == "flat") return {flat_walk(), {}};
-    return {stairs_walk(name == "stairs_up" ? 0.17 : -0.17), {}};
+    const bool paper = name.ends_with("_paper");
+    const std::string base = paper ? name.substr(0, name.size() - 6) : name;
+    const Gait gait = paper ? Gait::paper : Gait::human;
+    if (base == "flat") return {flat_walk(8, gait), {}};
+    return {stairs_walk(base == "stairs_up" ? 0.17 : -0.17, gait), {}};
   } catch (const std::exception& e) {
     return {std::nullopt, e.what()};
   }

@@ -83,7 +83,7 @@ stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, co
     stats->frames = scene->timelines.frames;
     stats->keys_per_interpolator.clear();
     stats->keys_per_interpolator.emplace_back("humanoid_root_translation", scene->timelines.root.key.size());
-    for (const AngleTrack& track : scene->timelines.rotations) {
+    for (const RotationTrack& track : scene->timelines.rotations) {
       stats->keys_per_interpolator.emplace_back(scene->humanoid.joint(track.joint).name + "_rotation",
                                                 track.key.size());
     }

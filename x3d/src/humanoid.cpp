@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <glm/geometric.hpp>
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/mat4x4.hpp>
+
+#include "stride/skeleton.hpp"
 
 namespace stride::x3d {
 
@@ -20,11 +20,11 @@ constexpr std::array<Names, joint_count> joint_names = {{
     {"l_hip", "l_hip"},
     {"l_knee", "l_knee"},
     {"l_ankle", "l_talocrural"},
-    {"l_midtarsal", "l_talocalcaneonavicular"},
+    {"l_metatarsal", "l_metatarsophalangeal_2"},
     {"r_hip", "r_hip"},
     {"r_knee", "r_knee"},
     {"r_ankle", "r_talocrural"},
-    {"r_midtarsal", "r_talocalcaneonavicular"},
+    {"r_metatarsal", "r_metatarsophalangeal_2"},
     {"vl5", "vl5"},
     {"skullbase", "skullbase"},
     {"l_shoulder", "l_shoulder"},
@@ -40,12 +40,140 @@ const glm::dvec3 right_colour{0.85, 0.33, 0.18};  // orange-red
 const glm::dvec3 centre_colour{0.72, 0.72, 0.70};
 const glm::dvec3 skin_colour{0.93, 0.78, 0.64};
 
+// HAnim 2.0's vertebrae between vl5 and skullbase, from the bottom up.
+constexpr std::array<const char*, 23> vertebrae = {"vl4", "vl3", "vl2", "vl1", "vt12", "vt11", "vt10", "vt9",
+                                                   "vt8", "vt7", "vt6", "vt5", "vt4",  "vt3",  "vt2",  "vt1",
+                                                   "vc7", "vc6", "vc5", "vc4", "vc3",  "vc2",  "vc1"};
+
+// Builds the joint list: parents are always added before their children.
+struct Builder {
+  HumanoidModel& h;
+
+  std::size_t add(std::optional<JointId> id, std::string name, std::optional<std::size_t> parent,
+                  glm::dvec3 centre, Side side, std::string segment = {}) {
+    JointModel j;
+    j.id = id;
+    j.name = std::move(name);
+    j.parent = parent ? static_cast<int>(*parent) : -1;
+    j.center = centre;
+    j.side = side;
+    j.segment.name = std::move(segment);
+    h.joints.push_back(std::move(j));
+    const std::size_t at = h.joints.size() - 1;
+    if (id) h.slot[index(*id)] = at;
+    return at;
+  }
+  std::size_t moving(JointId id, std::size_t parent, glm::dvec3 centre, Side side, std::string segment) {
+    return add(id, joint_name(id, h.names), parent, centre, side, std::move(segment));
+  }
+  // Joints that never turn, evenly spaced between `from` and `to` (neither included), each the parent of
+  // the next; returns the last.
+  std::size_t chain(std::size_t parent, const std::vector<std::string>& names, glm::dvec3 from, glm::dvec3 to,
+                    Side side) {
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const double u = static_cast<double>(i + 1) / static_cast<double>(names.size() + 1);
+      parent = add(std::nullopt, names[i], parent, from + (to - from) * u, side);
+    }
+    return parent;
+  }
+  SegmentModel& segment(std::size_t joint) { return h.joints[joint].segment; }
+};
+
+const char* prefix(Side side) { return side == Side::left ? "l_" : "r_"; }
+
+// One leg: hip, knee, ankle and toe joints with their segments and the foot's sites.
+void add_leg(Builder& b, const Body& body, std::size_t pelvis, Side side) {
+  const bool left = side == Side::left, v1 = b.h.names == NameSet::iso19774_v1;
+  const double hip_y = b.h.hip_height, s = hip_y / 0.912;
+  const double x = (left ? 0.5 : -0.5) * body.geometry.hip_width;
+  const glm::dvec3 colour = left ? left_colour : right_colour;
+  const std::string p = prefix(side);
+  auto id = [&](JointId l, JointId r) { return left ? l : r; };
+  const double ball = ball_length(body), toe = body.geometry.toe_length, ah = body.geometry.ankle_height;
+  const double foot_width = 0.09 * s;
+  const glm::dvec3 hip{x, hip_y, 0}, knee{x, hip_y - body.geometry.thigh, 0}, ankle{x, ah, 0},
+      ball_point{x, 0, ball}, tip{x, 0, toe};
+
+  const std::size_t hj = b.moving(id(JointId::l_hip, JointId::r_hip), pelvis, hip, side, p + "thigh");
+  b.segment(hj).shapes.push_back(cylinder_between(hip, knee, 0.065 * s, colour));
+  const std::size_t kj = b.moving(id(JointId::l_knee, JointId::r_knee), hj, knee, side, p + "calf");
+  b.segment(kj).shapes.push_back(sphere_at(knee, 0.055 * s, colour));
+  b.segment(kj).shapes.push_back(cylinder_between(knee, ankle, 0.048 * s, colour));
+  const std::size_t aj =
+      b.moving(id(JointId::l_ankle, JointId::r_ankle), kj, ankle, side, p + (v1 ? "hindfoot" : "talus"));
+  b.segment(aj).shapes.push_back(sphere_at(ankle, 0.04 * s, colour));
+  b.segment(aj).shapes.push_back(box_between({x - foot_width / 2, 0, -body.geometry.heel_length},
+                                             {x + foot_width / 2, ah, ball}, colour));
+  b.segment(aj).sites.push_back({heel_site(side), {x, 0, -body.geometry.heel_length}});
+
+  const std::size_t before_toe =
+      v1 ? aj
+         : b.chain(aj, {p + "talocalcaneonavicular", p + "cuneonavicular_2", p + "tarsometatarsal_2"}, ankle,
+                   ball_point, side);
+  const std::size_t tj = b.moving(id(JointId::l_toe, JointId::r_toe), before_toe, ball_point, side,
+                                  p + (v1 ? "forefoot" : "tarsal_proximal_phalanx_2"));
+  b.segment(tj).shapes.push_back(
+      box_between({x - foot_width / 2, 0, ball}, {x + foot_width / 2, 0.5 * ah, toe}, colour));
+  std::size_t tip_joint = tj;
+  if (!v1) {
+    tip_joint = b.chain(tj, {p + "tarsal_proximal_interphalangeal_2"}, ball_point, tip, side);
+    tip_joint =
+        b.chain(tip_joint, {p + "tarsal_distal_interphalangeal_2"}, b.h.joints[tip_joint].center, tip, side);
+    b.segment(tip_joint).name = p + "tarsal_distal_phalanx_2";
+  }
+  b.segment(tip_joint).sites.push_back({toe_tip_site(side, b.h.names), tip});
+  b.h.toe_tip[left ? 0 : 1] = tip;
+}
+
+// One arm hanging from `parent` (vl5, or vc7 through the clavicle joints in HAnim 2.0).
+void add_arm(Builder& b, std::size_t parent, Side side) {
+  const bool left = side == Side::left, v1 = b.h.names == NameSet::iso19774_v1;
+  const double s = b.h.hip_height / 0.912, m = left ? 1.0 : -1.0;
+  const glm::dvec3 colour = left ? left_colour : right_colour;
+  const std::string p = prefix(side);
+  auto id = [&](JointId l, JointId r) { return left ? l : r; };
+  const glm::dvec3 shoulder{m * 0.20 * s, 1.38 * s, 0}, elbow{m * 0.22 * s, 1.08 * s, 0},
+      wrist{m * 0.23 * s, 0.83 * s, 0};
+  if (!v1) {
+    parent = b.add(std::nullopt, p + "sternoclavicular", parent, {m * 0.04 * s, 1.40 * s, 0}, side);
+    parent = b.add(std::nullopt, p + "acromioclavicular", parent, {m * 0.16 * s, 1.40 * s, 0}, side);
+  }
+  const std::size_t sj =
+      b.moving(id(JointId::l_shoulder, JointId::r_shoulder), parent, shoulder, side, p + "upperarm");
+  b.segment(sj).shapes.push_back(sphere_at(shoulder, 0.05 * s, colour));
+  b.segment(sj).shapes.push_back(cylinder_between(shoulder, elbow, 0.04 * s, colour));
+  const std::size_t ej = b.moving(id(JointId::l_elbow, JointId::r_elbow), sj, elbow, side, p + "forearm");
+  b.segment(ej).shapes.push_back(cylinder_between(elbow, wrist, 0.033 * s, colour));
+  const std::size_t wj =
+      b.moving(id(JointId::l_wrist, JointId::r_wrist), ej, wrist, side, p + (v1 ? "hand" : "carpal"));
+  b.segment(wj).shapes.push_back(box_between({wrist.x - 0.015 * s, wrist.y - 0.16 * s, -0.04 * s},
+                                             {wrist.x + 0.015 * s, wrist.y, 0.04 * s}, skin_colour));
+}
+
+// World placement of a joint: p -> t + r p.
+struct Placement {
+  glm::dquat r{1, 0, 0, 0};
+  glm::dvec3 t{0};
+  glm::dvec3 operator()(glm::dvec3 p) const { return t + r * p; }
+};
+// The parent's placement followed by a turn of `rotation` about `centre`.
+Placement turned(const Placement& parent, const glm::dquat& rotation, glm::dvec3 centre) {
+  return {parent.r * rotation, parent(centre - rotation * centre)};
+}
+
 }  // namespace
 
 const char* joint_name(JointId id, NameSet names) {
   const Names& n = joint_names[index(id)];
   return names == NameSet::iso19774_v1 ? n.v1 : n.v2;
 }
+
+std::string toe_tip_site(Side side, NameSet names) {
+  return std::string(prefix(side)) +
+         (names == NameSet::iso19774_v1 ? "forefoot_tip" : "tarsal_distal_phalanx_2_tip");
+}
+
+std::string heel_site(Side side) { return std::string(prefix(side)) + "calcaneus_posterior_pt"; }
 
 HumanoidModel build_humanoid(const Body& body, NameSet names) {
   HumanoidModel h;
@@ -55,121 +183,57 @@ HumanoidModel build_humanoid(const Body& body, NameSet names) {
   h.hip_height = hip_y;
   const double s = hip_y / 0.912;  // scale of the H-Anim default figure
   const double hw = body.geometry.hip_width / 2;
-  const double foot_joint_z = 0.45 * body.geometry.toe_length;
-  const double foot_width = 0.09 * s;
+  Builder b{h};
 
-  h.joints.resize(joint_count);
-  auto set = [&](JointId id, JointId parent, glm::dvec3 centre, Side side) -> JointModel& {
-    JointModel& j = h.joints[index(id)];
-    j.id = id;
-    j.name = joint_name(id, names);
-    j.parent = id == JointId::humanoid_root ? -1 : static_cast<int>(index(parent));
-    j.center = centre;
-    j.side = side;
-    return j;
-  };
+  const std::size_t root = b.moving(JointId::humanoid_root, 0, {0, hip_y, 0}, Side::centre, {});
+  h.joints[root].parent = -1;
+  const std::size_t pelvis = b.moving(JointId::sacroiliac, root, {0, hip_y, 0}, Side::centre, "pelvis");
+  b.segment(pelvis).shapes.push_back(box_between({-hw - 0.06 * s, hip_y - 0.05 * s, -0.10 * s},
+                                                 {hw + 0.06 * s, hip_y + 0.11 * s, 0.10 * s}, centre_colour));
+  add_leg(b, body, pelvis, Side::left);
+  add_leg(b, body, pelvis, Side::right);
 
-  set(JointId::humanoid_root, JointId::humanoid_root, {0, hip_y, 0}, Side::centre);
-  JointModel& sacroiliac = set(JointId::sacroiliac, JointId::humanoid_root, {0, hip_y, 0}, Side::centre);
-  sacroiliac.segment.name = "pelvis";
-  sacroiliac.segment.shapes.push_back(box_between({-hw - 0.06 * s, hip_y - 0.05 * s, -0.10 * s},
-                                                  {hw + 0.06 * s, hip_y + 0.11 * s, 0.10 * s},
-                                                  centre_colour));
-
-  for (const Side side : {Side::left, Side::right}) {
-    const bool left = side == Side::left;
-    const double x = left ? hw : -hw;
-    const glm::dvec3 colour = left ? left_colour : right_colour;
-    const char* p = left ? "l_" : "r_";
-    auto id = [&](JointId l, JointId r) { return left ? l : r; };
-    const glm::dvec3 hip{x, hip_y, 0}, knee{x, hip_y - body.geometry.thigh, 0},
-        ankle{x, body.geometry.ankle_height, 0};
-    const glm::dvec3 foot_joint{x, 0.5 * body.geometry.ankle_height, foot_joint_z};
-
-    JointModel& hip_joint = set(id(JointId::l_hip, JointId::r_hip), JointId::sacroiliac, hip, side);
-    hip_joint.segment.name = std::string(p) + "thigh";
-    hip_joint.segment.shapes.push_back(cylinder_between(hip, knee, 0.065 * s, colour));
-
-    JointModel& knee_joint = set(id(JointId::l_knee, JointId::r_knee), hip_joint.id, knee, side);
-    knee_joint.segment.name = std::string(p) + "calf";
-    knee_joint.segment.shapes.push_back(sphere_at(knee, 0.055 * s, colour));
-    knee_joint.segment.shapes.push_back(cylinder_between(knee, ankle, 0.048 * s, colour));
-
-    JointModel& ankle_joint = set(id(JointId::l_ankle, JointId::r_ankle), knee_joint.id, ankle, side);
-    ankle_joint.segment.name = std::string(p) + (v1 ? "hindfoot" : "talus");
-    ankle_joint.segment.shapes.push_back(sphere_at(ankle, 0.04 * s, colour));
-    ankle_joint.segment.shapes.push_back(
-        box_between({x - foot_width / 2, 0, -body.geometry.heel_length},
-                    {x + foot_width / 2, body.geometry.ankle_height, foot_joint_z}, colour));
-    ankle_joint.segment.sites.push_back(
-        {std::string(p) + "calcaneus_posterior_pt", {x, 0, -body.geometry.heel_length}});
-
-    JointModel& foot = set(id(JointId::l_foot, JointId::r_foot), ankle_joint.id, foot_joint, side);
-    foot.segment.name = std::string(p) + (v1 ? "middistal" : "navicular");
-    foot.segment.shapes.push_back(box_between(
-        {x - foot_width / 2, 0, foot_joint_z},
-        {x + foot_width / 2, 0.6 * body.geometry.ankle_height, body.geometry.toe_length}, colour));
-    foot.segment.sites.push_back(
-        {std::string(p) + "tarsal_distal_phalanx_2_tip", {x, 0, body.geometry.toe_length}});
-  }
-
+  // The trunk hangs from the sacroiliac joint, as H-Anim's hierarchy has it.
   const glm::dvec3 vl5{0, hip_y + 0.13 * s, 0}, skullbase{0, 1.58 * s, 0};
-  JointModel& spine = set(JointId::vl5, JointId::humanoid_root, vl5, Side::centre);
-  spine.segment.name = "l5";
-  spine.segment.shapes.push_back(
+  const std::size_t spine = b.moving(JointId::vl5, pelvis, vl5, Side::centre, "l5");
+  b.segment(spine).shapes.push_back(
       box_between({-0.16 * s, hip_y + 0.10 * s, -0.09 * s}, {0.16 * s, 1.43 * s, 0.09 * s}, centre_colour));
-  JointModel& head = set(JointId::skullbase, JointId::vl5, skullbase, Side::centre);
-  head.segment.name = "skull";
-  head.segment.shapes.push_back(cylinder_between({0, 1.42 * s, 0}, skullbase, 0.045 * s, skin_colour));
-  head.segment.shapes.push_back(sphere_at({0, 1.58 * s + 0.09 * s, 0.01 * s}, 0.11 * s, skin_colour));
-
-  for (const Side side : {Side::left, Side::right}) {
-    const bool left = side == Side::left;
-    const double m = left ? 1.0 : -1.0;
-    const glm::dvec3 colour = left ? left_colour : right_colour;
-    const char* p = left ? "l_" : "r_";
-    auto id = [&](JointId l, JointId r) { return left ? l : r; };
-    const glm::dvec3 shoulder{m * 0.20 * s, 1.38 * s, 0}, elbow{m * 0.22 * s, 1.08 * s, 0},
-        wrist{m * 0.23 * s, 0.83 * s, 0};
-    JointModel& sj = set(id(JointId::l_shoulder, JointId::r_shoulder), JointId::vl5, shoulder, side);
-    sj.segment.name = std::string(p) + "upperarm";
-    sj.segment.shapes.push_back(sphere_at(shoulder, 0.05 * s, colour));
-    sj.segment.shapes.push_back(cylinder_between(shoulder, elbow, 0.04 * s, colour));
-    JointModel& ej = set(id(JointId::l_elbow, JointId::r_elbow), sj.id, elbow, side);
-    ej.segment.name = std::string(p) + "forearm";
-    ej.segment.shapes.push_back(cylinder_between(elbow, wrist, 0.033 * s, colour));
-    JointModel& wj = set(id(JointId::l_wrist, JointId::r_wrist), ej.id, wrist, side);
-    wj.segment.name = std::string(p) + "hand";
-    wj.segment.shapes.push_back(box_between({wrist.x - 0.015 * s, wrist.y - 0.16 * s, -0.04 * s},
-                                            {wrist.x + 0.015 * s, wrist.y, 0.04 * s}, skin_colour));
+  std::size_t neck = spine, shoulders = spine;
+  if (!v1) {
+    const std::vector<std::string> chain(vertebrae.begin(), vertebrae.end());
+    neck = b.chain(spine, chain, vl5, skullbase, Side::centre);
+    shoulders = neck - 6;  // vc7: the seventh from the top
   }
+  const std::size_t head = b.moving(JointId::skullbase, neck, skullbase, Side::centre, "skull");
+  b.segment(head).shapes.push_back(cylinder_between({0, 1.42 * s, 0}, skullbase, 0.045 * s, skin_colour));
+  b.segment(head).shapes.push_back(sphere_at({0, 1.58 * s + 0.09 * s, 0.01 * s}, 0.11 * s, skin_colour));
+  add_arm(b, shoulders, Side::left);
+  add_arm(b, shoulders, Side::right);
   return h;
 }
 
 FootPoints foot_points(const HumanoidModel& humanoid, const HumanoidPose& pose, Side side) {
-  // World matrix of each joint: parent * T(center) * R_x(angle) * T(-center); the root adds its translation.
-  std::array<glm::dmat4, joint_count> world{};
-  for (std::size_t i = 0; i < humanoid.joints.size(); ++i) {
-    const JointModel& j = humanoid.joints[i];
-    glm::dmat4 local = glm::translate(glm::dmat4(1.0), j.center);
-    local = glm::rotate(local, pose.angle[i], glm::dvec3{1, 0, 0});
-    local = glm::translate(local, -j.center);
-    if (j.parent < 0) {
-      world[i] = glm::translate(glm::dmat4(1.0), pose.root_translation) * local;
-    } else {
-      world[i] = world[static_cast<std::size_t>(j.parent)] * local;
-    }
-  }
+  // Only the moving joints on the way to the foot: the others turn by the identity.
   const bool left = side != Side::right;
-  const JointModel& ankle = humanoid.joint(left ? JointId::l_ankle : JointId::r_ankle);
-  const JointModel& foot = humanoid.joint(left ? JointId::l_foot : JointId::r_foot);
-  auto at = [&](const JointModel& j, glm::dvec3 p) {
-    return glm::dvec3(world[index(j.id)] * glm::dvec4(p, 1.0));
-  };
+  const JointId chain[] = {JointId::humanoid_root,
+                           JointId::sacroiliac,
+                           left ? JointId::l_hip : JointId::r_hip,
+                           left ? JointId::l_knee : JointId::r_knee,
+                           left ? JointId::l_ankle : JointId::r_ankle,
+                           left ? JointId::l_toe : JointId::r_toe};
+  Placement at{{1, 0, 0, 0}, pose.root_translation};
+  std::array<Placement, 6> placed;
+  for (std::size_t i = 0; i < 6; ++i) {
+    at = turned(at, pose.rotation[index(chain[i])], humanoid.joint(chain[i]).center);
+    placed[i] = at;
+  }
+  const JointModel& ankle = humanoid.joint(chain[4]);
+  const JointModel& toe = humanoid.joint(chain[5]);
   FootPoints f;
-  f.ankle = at(ankle, ankle.center);
-  f.heel = at(ankle, ankle.segment.sites.at(0).position);
-  f.toe = at(foot, foot.segment.sites.at(0).position);
+  f.ankle = placed[4](ankle.center);
+  f.heel = placed[4](ankle.segment.sites.at(0).position);
+  f.ball = placed[5](toe.center);
+  f.toe = placed[5](humanoid.toe_tip[left ? 0 : 1]);
   return f;
 }
 

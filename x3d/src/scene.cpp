@@ -5,6 +5,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "stride/skeleton.hpp"
+
 namespace stride::x3d {
 
 namespace {
@@ -89,11 +91,16 @@ std::vector<Shape> terrain_shapes(const Terrain& terrain, double terrain_width) 
 }
 
 // A thin slab under each sole where the foot is set down, blue for the left foot and orange for the right.
+// Each marker sits across the walk where the foot's ankle is when it is set down (the human gait sets the
+// feet inside the hips' lines).
 std::vector<Shape> footstep_markers(const Motion& motion) {
   const Body& body = motion.body;
   std::vector<Shape> markers;
   for (const Footstep& step : motion.footsteps) {
-    const double x = (step.foot == Foot::left ? 1 : -1) * body.geometry.hip_width / 2;
+    auto frame = std::lower_bound(motion.frames.begin(), motion.frames.end(), step.time,
+                                  [](const Frame& f, double t) { return f.time < t; });
+    if (frame == motion.frames.end()) frame = motion.frames.end() - 1;
+    const double x = skeleton_points(body, skeleton_pose(body, *frame)).leg(step.foot).ankle.y;
     const glm::dvec3 colour =
         step.foot == Foot::left ? glm::dvec3{0.15, 0.35, 0.95} : glm::dvec3{0.95, 0.3, 0.1};
     Shape m = box_between(
@@ -109,7 +116,7 @@ Shape pelvis_path(const Motion& motion) {
   Shape path;
   path.kind = Shape::Kind::lines;
   path.colour = {0.9, 0.1, 0.6};
-  for (const Frame& f : motion.frames) path.points.push_back({0, f.pelvis.y, f.pelvis.x});
+  for (const Frame& f : motion.frames) path.points.push_back(to_scene(skeleton_pose(motion.body, f).pelvis));
   return path;
 }
 
@@ -178,6 +185,7 @@ ViewpointModel look_at(std::string name, std::string description, glm::dvec3 pos
   v.name = std::move(name);
   v.description = std::move(description);
   v.position = position;
+  v.center_of_rotation = target;
   const glm::dvec3 dir = glm::normalize(target - position);
   const double yaw = std::atan2(-dir.x, -dir.z);
   const double pitch = std::asin(std::clamp(dir.y, -1.0, 1.0));

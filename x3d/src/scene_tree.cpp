@@ -2,6 +2,8 @@
 #include "stride/x3d/scene_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
 
 namespace stride::x3d::tree {
 
@@ -95,10 +97,29 @@ Node shape_node(const Shape& s) {
 
 std::string hanim_def(const std::string& name) { return "hanim_" + name; }
 
-Node segment_node(const SegmentModel& segment) {
+// A unit quaternion as an SFRotation (axis, angle in [0, pi]); the identity as a turn of 0 about +X.
+Rotation axis_angle(glm::dquat q) {
+  if (q.w < 0) q = -q;
+  const glm::dvec3 v{q.x, q.y, q.z};
+  const double s = glm::length(v);
+  if (s < 1e-12) return {{1, 0, 0}, 0};
+  return {v / s, 2 * std::atan2(s, q.w)};
+}
+
+// The segment's shapes in one Transform at its joint's centre (each shape placed relative to it), then its
+// sites (humanoid coordinates).
+Node segment_node(const SegmentModel& segment, glm::dvec3 centre) {
   Node node("HAnimSegment", hanim_def(segment.name));
   node.set("name", segment.name);
-  for (const Shape& s : segment.shapes) node.add("children", shape_node(s));
+  if (!segment.shapes.empty()) {
+    Node at_joint("Transform");
+    at_joint.set("translation", Vec3{centre, 5});
+    for (Shape s : segment.shapes) {
+      s.translation -= centre;
+      at_joint.add("children", shape_node(s));
+    }
+    node.add("children", std::move(at_joint));
+  }
   for (const SiteModel& site : segment.sites) {
     node.add("children", std::move(Node("HAnimSite", hanim_def(site.name))
                                        .set("name", site.name)
@@ -111,7 +132,7 @@ Node joint_node(const HumanoidModel& h, std::size_t i) {
   const JointModel& j = h.joints[i];
   Node node("HAnimJoint", hanim_def(j.name));
   node.set("name", j.name).set("center", Vec3{j.center, 5});
-  if (!j.segment.name.empty()) node.add("children", segment_node(j.segment));
+  if (!j.segment.name.empty()) node.add("children", segment_node(j.segment, j.center));
   for (std::size_t c = 0; c < h.joints.size(); ++c) {
     if (h.joints[c].parent == static_cast<int>(i)) node.add("children", joint_node(h, c));
   }
@@ -121,7 +142,8 @@ Node joint_node(const HumanoidModel& h, std::size_t i) {
 // The skeleton, then every joint, segment and site again by USE (in skeleton order).
 Node humanoid_node(const HumanoidModel& h) {
   Node node("HAnimHumanoid", hanim_def(h.name));
-  node.set("name", h.name).set("version", std::string("2.0"));
+  // HAnim 2.0 in X3D 4.0; X3D 3.3 carries ISO/IEC 19774:2006, humanoid version 1.0.
+  node.set("name", h.name).set("version", std::string(h.names == NameSet::hanim_v2 ? "2.0" : "1.0"));
   node.set("info", Strings{{"authorName=stride", "humanoidVersion=1"}});
   node.add("skeleton", joint_node(h, 0));
   std::vector<Node> segments, sites;
@@ -156,7 +178,8 @@ void environment(const Scene& scene, std::vector<Node>& nodes) {
                                   .set("description", v.description)
                                   .set("position", Vec3{v.position, 4})
                                   .set("orientation", Rotation{v.axis, v.angle})
-                                  .set("fieldOfView", Number{v.field_of_view, 6})));
+                                  .set("fieldOfView", Number{v.field_of_view, 6})
+                                  .set("centerOfRotation", Vec3{v.center_of_rotation, 4})));
   }
   nodes.push_back(std::move(Node("DirectionalLight")
                                 .set("direction", Vec3{scene.light_direction, 4})
@@ -189,10 +212,10 @@ void animation(const Scene& scene, Document& doc) {
                                     .set("keyValue", Vec3s{t.root.value, 5})));
   doc.routes.push_back({"walk_clock", "fraction_changed", "humanoid_root_translation", "set_fraction"});
   doc.routes.push_back({"humanoid_root_translation", "value_changed", "hanim_humanoid_root", "translation"});
-  for (const AngleTrack& track : t.rotations) {
+  for (const RotationTrack& track : t.rotations) {
     const std::string& joint = scene.humanoid.joint(track.joint).name;
     Rotations values;
-    for (double angle : track.angle) values.values.push_back({{1, 0, 0}, angle});
+    for (const glm::dquat& q : track.value) values.values.push_back(axis_angle(q));
     doc.nodes.push_back(std::move(Node("OrientationInterpolator", joint + "_rotation")
                                       .set("key", Numbers{track.key, 8})
                                       .set("keyValue", std::move(values))));
@@ -232,6 +255,7 @@ Document for_vrml97(Document doc) {
   doc.hanim_1_1_protos = true;
   for (Node& node : doc.nodes) {
     if (node.type == "WorldInfo") node.field("info")->value = Strings{{"Walk synthesised by stride"}};
+    if (node.type == "Viewpoint") drop_field(node, "centerOfRotation");  // an X3D field, not VRML97's
     if (node.type != "HAnimHumanoid") continue;
     node.field("version")->value = std::string("1.1");
     node.field("info")->value = Strings{{"authorName=stride"}};

@@ -65,8 +65,9 @@ struct ViewpointModel {
   std::string description;  // shown by browsers
   glm::dvec3 position{0};
   glm::dvec3 axis{0, 1, 0};
-  double angle = 0;                 // orientation, rad about axis
-  double field_of_view = 0.785398;  // rad
+  double angle = 0;                  // orientation, rad about axis
+  double field_of_view = 0.785398;   // rad
+  glm::dvec3 center_of_rotation{0};  // what the viewer turns about when examining (X3D only), scene frame, m
 };
 
 struct Scene {
