@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "contract_support.hpp"
 #include "stride/stride.hpp"
 
 namespace stride {
@@ -86,3 +87,71 @@ TEST(Body, DefaultsAreValidAndRulesNameTheField) {
 
 }  // namespace
 }  // namespace stride
+
+// ---- The contract for bad arguments ----
+
+namespace {
+
+using namespace stride;
+using namespace stride::contract;
+
+// ---------------------------------------------------------------------------------------------------------------
+// Leg IK (leg_ik.hpp): unreachable, never NaN, when the target is out of reach or an input is not finite.
+
+TEST(LegIkContract, NonFiniteInputsAreUnreachableNeverNan) {
+  const Body body;
+  const glm::dvec2 hip{0, 0.9}, ankle{0.1, 0.1};
+  for (double v : hostile_values) {
+    for (const auto& r : {solve_leg(body, {v, 0.9}, ankle, 0), solve_leg(body, hip, {0.1, v}, 0)}) {
+      ASSERT_FALSE(r.ok()) << v;
+      EXPECT_EQ(r.error().kind, ErrorKind::unreachable) << v;
+    }
+    auto pitched = solve_leg(body, hip, ankle, v);
+    if (std::isfinite(v)) {
+      // A finite pitch, however large, is solved (joint limits are within_limits()'s business), never NaN.
+      ASSERT_TRUE(pitched.ok()) << v;
+      EXPECT_TRUE(std::isfinite(pitched->ankle)) << v;
+      EXPECT_FALSE(within_limits(body, *pitched)) << v;
+      EXPECT_FALSE(limit_violation(body, *pitched).empty()) << v;
+    } else {
+      ASSERT_FALSE(pitched.ok()) << v;
+      EXPECT_EQ(pitched.error().kind, ErrorKind::unreachable) << v;
+    }
+  }
+}
+
+// leg_ik.hpp: forward kinematics and the foot points check nothing (NaN in, NaN out, never a crash);
+// within_limits() never accepts a NaN angle and limit_violation() names it.
+TEST(LegIkContract, ForwardKinematicsPassNanThroughAndLimitsRefuseIt) {
+  const Body body;
+  const LegPoints p = leg_points(body, {0, 0.9}, LegAngles{nan_value, 0.1, 0});
+  EXPECT_TRUE(std::isnan(p.knee.x) && std::isnan(p.ankle.x) && std::isnan(p.toe.x));
+  EXPECT_TRUE(std::isnan(heel_point(body, {nan_value, 0}, 0).x));
+  EXPECT_TRUE(std::isnan(toe_point(body, {0, 0}, nan_value).y));
+  EXPECT_TRUE(std::isnan(ankle_from_toe(body, {0, nan_value}, 0).y));
+  EXPECT_TRUE(std::isnan(foot_pitch(LegAngles{0, nan_value, 0})));
+  for (const LegAngles& a :
+       {LegAngles{nan_value, 0.2, 0}, LegAngles{0, nan_value, 0}, LegAngles{0, 0.2, nan_value}}) {
+    EXPECT_FALSE(within_limits(body, a));
+    EXPECT_NE(limit_violation(body, a).find("nan"), std::string::npos) << limit_violation(body, a);
+  }
+  EXPECT_TRUE(within_limits(body, LegAngles{0, 0.2, 0}));
+  EXPECT_EQ(limit_violation(body, LegAngles{0, 0.2, 0}), "");
+}
+
+TEST(LegIkContract, OutOfReachIsUnreachable) {
+  Body body;
+  auto far = solve_leg(body, {0, 0.9}, {0, 0.9 - body.leg_length() - 0.01}, 0);
+  ASSERT_FALSE(far.ok());
+  EXPECT_EQ(far.error().kind, ErrorKind::unreachable);
+  body.geometry.thigh = 0.5;
+  body.geometry.shank = 0.3;  // |thigh - shank| = 0.2: nearer than that cannot be reached
+  auto near = solve_leg(body, {0, 0.9}, {0, 0.85}, 0);
+  ASSERT_FALSE(near.ok());
+  EXPECT_EQ(near.error().kind, ErrorKind::unreachable);
+  auto ok = solve_leg(Body{}, {0, 0.9}, {0.05, 0.9 - 0.8}, 0);
+  ASSERT_TRUE(ok.ok());
+  EXPECT_TRUE(std::isfinite(ok->hip) && std::isfinite(ok->knee) && std::isfinite(ok->ankle));
+}
+
+}  // namespace

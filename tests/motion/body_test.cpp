@@ -1,0 +1,99 @@
+// Body (body.hpp).
+// The contract for bad arguments (every public function whose header comment says what it does with bad
+// input is called with NaN, infinities, 1e308, zero, negative values, empty spans, invalid enums and zero
+// budgets, and must do exactly that: return the documented error kind, naming the field where the header
+// says so, never crash, never hang, never return NaN).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "contract_support.hpp"
+#include "stride/stride.hpp"
+
+namespace {
+
+using namespace stride;
+using namespace stride::contract;
+
+// ---------------------------------------------------------------------------------------------------------------
+// Body (body.hpp): validate() gives one Error per broken rule, naming the field; every field must be finite.
+
+TEST(BodyContract, DefaultsAreValid) { EXPECT_TRUE(Body{}.broken_rules().empty()); }
+
+TEST(BodyContract, ValidateIsOneStatusWithALinePerBrokenRule) {
+  EXPECT_TRUE(Body{}.validate().ok());
+  Body bad;
+  bad.geometry.thigh = 3;
+  bad.gait.speed = 9;
+  const std::vector<Error> rules = bad.broken_rules();
+  ASSERT_EQ(rules.size(), 2u);
+  const Status status = bad.validate();
+  ASSERT_FALSE(status.ok());
+  EXPECT_EQ(status.error().kind, ErrorKind::invalid_argument);
+  EXPECT_EQ(status.error().field, "body.thigh");
+  EXPECT_EQ(status.error().message, rules[0].message + "\n" + rules[1].message);
+  EXPECT_EQ(rules[0].message, "body thigh is 3 m; it must be in [0.1, 2] m");
+  EXPECT_EQ(rules[1].message, "body speed is 9 m/s; it must be in [0.1, 5] m/s");
+}
+
+TEST(BodyContract, EveryFieldMustBeFinite) {
+  struct Field {
+    const char* name;
+    double& (*member)(Body&);  // the field in its group
+  };
+  const Field fields[] = {
+      {"thigh", [](Body& b) -> double& { return b.geometry.thigh; }},
+      {"shank", [](Body& b) -> double& { return b.geometry.shank; }},
+      {"ankle_height", [](Body& b) -> double& { return b.geometry.ankle_height; }},
+      {"heel_length", [](Body& b) -> double& { return b.geometry.heel_length; }},
+      {"toe_length", [](Body& b) -> double& { return b.geometry.toe_length; }},
+      {"hip_width", [](Body& b) -> double& { return b.geometry.hip_width; }},
+      {"max_heel_rise", [](Body& b) -> double& { return b.limits.max_heel_rise; }},
+      {"max_joint_speed", [](Body& b) -> double& { return b.limits.max_joint_speed; }},
+      {"step_length", [](Body& b) -> double& { return b.gait.step_length; }},
+      {"lift_height", [](Body& b) -> double& { return b.gait.lift_height; }},
+      {"speed", [](Body& b) -> double& { return b.gait.speed; }},
+      {"clearance", [](Body& b) -> double& { return b.gait.clearance; }},
+      {"edge_margin", [](Body& b) -> double& { return b.gait.edge_margin; }},
+  };
+  for (const Field& f : fields) {
+    for (double v : hostile_values) {
+      Body body;
+      f.member(body) = v;
+      const std::vector<Error> errors = body.broken_rules();
+      ASSERT_FALSE(errors.empty()) << f.name << " = " << v;
+      bool named = false;
+      for (const Error& e : errors) named = named || e.field.find(f.name) != std::string::npos;
+      EXPECT_TRUE(named) << f.name << " = " << v << ": " << errors.front().field << ": "
+                         << errors.front().message;
+      for (const Error& e : errors) EXPECT_EQ(e.kind, ErrorKind::invalid_argument);
+    }
+  }
+  for (double v : hostile_values) {
+    Body body;
+    body.limits.knee.max = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "knee.max = " << v;
+    body = Body{};
+    body.limits.hip.min = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "hip.min = " << v;
+  }
+}
+
+TEST(BodyContract, ZeroAndNegativeSegmentsAreRefused) {
+  for (double v : {0.0, -0.4, 0.05, 2.5}) {
+    Body body;
+    body.geometry.thigh = v;
+    EXPECT_FALSE(body.broken_rules().empty()) << "thigh " << v;
+  }
+  Body reversed;
+  reversed.limits.knee = {0.0, -1.0};
+  EXPECT_FALSE(reversed.broken_rules().empty());
+}
+
+}  // namespace
