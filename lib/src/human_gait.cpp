@@ -26,6 +26,7 @@
 #include <cmath>
 #include <vector>
 
+#include "stride/skeleton.hpp"
 #include "stride/terrain.hpp"
 
 namespace stride {
@@ -48,14 +49,17 @@ constexpr double landing_pitch_down = -10 * degrees;   // forefoot first going d
 constexpr double heel_rocker_share = 0.6;              // of double support until the foot is flat
 constexpr double landing_pitch_start = 0.5;            // of the landing phase where the foot starts to pitch
 constexpr double swing_lift_level = 0.08;              // m
+constexpr double swing_lift_stairs = 0.03;             // m: the knee is folded far already
 // The swing ankle dorsiflexes at most this share of its range (the lifted foot pitches toe-down for it).
 constexpr double swing_ankle_share = 0.95;
 constexpr double mid_swing_pitch = 4 * degrees;  // toe down (and 4 deg of margin for the ankle at KF1)
 constexpr double mid_swing_window = 0.2;         // of the land / pass phase next to keyframe 1
+constexpr double level_ground_ahead = 0.5;  // m ahead of the toe that must be level for the toe-down to carry
 // The standing trailing knee never straightens past this (terminal stance, Perry: about 5 deg): the heel rises
 // instead, so the knee never snaps straight (its turning speed grows without bound as a leg nears straight).
 constexpr double stance_knee_least = 5 * degrees;
 constexpr double stance_knee_ramp = 0.3;  // of the landing phase over which it comes in
+constexpr double toe_off_window = 0.3;    // of the passing phase over which toe-off blends into the paper's
 // The shares tried for a step whose joints would leave their ranges at the full amplitudes.
 constexpr double shares[] = {1.0, 0.5, 0.25, 0.0};
 
@@ -114,10 +118,11 @@ FootState rock_within_range(const Body& body, glm::dvec2 pelvis, const FootState
   return rock(body, foot, ok);
 }
 
-// The least heel rise (pitch closest to 0, not below -max_heel_rise) with which a foot rolling about its toe
-// tip `toe` brings its ankle within `reach` of the pelvis; nothing when even the highest heel does not.
-std::optional<double> heel_rise_to_reach(const Body& body, glm::dvec2 toe, glm::dvec2 pelvis, double reach) {
-  const glm::dvec2 v{body.geometry.toe_length, -body.geometry.ankle_height};
+// The least heel rise (pitch closest to 0, not below -max_heel_rise) with which a foot rolling about the sole
+// point `toe` (`v` from the ankle to it with the foot flat) brings its ankle within `reach` of the pelvis;
+// nothing when even the highest heel does not.
+std::optional<double> heel_rise_to_reach(const Body& body, glm::dvec2 toe, glm::dvec2 v, glm::dvec2 pelvis,
+                                         double reach) {
   auto reaches = [&](double pitch) {
     return glm::length(pelvis - (toe - rotate(v, pitch))) <= reach + reach_tolerance;
   };
@@ -141,20 +146,33 @@ double reach_with_knee(const Body& body, double knee) {
   return std::sqrt(a * a + b * b + 2 * a * b * std::cos(knee));
 }
 
-// The standing trailing foot: the paper's, its heel raised further (about the toe tip) where the moved pelvis
-// is beyond the leg's reach with its knee bent `knee_min`.
-Status raise_trailing_heel(const Body& body, StepPose& pose, double knee_min) {
+// The standing trailing foot on its forefoot rocker (Perry): the paper's heel rise (about the toe tip) taken
+// about the ball instead, which stays where the flat foot put it, the toes flat on the ground (the toe joint
+// dorsiflexed by the heel's rise); the heel raised further where the moved pelvis is beyond the leg's reach
+// with its knee bent `knee_min`.
+Status forefoot_rocker(const Body& body, const StepGeometry& g, StepPose& pose, double knee_min) {
   if (pose.trailing.contact == Contact::none) return Ok{};
-  const glm::dvec2 toe = toe_point(body, pose.trailing.ankle, pose.trailing.pitch);
+  const glm::dvec2 v{ball_length(body), -body.geometry.ankle_height};
+  const glm::dvec2 ball = g.trailing_ankle + v;
   const std::optional<double> needed =
-      heel_rise_to_reach(body, toe, pose.pelvis, reach_with_knee(body, knee_min));
+      heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, knee_min));
   if (!needed) return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
-  if (*needed < pose.trailing.pitch) {
-    pose.trailing.pitch = *needed;
-    pose.trailing.ankle = ankle_from_toe(body, toe, *needed);
-    pose.trailing.contact = Contact::toe;
-  }
+  const double pitch = std::min(pose.trailing.pitch, *needed);
+  pose.trailing.pitch = pitch;
+  pose.trailing.ankle = ball - rotate(v, pitch);
+  pose.trailing.toe = -pitch;
+  pose.trailing.contact = pitch < 0 ? Contact::ball : Contact::flat;
   return Ok{};
+}
+
+// Toe-off from the forefoot rocker: the passing swing starts where the human foot left the ground and blends
+// into the paper's path over the first toe_off_window of the phase, its toes uncurling as it rises.
+void leave_from_forefoot(const HumanOverlay& h, StepPose& pose, double s) {
+  const double w = 1 - smooth(s / toe_off_window);
+  pose.trailing.ankle += w * h.toe_off_ankle_shift;
+  pose.trailing.pitch += w * h.toe_off_pitch_shift;
+  pose.trailing.toe = w * h.toe_off_toe;
+  if (s <= 0 && h.toe_off_toe > 0) pose.trailing.contact = Contact::ball;
 }
 
 // The passing swing foot raised by `lift`, its pitch kept unless the ankle would then pass swing_ankle_share of
@@ -201,7 +219,7 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
       // From keyframe 1 (the stance leg as the last step left it, straight or bent) the least knee bend grows
       // to stance_knee_least.
       const double knee_min = stance_knee_least * smooth(s / stance_knee_ramp);
-      if (Status st = raise_trailing_heel(body, pose, knee_min); !st) return st;
+      if (Status st = forefoot_rocker(body, g, pose, knee_min); !st) return st;
       const double toe_down = h.toe_down_start * (1 - smooth(s / mid_swing_window));
       pose.leading.pitch -= toe_down;
       keep_swing_ankle_in_range(body, pose.pelvis, pose.leading);
@@ -212,13 +230,14 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
     }
     case Phase::double_support: {
       const double knee_min = stance_knee_least + s * (knee_at_toe_off - stance_knee_least);
-      if (Status st = raise_trailing_heel(body, pose, knee_min); !st) return st;
+      if (Status st = forefoot_rocker(body, g, pose, knee_min); !st) return st;
       const double w = 1 - smooth(s / heel_rocker_share);
       pose.leading = rock(body, pose.leading, w * h.landing_pitch);
       if (w > 0 && h.landing_pitch != 0) pose.leading.contact = rocker_contact(h.landing_pitch);
       break;
     }
     case Phase::pass: {
+      leave_from_forefoot(h, pose, s);
       lift_swing_foot(body, pose, h.swing_lift * lift_shape(s));
       pose.trailing.pitch -= h.toe_down_end * smooth((s - (1 - mid_swing_window)) / mid_swing_window);
       keep_swing_ankle_in_range(body, pose.pelvis, pose.trailing);
@@ -255,7 +274,7 @@ HumanOverlay overlay_for(const StepGeometry& g, double share, HumanJoin start, H
   h.landing_pitch = share * (g.kind == StepCase::flat   ? landing_pitch_level
                              : g.kind == StepCase::down ? landing_pitch_down
                                                         : 0.0);
-  h.swing_lift = g.kind == StepCase::flat ? share * swing_lift_level : 0.0;
+  h.swing_lift = share * (g.kind == StepCase::flat ? swing_lift_level : swing_lift_stairs);
   return h;
 }
 
@@ -263,10 +282,29 @@ double largest_turn(const StepPose& a, const StepPose& b) {
   return std::max(largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg));
 }
 
-// How far a foot's sole (heel to toe) is above the terrain (negative: into it), m.
+// How far a foot's sole (heel to ball, ball to toe tip with the toe joint) is above the terrain (negative:
+// into it), m.
 double sole_clearance(const Body& body, const Terrain& terrain, const FootState& foot) {
-  return terrain.lowest_clearance(heel_point(body, foot.ankle, foot.pitch),
-                                  toe_point(body, foot.ankle, foot.pitch));
+  const glm::dvec2 ball = foot.ankle + rotate({ball_length(body), -body.geometry.ankle_height}, foot.pitch);
+  const glm::dvec2 tip =
+      ball + rotate({body.geometry.toe_length - ball_length(body), 0.0}, foot.pitch + foot.toe);
+  return std::min(terrain.lowest_clearance(heel_point(body, foot.ankle, foot.pitch), ball),
+                  terrain.lowest_clearance(ball, tip));
+}
+
+// The toe-off values of an overlay (step.hpp): the human trailing foot at the end of double support against
+// the paper's.
+void set_toe_off(const Body& body, StepGeometry& g) {
+  g.human.toe_off_ankle_shift = {0, 0};
+  g.human.toe_off_pitch_shift = g.human.toe_off_toe = 0;
+  StepGeometry paper = g;
+  paper.human = HumanOverlay{};
+  const Result<StepPose> human_pose = step_pose(body, g, Phase::double_support, 1.0);
+  const Result<StepPose> paper_pose = step_pose(body, paper, Phase::double_support, 1.0);
+  if (!human_pose || !paper_pose) return;  // the step's checks report it
+  g.human.toe_off_ankle_shift = human_pose->trailing.ankle - paper_pose->trailing.ankle;
+  g.human.toe_off_pitch_shift = human_pose->trailing.pitch - paper_pose->trailing.pitch;
+  g.human.toe_off_toe = human_pose->trailing.toe;
 }
 constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets pass (rounding at contact)
 
@@ -297,9 +335,19 @@ bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
 
 StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin start, const Terrain* terrain) {
   const StepGeometry paper = step;
-  for (HumanJoin end : {detail::human_keyframe1_join(terrain != nullptr), HumanJoin{}}) {
+  // The keyframe-1 values at the end carry into the next step: only where nothing ahead of the stance foot
+  // rises above its surface (the next swing then starts over level ground; a stair's swing leaves the
+  // pelvis and the raised foot as the paper has them).
+  HumanJoin keyframe1 = detail::human_keyframe1_join(terrain != nullptr);
+  if (terrain) {
+    const double ahead = step.to.x + body.geometry.toe_length + level_ground_ahead;
+    const double behind = step.to.x - body.geometry.heel_length;
+    if (-terrain->lowest_clearance({behind, step.to.height}, {ahead, step.to.height}) > 1e-3) keyframe1 = {};
+  }
+  for (HumanJoin end : {keyframe1, HumanJoin{}}) {
     for (double share : shares) {
       step.human = overlay_for(paper, share, start, end);
+      set_toe_off(body, step);
       if (sound(body, step, terrain)) return step;
     }
   }

@@ -190,6 +190,8 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_
     (trailing == Foot::left ? f.left : f.right) = pose->trailing_leg;
     (leading == Foot::left ? f.left_contact : f.right_contact) = pose->leading.contact;
     (trailing == Foot::left ? f.left_contact : f.right_contact) = pose->trailing.contact;
+    (leading == Foot::left ? f.left_toe : f.right_toe) = pose->leading.toe;
+    (trailing == Foot::left ? f.left_toe : f.right_toe) = pose->trailing.toe;
     if (human) add_determinants(f, body, cycle_at(phase, s), 1.0);
     return f;
   };

@@ -46,19 +46,39 @@ void BM_StepStairsUp(benchmark::State& state) {
 }
 BENCHMARK(BM_StepStairsUp);
 
-void BM_Walk100StepsFlat(benchmark::State& state) {
+// 100 flat steps walked in the given gait (the human gait's overlay is checked per step on top of the paper's
+// synthesis): run side by side for the human/paper ratio.
+void walk_100_steps_flat(benchmark::State& state, Gait gait) {
   const Terrain terrain = Terrain::from_features(std::vector{TerrainFeature::flat(70)}).value();
   const Body body;
   std::vector<double> holds;
   for (int i = 0; i <= 100; ++i) holds.push_back(0.5 + 0.65 * i);
+  WalkOptions options;
+  options.gait = gait;
   std::size_t frames = 0;
   for (auto _ : state) {
-    auto motion = walk(terrain, body, holds);
+    auto motion = walk(terrain, body, holds, options);
     frames = motion->frames.size();
     benchmark::DoNotOptimize(motion);
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * frames));
   state.counters["frames"] = static_cast<double>(frames);
 }
+void BM_Walk100StepsFlat(benchmark::State& state) { walk_100_steps_flat(state, Gait::human); }
 BENCHMARK(BM_Walk100StepsFlat)->Unit(benchmark::kMillisecond);
+void BM_Walk100StepsFlatPaper(benchmark::State& state) { walk_100_steps_flat(state, Gait::paper); }
+BENCHMARK(BM_Walk100StepsFlatPaper)->Unit(benchmark::kMillisecond);
+
+// A stair step made human: the paper's synthesis plus with_human_gait (the overlay's checks at every piece
+// edge, at the shares it needs).
+void BM_StepStairsUpHuman(benchmark::State& state) {
+  const Terrain terrain = stairs_up();
+  const Body body;
+  for (auto _ : state) {
+    auto step = synthesise_step(terrain, body, {2.3 + 0.10, 0.34}, {2.6 + 0.10, 0.51});
+    auto human = with_human_gait(body, *step, {}, &terrain);
+    benchmark::DoNotOptimize(human);
+  }
+}
+BENCHMARK(BM_StepStairsUpHuman);
 }  // namespace

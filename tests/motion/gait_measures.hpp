@@ -25,6 +25,9 @@
 //     contact pitch: the foot's pitch (heel-to-ball line against the horizontal, toe up positive) in the
 //       first sample of a stance; heel first when that sample's heel is within 1 mm and its ball more than
 //       3 mm above the ground;
+//     forefoot rocker: in a stance's samples with the heel more than 3 mm up and the ball within 1 mm of the
+//       ground, the toe tip within 1 mm too (toes flat); toe last: in a stance's last sample the toe tip is
+//       the lowest sole point (to 0.1 mm);
 //     toe clearance: the least height of the toe tip above the ground in a swing while its ankle is within
 //       0.1 m (along x) of the other foot's ankle (passing the stance foot);
 //     step time: the mean time between successive landings (either foot) over the steady part;
@@ -120,7 +123,9 @@ struct Range {
 
 struct GaitMeasures {
   Range stance_knee_peak, mid_stance_knee, swing_knee_peak, contact_pitch, toe_clearance;  // rad, m
-  int landings = 0, heel_first = 0;                                 // counted landings, and those heel first
+  int landings = 0, heel_first = 0;  // counted landings, and those heel first
+  int toe_offs = 0, toe_last = 0;    // counted toe-offs, and those that leave the toe tip last
+  int heel_rise_samples = 0, toes_lifted_in_heel_rise = 0;  // forefoot rocker samples, those with toes up
   double step_time = 0, pelvis_excursion = 0, speed = 0, drag = 0;  // s, m, m/s, m
 };
 
@@ -150,7 +155,7 @@ inline std::vector<Run> contact_runs(const std::vector<PointsSample>& s, Foot fo
 
 inline std::string describe(const GaitMeasures& m) {
   constexpr double deg = 180.0 / 3.14159265358979323846;
-  char text[512];
+  char text[640];
   std::snprintf(
       text, sizeof text,
       "stance knee peak %.1f-%.1f deg, mid-stance knee %.1f-%.1f, swing knee peak %.1f-%.1f, contact "
@@ -192,6 +197,18 @@ inline GaitMeasures measure_gait(const std::vector<PointsSample>& s,
         }
         m.stance_knee_peak.add(early.hi);
         m.mid_stance_knee.add(middle.lo);
+        for (std::size_t k = r.first; k <= r.last; ++k) {
+          const LegPoints3& leg = s[k].points.leg(foot);
+          if (leg.heel.z - ground(leg.heel.x) > 0.003 && leg.ball.z - ground(leg.ball.x) < 0.001) {
+            ++m.heel_rise_samples;
+            if (leg.toe.z - ground(leg.toe.x) > 0.001) ++m.toes_lifted_in_heel_rise;
+          }
+        }
+        const LegPoints3& off = s[r.last].points.leg(foot);
+        const double toe_height = off.toe.z - ground(off.toe.x);
+        ++m.toe_offs;
+        if (toe_height <= std::min(off.ball.z - ground(off.ball.x), off.heel.z - ground(off.heel.x)) + 1e-4)
+          ++m.toe_last;
         const LegPoints3& at = s[r.first].points.leg(foot);
         m.contact_pitch.add(foot_pitch_of(at));
         ++m.landings;

@@ -63,13 +63,26 @@ std::function<double(double)> ground_of(const Terrain& t) {
   return [&t](double x) { return t.height_at(x); };
 }
 
-TEST(HumanGait, PrintStairs) {
+// 17 / 29 cm stairs, up and down, one tread per step: both gaits pass the per-frame checks; the human gait
+// lands on the forefoot going down (Riener 2002) and flat going up. (The issue's stair timing and swing knee
+// ranges are not reached yet: README, gait section.)
+TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
   for (Gait gait : {Gait::human, Gait::paper}) {
     for (bool down : {false, true}) {
+      SCOPED_TRACE(::testing::Message() << to_string(gait) << (down ? " down" : " up"));
       const Walked w = stairs_walk(gait, down);
       const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
-      std::printf("%s %s: %s\n", to_string(gait), down ? "down" : "up", testing::describe(m).c_str());
-      std::printf("  checks: %s\n", testing::join(testing::check_walk(w.terrain, w.motion)).c_str());
+      std::printf("[ measures ] %s %s: %s\n", to_string(gait), down ? "down" : "up",
+                  testing::describe(m).c_str());
+      EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty())
+          << testing::join(testing::check_walk(w.terrain, w.motion));
+      ASSERT_GE(m.landings, 4);
+      EXPECT_EQ(m.heel_first, 0);
+      if (gait == Gait::human && down) {
+        EXPECT_LE(m.contact_pitch.hi, -5 * degrees) << "forefoot first";
+      } else {
+        EXPECT_NEAR(m.contact_pitch.hi, 0, 1 * degrees) << "flat";
+      }
     }
   }
 }
@@ -80,6 +93,7 @@ TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
     SCOPED_TRACE(::testing::Message() << speed << " m/s");
     const Walked w = level_walk(Gait::human, speed);
     const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+    std::printf("[ measures ] human %.1f m/s: %s\n", speed, testing::describe(m).c_str());
     SCOPED_TRACE(testing::describe(m));
     ASSERT_GE(m.landings, 5);
     EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
@@ -95,6 +109,9 @@ TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
     EXPECT_GE(m.toe_clearance.lo, 0.010);
     EXPECT_LE(m.toe_clearance.hi, 0.020);
     EXPECT_LE(m.drag, 0.002);
+    EXPECT_EQ(m.toe_last, m.toe_offs) << "the foot leaves the ground toe tip last";
+    EXPECT_GT(m.heel_rise_samples, 10 * m.toe_offs) << "the heel rises about the ball";
+    EXPECT_EQ(m.toes_lifted_in_heel_rise, 0) << "with the toes flat";
     EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty());
   }
 }
@@ -104,6 +121,7 @@ TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
 TEST(HumanGait, PaperGaitMeasuresAsTheIssueFoundThem) {
   const Walked w = level_walk(Gait::paper, 1.3);
   const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+  std::printf("[ measures ] paper 1.3 m/s: %s\n", testing::describe(m).c_str());
   SCOPED_TRACE(testing::describe(m));
   EXPECT_EQ(m.heel_first, 0);
   EXPECT_NEAR(m.contact_pitch.hi, 0, 1e-6);

@@ -127,7 +127,14 @@ TEST(Skeleton, HumanGaitDeterminantsFromThePoints) {
       const double y = (foot == Foot::left ? 1 : -1) * 0.05;
       expect_near(p.ankle, points.leg(foot).ankle, y, 1e-6);
       expect_near(p.heel, points.leg(foot).heel, y, 1e-6);
-      expect_near(p.toe, points.leg(foot).toe, y, 1e-6);
+      // The toe tip turns with the toe joint about the ball (ball_length ahead of the ankle on the sole).
+      const double pitch = foot_pitch(f.leg(foot)), toe = foot == Foot::left ? f.left_toe : f.right_toe;
+      const glm::dvec2 ball = p.ankle + ball_length(m.body) * glm::dvec2{std::cos(pitch), std::sin(pitch)} +
+                              m.body.geometry.ankle_height * glm::dvec2{std::sin(pitch), -std::cos(pitch)};
+      const glm::dvec2 tip = ball + (m.body.geometry.toe_length - ball_length(m.body)) *
+                                        glm::dvec2{std::cos(pitch + toe), std::sin(pitch + toe)};
+      expect_near(ball, points.leg(foot).ball, y, 1e-6);
+      expect_near(tip, points.leg(foot).toe, y, 1e-6);
       EXPECT_LT(std::abs(glm::length(points.leg(foot).knee - points.leg(foot).hip) - m.body.geometry.thigh),
                 1e-9);
     }

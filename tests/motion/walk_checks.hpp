@@ -1,7 +1,9 @@
 #pragma once
 // Per-frame checks of a synthesised walk, shared by the engine and planner tests:
-//   no sole point below the terrain by more than 1 mm; a foot in flat contact keeps heel and toe where they
-//   were set down (0.5 mm), one on its toe keeps the toe, one on its heel (the heel rocker) the heel; no joint outside its range; no joint angle changes
+//   no sole point (heel, ball, toe tip of skeleton_points, and the sole between them) below the terrain by more
+//   than 1 mm; a foot in flat contact keeps heel, ball and toe where they were set down (0.5 mm), one on its toe
+//   keeps the toe tip, one on its heel (the heel rocker) the heel, one on its ball (the forefoot rocker) the
+//   ball and toe tip; no joint outside its range; no joint angle changes
 //   by more than 10 degrees from one frame to the next (at 30 fps). Returns a list of failures, empty when
 //   the walk is sound.
 
@@ -10,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "stride/skeleton.hpp"
 #include "stride/stride.hpp"
 
 namespace stride::testing {
@@ -31,17 +34,27 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
     failures.emplace_back(text);
   };
   const Body& body = motion.body;
+  // The sole's points from the 3D pose (skeleton.hpp: what the exported scene reproduces), on the sagittal
+  // plane: heel, ball (the toe joint) and toe tip.
+  struct Sole {
+    glm::dvec2 heel{0}, ball{0}, toe{0};
+  };
   struct Anchor {
     Contact contact = Contact::none;
-    glm::dvec2 heel{0}, toe{0};
+    Sole at;
   };
   Anchor anchors[2];
+  auto on_plane = [](glm::dvec3 p) { return glm::dvec2{p.x, p.z}; };
   for (std::size_t k = 0; k < motion.frames.size(); ++k) {
     const Frame& f = motion.frames[k];
+    const SkeletonPoints points = skeleton_points(body, skeleton_pose(body, f));
     for (Foot foot : {Foot::left, Foot::right}) {
-      const LegPoints p = frame_leg(body, f, foot);
-      const double sink = std::min(terrain.clearance(p.heel), terrain.clearance(p.toe));
-      const double sole = terrain.lowest_clearance(p.heel, p.toe);
+      const LegPoints3& q = points.leg(foot);
+      const Sole p{on_plane(q.heel), on_plane(q.ball), on_plane(q.toe)};
+      const double sink =
+          std::min({terrain.clearance(p.heel), terrain.clearance(p.ball), terrain.clearance(p.toe)});
+      const double sole =
+          std::min(terrain.lowest_clearance(p.heel, p.ball), terrain.lowest_clearance(p.ball, p.toe));
       if (std::min(sink, sole) < -limits.sink)
         fail(k, "sole below the terrain by (m)", -std::min(sink, sole));
       const LegAngles& a = f.leg(foot);
@@ -49,23 +62,30 @@ inline std::vector<std::string> check_walk(const Terrain& terrain, const Motion&
         fail(k, (std::string(to_string(foot)) + " " + limit_violation(body, a)).c_str(), 0);
       Anchor& anchor = anchors[foot == Foot::left ? 0 : 1];
       const Contact c = f.contact(foot);
-      // The points a contact holds still: flat both heel and toe, toe the toe tip, heel the heel.
+      // The points a contact holds still: flat all three, toe the toe tip, heel the heel, ball the ball and
+      // the toe tip (the toes flat).
       auto holds_heel = [](Contact x) { return x == Contact::flat || x == Contact::heel; };
-      auto holds_toe = [](Contact x) { return x == Contact::flat || x == Contact::toe; };
+      auto holds_ball = [](Contact x) { return x == Contact::flat || x == Contact::ball; };
+      auto holds_toe = [](Contact x) {
+        return x == Contact::flat || x == Contact::toe || x == Contact::ball;
+      };
       if (c == Contact::none) {
         anchor.contact = Contact::none;
       } else if (anchor.contact == Contact::none) {
-        anchor = {c, p.heel, p.toe};  // a new contact: from here on this is where the foot must stay
+        anchor = {c, p};  // a new contact: from here on this is where the foot must stay
       } else {
         // Held points must stay; at a change of contact (heel rise, heel rocker, forefoot landing), the points
         // both contacts hold.
-        const bool heel = holds_heel(c) && holds_heel(anchor.contact);
-        const bool toe = holds_toe(c) && holds_toe(anchor.contact);
-        const double moved = std::max(heel ? glm::length(p.heel - anchor.heel) : 0.0,
-                                      toe ? glm::length(p.toe - anchor.toe) : 0.0);
+        auto moved_if = [](bool held, glm::dvec2 now, glm::dvec2 then) {
+          return held ? glm::length(now - then) : 0.0;
+        };
+        const double moved =
+            std::max({moved_if(holds_heel(c) && holds_heel(anchor.contact), p.heel, anchor.at.heel),
+                      moved_if(holds_ball(c) && holds_ball(anchor.contact), p.ball, anchor.at.ball),
+                      moved_if(holds_toe(c) && holds_toe(anchor.contact), p.toe, anchor.at.toe)});
         if (moved > limits.slide)
           fail(k, (std::string(to_string(foot)) + " stance foot slid (m)").c_str(), moved);
-        if (c != anchor.contact) anchor = {c, p.heel, p.toe};
+        if (c != anchor.contact) anchor = {c, p};
       }
       if (k > 0) {
         const LegAngles& b = motion.frames[k - 1].leg(foot);

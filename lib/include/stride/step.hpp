@@ -68,8 +68,9 @@ enum class Phase {
   stop
 };  // start/stop: standing; land/pass: paper's 1 and 3
 // How a foot touches the ground: not, with the whole sole, on its toe (the paper: the toe tip stays put),
-// on its heel (the human gait's heel rocker: the foot turns about the fixed heel).
-enum class Contact { none, flat, toe, heel };
+// on its heel (the human gait's heel rocker: the foot turns about the fixed heel), on its forefoot (the human
+// gait's forefoot rocker: the heel risen about the fixed ball, the toes flat on the ground).
+enum class Contact { none, flat, toe, heel, ball };
 
 // Names ("flat", "land", ...); "?" for a value outside the enum.
 const char* to_string(StepCase c);
@@ -118,6 +119,11 @@ struct HumanOverlay {
   double landing_pitch = 0;  // leading foot's pitch at contact, rad: > 0 heel first (about the heel), < 0
                              // forefoot first (about the toe tip)
   double swing_lift = 0;     // extra rise of the passing swing foot in initial swing, m
+  // Toe-off: the human foot leaves from its forefoot rocker (ankle, pitch and toe joint at keyframe 3), not
+  // from the paper's toe tip; the passing swing starts from there and blends into the paper's path.
+  glm::dvec2 toe_off_ankle_shift{0};  // human minus paper trailing ankle at keyframe 3, m
+  double toe_off_pitch_shift = 0;     // human minus paper trailing foot pitch at keyframe 3, rad
+  double toe_off_toe = 0;             // the toe joint's dorsiflexion at keyframe 3 (toes flat), rad
   // Toe-down pitch of the swing foot as it passes the stance foot (keyframe 1), at the step's start (the
   // landing swing) and at its end (the passing swing), rad.
   double toe_down_start = 0, toe_down_end = 0;
@@ -181,6 +187,7 @@ struct FootState {
   glm::dvec2 ankle;  // engine frame, m
   double pitch = 0;  // rad, positive toe up
   Contact contact = Contact::none;
+  double toe = 0;  // toe (metatarsophalangeal) dorsiflexion relative to the foot, rad (0 in the paper gait)
 };
 
 struct StepPose {
