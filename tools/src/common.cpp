@@ -64,8 +64,7 @@ std::variant<double, std::string> value_of(const Field<S>& row, const std::strin
   }
   if (row.zero_name && text == row.zero_name) return 0.0;
   const auto number = parse_number(text);
-  Range range{row.min, row.max};
-  if (row.zero_name) range.min = closed_bound(1);
+  const Range range = file_range(row);
   const double value = number ? from_file_units(row.unit, *number) : std::nan("");
   const bool whole = row.kind != FieldKind::integer || std::floor(value) == value;
   if (number && std::isfinite(value) && whole && range.contains(value)) return value;

@@ -18,6 +18,8 @@
 //
 // The fields come in three groups, so code that depends on one group can compare it with ==: the planner's
 // step cache keeps its steps while only the gait's speed or step length (or the joint speed limit) changes.
+// A new field is a member in its group plus a row in body_fields (stride/fields.hpp): its world-file
+// attribute, unit, range and doc; the world files, the schema, the checks and the messages follow from it.
 
 #include <string>
 #include <vector>
@@ -53,8 +55,8 @@ struct JointLimits {
   JointRange hip{-30 * degrees, 100 * degrees};
   JointRange knee{0.0, 135 * degrees};
   JointRange ankle{-40 * degrees, 30 * degrees};
-  double max_heel_rise =
-      50 * degrees;  // how far the heel may rise about the toe before the toe leaves the ground
+  // How far the heel may rise about the toe before the toe leaves the ground.
+  double max_heel_rise = 50 * degrees;
   // The fastest any joint turns, rad/s. The swinging knee of a brisk walk peaks near 350 deg/s (Winter's gait
   // data); we hold every joint to 250 deg/s, so that at 30 fps no joint turns more than 10 degrees between
   // frames (8.3 on average over a phase's piece, and the margin covers the uneven turning within a piece).
@@ -68,8 +70,8 @@ struct GaitPreferences {
   double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
-  double clearance =
-      0.02;  // least gap between the swing sole and the terrain away from take-off and landing, m
+  // Least gap between the swing sole and the terrain away from take-off and landing, m.
+  double clearance = 0.02;
   double edge_margin = 0.005;  // a foot keeps this far from the edge of the surface it stands on, m
   bool operator==(const GaitPreferences&) const = default;
 };

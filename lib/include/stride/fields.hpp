@@ -259,13 +259,21 @@ std::string what_is_wrong(const BrokenField<S>& b, bool in_file_units) {
   return what_is_wrong(b.row->kind, b.row->unit, b.row->choices, b.value, b.range, in_file_units);
 }
 
+// The constant range of a row as files and the command line write it: min and max, from 1 when 0 is
+// written as a word (lookahead: 1..6 or auto). The rule, when the row has one, is checked with the struct.
+template <class S>
+Range file_range(const Field<S>& row) {
+  Range range{row.min, row.max};
+  if (row.zero_name && range.min.value < 1) range.min = closed_bound(1);
+  return range;
+}
+
 // The range of a number or whole-number row as files and the command line take it, for docs: "in [0.1, 2]
 // m", "must be 0 deg", "in [1, 6] or auto", "at least 0.1 m, at most 1.6 leg length"; "" for other kinds.
 template <class S>
 std::string range_doc(const Field<S>& row) {
   if (row.kind != FieldKind::number && row.kind != FieldKind::integer) return "";
-  Range range{row.min, row.max};
-  if (row.zero_name) range.min = closed_bound(1);
+  const Range range = file_range(row);
   const bool point = range.min.value == range.max.value;
   std::string text = (point ? "must be " : "") + range_text(range, row.unit, true);
   if (row.zero_name) text += std::string(" or ") + row.zero_name;

@@ -286,8 +286,8 @@ void read_field(ElementReader& r, const Field<S>& row, S& settings) {
       if (row.zero_name && value == row.zero_name) {
         number = 0;
       } else {
-        read_integer(r, row.attribute, row.zero_name ? std::max(1.0, row.min.value) : row.min.value,
-                     row.max.value, number);
+        const Range range = file_range(row);
+        read_integer(r, row.attribute, range.min.value, range.max.value, number);
       }
       break;
     case FieldKind::choice:

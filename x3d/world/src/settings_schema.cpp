@@ -67,9 +67,9 @@ std::string whole_number_type(const Field<S>& row, const std::string& indent) {
     return std::isfinite(value) ? indent + "    <xs:" + name + " value=\"" + message_number(value) + "\"/>\n"
                                 : std::string();
   };
-  const double min = row.zero_name ? std::max(1.0, row.min.value) : row.min.value;
+  const Range range = file_range(row);
   return indent + "<xs:simpleType>\n" + indent + "  <xs:restriction base=\"xs:integer\">\n" +
-         facet("minInclusive", min) + facet("maxInclusive", row.max.value) + indent +
+         facet("minInclusive", range.min.value) + facet("maxInclusive", range.max.value) + indent +
          "  </xs:restriction>\n" + indent + "</xs:simpleType>\n";
 }
 
