@@ -53,6 +53,7 @@ struct SceneOptions {
   bool pelvis_path = false;
   bool once = false;
   std::string title;
+  std::string url;  // X3D identifier meta
 };
 void add_scene_options(CLI::App* command, SceneOptions& options);
 

@@ -171,6 +171,11 @@ void add_scene_options(CLI::App* command, SceneOptions& options) {
   command->add_flag("--once", options.once, "Play the walk once when the scene opens (default: loop)")
       ->group("Scene");
   command->add_option("--title", options.title, "Scene title (default: the world's name)")->group("Scene");
+  command
+      ->add_option("--url", options.url,
+                   "Address the scene is published at, for the X3D identifier meta (ending in '/': a folder, "
+                   "the file's name is appended)")
+      ->group("Scene");
 }
 
 void add_world_argument(CLI::App* command, std::string& world) {
@@ -256,6 +261,7 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
   exporter.pelvis_path = options.pelvis_path;
   exporter.loop = !options.once;
   exporter.title = options.title.empty() ? world.name : options.title;
+  exporter.url = options.url;
   exporter.terrain_width_m = world.width;
   // Bad scene options (e.g. a --title with a control character) are bad usage, not an I/O failure.
   if (auto status = x3d::validate(exporter); !status) {

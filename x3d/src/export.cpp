@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "stride/files/files.hpp"
@@ -97,7 +98,9 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
   if (path.empty()) return invalid("output path is empty", "path");
   // The whole scene first, then one atomic write (stride::files): a failure leaves nothing at `path`.
   std::ostringstream text;
-  if (auto status = write_scene(text, terrain, motion, format, options, stats); !status) {
+  ExportOptions named = options;
+  if (named.file_name.empty()) named.file_name = std::filesystem::path(path).filename().string();
+  if (auto status = write_scene(text, terrain, motion, format, named, stats); !status) {
     Error error = status.error();
     error.message = path + ": " + error.message;
     return error;

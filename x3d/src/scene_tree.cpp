@@ -74,9 +74,12 @@ Node geometry(const Shape& s) {
                            .set("solid", false)
                            .add("coord", coordinate(s)));
     case Shape::Kind::lines: {
-      Int32s index;
-      for (std::size_t i = 0; i < s.points.size(); ++i) index.values.push_back(static_cast<std::int32_t>(i));
-      index.values.push_back(-1);
+      Int32s index{{s.index.begin(), s.index.end()}};
+      if (index.values.empty()) {  // one polyline through every point
+        for (std::size_t i = 0; i < s.points.size(); ++i)
+          index.values.push_back(static_cast<std::int32_t>(i));
+        index.values.push_back(-1);
+      }
       return std::move(
           Node("IndexedLineSet").set("coordIndex", std::move(index)).add("coord", coordinate(s)));
     }
@@ -171,8 +174,14 @@ void environment(const Scene& scene, std::vector<Node>& nodes) {
                                 .set("title", scene.title)
                                 .set("info", Strings{{"Walk synthesised by stride; H-Anim humanoid driven by "
                                                       "interpolators."}})));
-  nodes.push_back(std::move(Node("NavigationInfo").set("type", Strings{{"EXAMINE", "ANY"}})));
-  nodes.push_back(std::move(Node("Background").set("skyColor", Colours{{scene.sky_colour}})));
+  nodes.push_back(
+      std::move(Node("NavigationInfo").set("type", Strings{{"EXAMINE", "ANY"}}).set("headlight", false)));
+  // Sky above, the ground's colour below the horizon: the ground plane fades into it with no edge.
+  nodes.push_back(std::move(Node("Background")
+                                .set("skyColor", Colours{{scene.sky_colour, scene.horizon_colour}})
+                                .set("skyAngle", Numbers{{1.5708}, 4})
+                                .set("groundColor", Colours{{scene.ground_colour, scene.ground_colour}})
+                                .set("groundAngle", Numbers{{1.5708}, 4})));
   for (const ViewpointModel& v : scene.viewpoints) {
     nodes.push_back(std::move(Node("Viewpoint", v.name)
                                   .set("description", v.description)
@@ -181,10 +190,12 @@ void environment(const Scene& scene, std::vector<Node>& nodes) {
                                   .set("fieldOfView", Number{v.field_of_view, 6})
                                   .set("centerOfRotation", Vec3{v.center_of_rotation, 4})));
   }
-  nodes.push_back(std::move(Node("DirectionalLight")
-                                .set("direction", Vec3{scene.light_direction, 4})
-                                .set("intensity", Number{0.8, 3})
-                                .set("ambientIntensity", Number{0.3, 3})));
+  for (const Scene::Light& light : scene.lights) {
+    nodes.push_back(std::move(Node("DirectionalLight")
+                                  .set("direction", Vec3{glm::normalize(light.direction), 4})
+                                  .set("intensity", Number{light.intensity, 3})
+                                  .set("ambientIntensity", Number{light.ambient, 3})));
+  }
 }
 
 // The terrain (always), the footstep markers (when there are any), the pelvis path (when there is one).
@@ -206,6 +217,18 @@ void animation(const Scene& scene, Document& doc) {
     doc.nodes.push_back(
         std::move(Node("ProximitySensor", "walk_start").set("size", Vec3{glm::dvec3{100000}, 5})));
     doc.routes.push_back({"walk_start", "enterTime", "walk_clock", "startTime"});
+  }
+  // The following viewpoint's position and centre of rotation.
+  const std::pair<const PositionTrack*, const char*> follow[] = {{&scene.follow_position, "position"},
+                                                                 {&scene.follow_centre, "centerOfRotation"}};
+  for (const auto& [track, field] : follow) {
+    if (track->key.empty()) continue;
+    const std::string def = std::string("follow_") + field;
+    doc.nodes.push_back(std::move(Node("PositionInterpolator", def)
+                                      .set("key", Numbers{track->key, 8})
+                                      .set("keyValue", Vec3s{track->value, 4})));
+    doc.routes.push_back({"walk_clock", "fraction_changed", def, "set_fraction"});
+    doc.routes.push_back({def, "value_changed", "follow", field});
   }
   doc.nodes.push_back(std::move(Node("PositionInterpolator", "humanoid_root_translation")
                                     .set("key", Numbers{t.root.key, 8})
@@ -243,7 +266,14 @@ Document build_document(const Scene& scene) {
   Document doc;
   doc.version = scene.x3d_version;
   doc.component = scene.x3d_version == X3dVersion::v4_0 ? "HAnim" : "H-Anim";
-  doc.meta = {{"title", scene.title}, {"generator", "stride exporter"}};
+  // The Web3D QA rules: the title meta names the file, the identifier is its address and ends with it.
+  if (scene.file_name.empty()) {
+    doc.meta = {{"title", scene.title}};
+  } else {
+    doc.meta = {{"title", scene.file_name}, {"description", scene.title}};
+  }
+  if (!scene.identifier.empty()) doc.meta.emplace_back("identifier", scene.identifier);
+  doc.meta.emplace_back("generator", "stride exporter");
   environment(scene, doc.nodes);
   shape_groups(scene, doc.nodes);
   doc.nodes.push_back(humanoid_node(scene.humanoid));
@@ -253,6 +283,11 @@ Document build_document(const Scene& scene) {
 
 Document for_vrml97(Document doc) {
   doc.hanim_1_1_protos = true;
+  // VRML97's Viewpoint has no centerOfRotation: its interpolator and routes go too.
+  std::erase_if(doc.nodes, [](const Node& n) { return n.def == "follow_centerOfRotation"; });
+  std::erase_if(doc.routes, [](const Route& r) {
+    return r.to_field == "centerOfRotation" || r.to_node == "follow_centerOfRotation";
+  });
   for (Node& node : doc.nodes) {
     if (node.type == "WorldInfo") node.field("info")->value = Strings{{"Walk synthesised by stride"}};
     if (node.type == "Viewpoint") drop_field(node, "centerOfRotation");  // an X3D field, not VRML97's

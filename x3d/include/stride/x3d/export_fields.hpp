@@ -65,6 +65,16 @@ inline constexpr Field<SceneOptions> scene_option_fields[] = {
      .member = member<&SceneOptions::title>,
      .kind = Kind::text,
      .doc = "the scene's title (no control characters)"},
+    {.name = "file_name",
+     .attribute = "fileName",
+     .member = member<&SceneOptions::file_name>,
+     .kind = Kind::text,
+     .doc = "the file's name for the X3D title meta (default: the output's name)"},
+    {.name = "url",
+     .attribute = "url",
+     .member = member<&SceneOptions::url>,
+     .kind = Kind::text,
+     .doc = "the address the scene is published at (X3D identifier meta; ending in '/': a folder)"},
 };
 
 inline constexpr Field<PageOptions> page_option_fields[] = {

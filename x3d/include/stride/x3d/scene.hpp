@@ -52,11 +52,17 @@ struct SceneOptions {
   double terrain_width_m = 1.2;       // the terrain's extent across the walk (scene x), m, in (0, 100]; world
                                       // files carry it as <terrain width>
   std::string title = "stride walk";  // no control characters
+  // The file's name (no folder), for the X3D head's title meta (the Web3D QA rules expect the file name
+  // there; empty: the title is used); write_scene_file sets it from its path when empty.
+  std::string file_name;
+  // The address the file is published at, for the X3D head's identifier meta (empty: none): http:// or
+  // https://, no spaces, quotes, '<' or '>'; one ending in '/' names a folder and gets the file name.
+  std::string url;
 };
 // The bounds key reduction works to, in the units it takes (radians, metres).
 ReductionBounds reduction_bounds(const SceneOptions& options);
 // Rules: the version is one of the enum's; the tolerances and the terrain width finite and in the ranges
-// above; the title without control characters. The first broken rule as an invalid_argument Error naming the
+// above; the title and file name without control characters (the file name without '/'); the url as said. The first broken rule as an invalid_argument Error naming the
 // field ("joint_tolerance_deg").
 stride::Status validate(const SceneOptions& options);
 
@@ -72,6 +78,7 @@ struct ViewpointModel {
 
 struct Scene {
   std::string title;
+  std::string file_name, identifier;  // the X3D head's title meta (when not empty) and identifier (url)
   X3dVersion x3d_version = X3dVersion::v3_3;
   HumanoidModel humanoid;
   Timelines timelines;  // reduced or not, as the options said
@@ -79,9 +86,21 @@ struct Scene {
   std::vector<Shape> terrain;  // terrain pieces, then the ground
   std::vector<Shape> markers;  // footstep markers (empty unless asked for)
   std::optional<Shape> pelvis_path;
-  std::vector<ViewpointModel> viewpoints;      // the first is bound first
-  glm::dvec3 light_direction{0.5, -1.0, 0.6};  // lights the tops, the risers (facing -Z) and the -X sides
-  glm::dvec3 sky_colour{0.78, 0.86, 0.95};
+  std::vector<ViewpointModel> viewpoints;  // the first is bound first
+  // The first viewpoint ("follow") moves with the walker: its position and its centre of rotation over the
+  // walk's cycle (fractions as the timelines' keys), from the pelvis path low-passed so it glides without a
+  // jerk at each step. Empty: no viewpoint follows.
+  PositionTrack follow_position, follow_centre;
+  // Lights (the headlight is off, so every browser shows the same): a key light from ahead, above and the
+  // viewers' side (-X), and a fill light from behind and the other side, each with its direction, intensity
+  // and ambient intensity; the ambient terms keep every face off black.
+  struct Light {
+    glm::dvec3 direction{0, -1, 0};
+    double intensity = 1, ambient = 0;
+  };
+  std::vector<Light> lights{{{0.45, -0.75, -0.5}, 0.85, 0.35}, {{-0.5, -0.35, 0.6}, 0.45, 0.1}};
+  glm::dvec3 sky_colour{0.62, 0.76, 0.92}, horizon_colour{0.86, 0.90, 0.95};
+  glm::dvec3 ground_colour{0.42, 0.55, 0.35};  // the ground plane, and the Background below the horizon
 };
 
 // Builds the scene. Fails (invalid_argument) on invalid options, an invalid body, or a motion without frames

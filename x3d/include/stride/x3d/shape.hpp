@@ -8,7 +8,8 @@
 //   sphere     `radius`
 //   faces      an IndexedFaceSet: `points` with `index` (counter-clockwise seen from outside, -1 ends a face),
 //              two-sided
-//   lines      one polyline through `points`, unlit (its colour is emissive)
+//   lines      polylines through `points`, unlit (its colour is emissive): `index` as for faces, or empty for
+//              one polyline through every point
 #include <glm/vec3.hpp>
 #include <vector>
 
