@@ -68,12 +68,12 @@ inline constexpr Field<SceneOptions> scene_option_fields[] = {
     {.name = "file_name",
      .attribute = "fileName",
      .member = member<&SceneOptions::file_name>,
-     .kind = Kind::text,
+     .kind = FieldKind::text,
      .doc = "the file's name for the X3D title meta (default: the output's name)"},
     {.name = "url",
      .attribute = "url",
      .member = member<&SceneOptions::url>,
-     .kind = Kind::text,
+     .kind = FieldKind::text,
      .doc = "the address the scene is published at (X3D identifier meta; ending in '/': a folder)"},
 };
 
