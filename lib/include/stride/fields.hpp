@@ -578,8 +578,8 @@ inline constexpr Field<WalkOptions> walk_fields[] = {
      .attribute = "gait",
      .member = member<&WalkOptions::gait>,
      .kind = FieldKind::choice,
-     .doc =
-         "human (the determinants of gait: pelvis rotation, list and shift) or paper (the paper's keyframes)",
+     .doc = "human (a bent stance knee, heel strike and toe roll, pelvis rotation, list and shift) or paper "
+            "(the paper's keyframes)",
      .choices = gait_names},
 };
 

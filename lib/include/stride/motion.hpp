@@ -23,11 +23,13 @@ namespace stride {
 enum class Foot { left, right };
 
 // Which keyframes a walk uses. paper: the paper's (stance leg straight, pelvis a point moving in the sagittal
-// plane, rigid foot), kept so its figures can be reproduced. human (the default): the paper's sagittal
-// keyframes plus the out-of-plane determinants of gait (Saunders, Inman and Eberhart 1953): the pelvis turns
-// about the vertical (+-4 deg, the swing side forward at landing), lists (+-5 deg, the swing side drops) and
-// shifts 2.25 cm over the standing foot; the feet land 10 cm apart (the hips abduct and adduct to put them
-// there); the trunk keeps the thorax level and leans 8 deg forward going up stairs.
+// plane, rigid foot), kept so its figures can be reproduced. human (the default): the paper's keyframes with
+// the determinants of gait (Saunders, Inman and Eberhart 1953) and the foot rockers (Perry): in the sagittal
+// plane (lib/src/human_gait.cpp) the stance knee bent 15-20 deg at loading response, the heel landing first and
+// the foot lowered about it, the heel rising about the toe joint with the toes flat, a higher swing; out of
+// the plane the pelvis turns about the vertical (+-4 deg, the swing side forward at landing), lists (+-5 deg,
+// the swing side drops) and shifts 2.25 cm over the standing foot; the feet land 10 cm apart (the hips abduct
+// and adduct to put them there); the trunk keeps the thorax level and leans 8 deg forward going up stairs.
 enum class Gait { human, paper };
 const char* to_string(Gait g);  // "human" or "paper"
 // The gait named "human" or "paper", or nothing.

@@ -144,7 +144,7 @@ const char* world_schema() {
     <xs:annotation><xs:documentation>The walk's options (stride::WalkOptions, walk_fields).</xs:documentation></xs:annotation>
     <xs:attribute name="fps" type="number"><xs:annotation><xs:documentation>frames per second of the motion; in [1, 1000] frames/s, default 30</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="gait">
-      <xs:annotation><xs:documentation>human (the determinants of gait: pelvis rotation, list and shift) or paper (the paper's keyframes); default human</xs:documentation></xs:annotation>
+      <xs:annotation><xs:documentation>human (a bent stance knee, heel strike and toe roll, pelvis rotation, list and shift) or paper (the paper's keyframes); default human</xs:documentation></xs:annotation>
       <xs:simpleType>
         <xs:restriction base="xs:string">
           <xs:enumeration value="human"/>
