@@ -234,9 +234,8 @@ stride::Status validate(const PageOptions& options) {
     if (value->find_first_of("\"'<>") != std::string::npos ||
         std::any_of(value->begin(), value->end(),
                     [](char c) { return static_cast<unsigned char>(c) < 0x20; })) {
-      return Error{ErrorKind::invalid_argument,
-                   std::string(name) + " has a quote, '<', '>' or a control character", name, std::nan(""),
-                   -1};
+      return Error::invalid_argument(name,
+                                     std::string(name) + " has a quote, '<', '>' or a control character");
     }
   }
   return Ok{};
