@@ -270,32 +270,40 @@ FootNames foot_names(const std::string& version) {
   return {"ankle", "metatarsal", "forefoot_tip"};
 }
 
-// Largest distance between the file's feet (heel and toe-tip sites, ankle and toe joint centres) and the
-// engine's 3D pose (skeleton_points, mapped to the scene: engine x -> scene z, y -> x, z -> y) over every
-// frame, or at `samples` evenly spaced times when it is not 0.
+// One foot at one frame: its points decoded from the file (scene frame) and the engine's 3D pose of it
+// (skeleton_points, mapped to the scene: engine x -> scene z, y -> x, z -> y).
+struct FootPair {
+  Foot foot;
+  Vec heel, toe, ankle, ball;  // from the file: heel and toe-tip sites, ankle and toe joint centres
+  Vec want_heel, want_toe, want_ankle, want_ball;   // the engine's, in the scene frame
+  glm::dvec3 engine_heel, engine_toe, engine_ball;  // the engine's, in the engine frame
+};
+Vec to_scene(glm::dvec3 e) { return Vec{e.y, e.z, e.x}; }
+std::vector<FootPair> foot_pairs(const testing::Walk& w, const ParsedScene& s, const FootNames& names,
+                                 const Frame& frame) {
+  std::map<std::string, Vec> joints;
+  const auto sites = site_positions(s, frame.time / s.cycle, &joints);
+  const SkeletonPoints engine = skeleton_points(w.motion.body, skeleton_pose(w.motion.body, frame));
+  std::vector<FootPair> pairs;
+  for (const Foot foot : {Foot::left, Foot::right}) {
+    const LegPoints3& p = engine.leg(foot);
+    const std::string side = foot == Foot::left ? "l_" : "r_";
+    pairs.push_back({foot, sites.at(side + "calcaneus_posterior_pt"), sites.at(side + names.tip),
+                     joints.at(side + names.ankle), joints.at(side + names.toe), to_scene(p.heel),
+                     to_scene(p.toe), to_scene(p.ankle), to_scene(p.ball), p.heel, p.toe, p.ball});
+  }
+  return pairs;
+}
+
+// Largest distance between the file's feet and the engine's 3D pose over every `every`-th frame, m.
 double worst_foot_error(const testing::Walk& w, const ParsedScene& s, const std::string& version,
                         std::size_t every = 1) {
   double worst = 0;
-  const Body& body = w.motion.body;
   const FootNames names = foot_names(version);
   for (std::size_t k = 0; k < w.motion.frames.size(); k += every) {
-    const Frame& frame = w.motion.frames[k];
-    std::map<std::string, Vec> joints;
-    const auto sites = site_positions(s, frame.time / s.cycle, &joints);
-    const SkeletonPoints engine = skeleton_points(body, skeleton_pose(body, frame));
-    for (const Foot foot : {Foot::left, Foot::right}) {
-      const LegPoints3& p = engine.leg(foot);
-      const std::string side = foot == Foot::left ? "l_" : "r_";
-      auto scene = [&](glm::dvec3 e) { return Vec{e.y, e.z, e.x}; };
-      const double heel = length(sites.at(side + "calcaneus_posterior_pt") - scene(p.heel));
-      const double toe = length(sites.at(side + names.tip) - scene(p.toe));
-      const double ankle = length(joints.at(side + names.ankle) - scene(p.ankle));
-      const double ball = length(joints.at(side + names.toe) - scene(p.ball));
-      worst = std::max({worst, heel, toe, ankle, ball});
-      if (std::getenv("STRIDE_DEBUG_ROUNDTRIP") && std::max({heel, toe, ankle, ball}) > 0.002) {
-        std::printf("t %.4f %s heel %.4f toe %.4f ankle %.4f ball %.4f\n", frame.time, side.c_str(), heel,
-                    toe, ankle, ball);
-      }
+    for (const FootPair& f : foot_pairs(w, s, names, w.motion.frames[k])) {
+      worst = std::max({worst, length(f.heel - f.want_heel), length(f.toe - f.want_toe),
+                        length(f.ankle - f.want_ankle), length(f.ball - f.want_ball)});
     }
   }
   return worst;
@@ -489,24 +497,17 @@ struct FileFootChecks {
 };
 FileFootChecks file_foot_checks(const testing::Walk& w, const ParsedScene& s, const std::string& version) {
   const FootNames names = foot_names(version);
-  const Body& body = w.motion.body;
   FileFootChecks worst;
   for (const Frame& frame : w.motion.frames) {
-    std::map<std::string, Vec> joints;
-    const auto sites = site_positions(s, frame.time / s.cycle, &joints);
-    const SkeletonPoints engine = skeleton_points(body, skeleton_pose(body, frame));
-    for (const Foot foot : {Foot::left, Foot::right}) {
-      const LegPoints3& p = engine.leg(foot);
-      const std::string side = foot == Foot::left ? "l_" : "r_";
-      const std::pair<Vec, glm::dvec3> points[] = {{sites.at(side + "calcaneus_posterior_pt"), p.heel},
-                                                   {sites.at(side + names.tip), p.toe},
-                                                   {joints.at(side + names.toe), p.ball}};
+    for (const FootPair& f : foot_pairs(w, s, names, frame)) {
+      const std::pair<Vec, glm::dvec3> points[] = {
+          {f.heel, f.engine_heel}, {f.toe, f.engine_toe}, {f.ball, f.engine_ball}};
       for (const auto& [file, want] : points) {
         const double file_depth = -w.terrain.clearance({file.z, file.y});
         const double engine_depth = -w.terrain.clearance({want.x, want.z});
         worst.sink = std::max(worst.sink, file_depth - std::max(0.0, engine_depth));
-        if (frame.contact(foot) != Contact::none)
-          worst.stand = std::max(worst.stand, length(file - Vec{want.y, want.z, want.x}));
+        if (frame.contact(f.foot) != Contact::none)
+          worst.stand = std::max(worst.stand, length(file - to_scene(want)));
       }
     }
   }
