@@ -8,7 +8,7 @@ set -euo pipefail
 build_packages=(cmake g++ make pkg-config libglm-dev libxml2-dev libcli11-dev
                 googletest libgtest-dev libgmock-dev libbenchmark-dev clang-format)
 check_packages=(libxml2-utils clang libclang-rt-14-dev view3dscene xvfb xauth chromium chromium-driver
-                imagemagick nodejs default-jre-headless libsaxonhe-java)
+                imagemagick fonts-dejavu-core nodejs default-jre-headless libsaxonhe-java)
 
 wanted=("${build_packages[@]}")
 [ "${STRIDE_SETUP_MINIMAL:-0}" = 1 ] || wanted+=("${check_packages[@]}")
