@@ -5,9 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -148,6 +150,35 @@ TEST(ExportContract, FormatNumberNeverWritesMinusZero) {
   // Not documented for NaN and infinities: must not crash.
   (void)x3d::format_number(nan_value, 3);
   (void)x3d::format_number(inf_value, 3);
+}
+
+// format_number's fast path (integer digits, printf only near a tie) must write what printf's exact decimal
+// rounding writes, trailing zeros dropped: random values of every magnitude the scenes use, ties, numbers
+// just beside a tie, and values past the fast path's range.
+TEST(ExportContract, FormatNumberMatchesPrintf) {
+  auto printf_text = [](double value, int decimals) {
+    char text[400];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    std::string s = text;
+    if (s.find('.') != std::string::npos) {
+      while (s.back() == '0') s.pop_back();
+      if (s.back() == '.') s.pop_back();
+    }
+    return s == "-0" ? std::string("0") : s;
+  };
+  std::mt19937_64 random(13);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::uniform_int_distribution<int> exponent(-9, 10), decimals(0, 12);
+  for (int i = 0; i < 200000; ++i) {
+    const int d = decimals(random);
+    const double value = unit(random) * std::pow(10.0, exponent(random));
+    ASSERT_EQ(x3d::format_number(value, d), printf_text(value, d)) << value << " at " << d << " decimals";
+    const double tie = (std::round(value * 1e4) + 0.5) / 1e4;  // a tie (or the nearest double) at 4 decimals
+    for (double v : {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 1e300)})
+      ASSERT_EQ(x3d::format_number(v, 4), printf_text(v, 4)) << v;
+  }
+  for (double v : {0.5, 1.5, 2.5, -0.5, 0.125, 1e12, -3e15, 2147.4836475, 0.0})
+    for (int d = 0; d <= 9; ++d) EXPECT_EQ(x3d::format_number(v, d), printf_text(v, d)) << v << " at " << d;
 }
 
 }  // namespace

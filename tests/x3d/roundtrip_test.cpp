@@ -514,16 +514,19 @@ FileFootChecks file_foot_checks(const testing::Walk& w, const ParsedScene& s, co
   return worst;
 }
 
+// Both gaits at 30 fps and the human gait at 60 (the frame rate key reduction must hold at).
 TEST(RoundTripWorlds, FeetMatchTheEngineOnEveryShippedWorldAndGeneratedStairsInBothGaits) {
   double worst_error = 0, worst_sink = 0, worst_stand = 0;
   for (WorldWalk& world : round_trip_worlds()) {
     SCOPED_TRACE(world.name);
     ASSERT_TRUE(world.loaded) << "the world does not load";
     const World& wf = world.loaded->world();
-    for (const Gait gait : {Gait::human, Gait::paper}) {
-      SCOPED_TRACE(to_string(gait));
+    for (const auto& [gait, fps] :
+         {std::pair{Gait::human, 30.0}, std::pair{Gait::paper, 30.0}, std::pair{Gait::human, 60.0}}) {
+      SCOPED_TRACE(std::string(to_string(gait)) + " at " + std::to_string(fps) + " fps");
       WalkOptions walk = wf.walk;
       walk.gait = gait;
+      walk.fps = fps;
       auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, walk);
       ASSERT_TRUE(motion) << motion.error().message;
       const testing::Walk w{world.name, world.loaded->terrain(), std::move(*motion)};

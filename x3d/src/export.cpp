@@ -10,6 +10,7 @@
 #include "stride/files/files.hpp"
 #include "stride/x3d/scene.hpp"
 #include "stride/x3d/writers.hpp"
+#include "writer_common.hpp"
 
 namespace stride::x3d {
 
@@ -53,32 +54,36 @@ stride::Status validate(const ExportOptions& options) {
   return validate(static_cast<const PageOptions&>(options));
 }
 
-stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, const stride::Motion& motion,
-                           Format format, const ExportOptions& options, ExportStats* stats) {
-  if (auto status = validate(options); !status) return status;
+namespace {
+
+// The scene's whole text (the X3D and VRML97 writers make it in one string, with no copy between), and the
+// statistics of what it holds.
+stride::Result<std::string> scene_text(const stride::Terrain& terrain, const stride::Motion& motion,
+                                       Format format, const ExportOptions& options, ExportStats* stats) {
+  if (auto status = validate(options); !status) return status.error();
   auto scene = build_scene(terrain, motion, options);
   if (!scene) return scene.error();
-  // Count what goes out (for the statistics) while writing it.
-  std::ostringstream text;
-  stride::Status status = Ok{};
+  std::string bytes;
   switch (format) {
-    case Format::x3d:
-      status = write_x3d(text, *scene);
+    case Format::x3d: {
+      auto text = detail::x3d_text(*scene);
+      if (!text) return detail::write_error("libxml2 could not write the X3D document");
+      bytes = std::move(*text);
       break;
+    }
     case Format::vrml:
-      status = write_vrml(text, *scene);
+      bytes = detail::vrml_text(*scene);
       break;
     case Format::x3dom_html:
-      status = write_x3dom_page(text, *scene, options);
+    case Format::xite_html: {
+      std::ostringstream text;
+      const stride::Status status = format == Format::x3dom_html ? write_x3dom_page(text, *scene, options)
+                                                                 : write_xite_page(text, *scene, options);
+      if (!status) return status.error();
+      bytes = std::move(text).str();
       break;
-    case Format::xite_html:
-      status = write_xite_page(text, *scene, options);
-      break;
+    }
   }
-  if (!status) return status;
-  const std::string bytes = text.str();
-  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (!out) return invalid("the output stream failed");
   if (stats) {
     stats->bytes = bytes.size();
     stats->frames = scene->timelines.frames;
@@ -89,6 +94,17 @@ stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, co
                                                 track.key.size());
     }
   }
+  return bytes;
+}
+
+}  // namespace
+
+stride::Status write_scene(std::ostream& out, const stride::Terrain& terrain, const stride::Motion& motion,
+                           Format format, const ExportOptions& options, ExportStats* stats) {
+  auto bytes = scene_text(terrain, motion, format, options, stats);
+  if (!bytes) return bytes.error();
+  out.write(bytes->data(), static_cast<std::streamsize>(bytes->size()));
+  if (!out) return invalid("the output stream failed");
   return Ok{};
 }
 
@@ -97,15 +113,15 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
                                 ExportStats* stats) {
   if (path.empty()) return invalid("output path is empty", "path");
   // The whole scene first, then one atomic write (stride::files): a failure leaves nothing at `path`.
-  std::ostringstream text;
   ExportOptions named = options;
   if (named.file_name.empty()) named.file_name = std::filesystem::path(path).filename().string();
-  if (auto status = write_scene(text, terrain, motion, format, named, stats); !status) {
-    Error error = status.error();
+  auto bytes = scene_text(terrain, motion, format, named, stats);
+  if (!bytes) {
+    Error error = bytes.error();
     error.message = path + ": " + error.message;
     return error;
   }
-  return files::write_file_atomically(path, text.str());
+  return files::write_file_atomically(path, *bytes);
 }
 
 }  // namespace stride::x3d

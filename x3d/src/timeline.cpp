@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <glm/geometric.hpp>
+#include <optional>
 
 #include "stride/skeleton.hpp"
 
@@ -52,48 +52,6 @@ T interpolate(const std::vector<double>& key, const std::vector<T>& value, doubl
   const double u = span > 0 ? (fraction - key[i]) / span : 1.0;
   return mix(value[i], value[i + 1], u);
 }
-// Douglas-Peucker over sample indices [first, last]: marks in `keep` the samples needed so that interpolating
-// between kept samples reproduces every sample within `bound`. error(a, b, i) is the error at i between a and
-// b.
-void simplify(std::size_t first, std::size_t last, double bound,
-              const std::function<double(std::size_t, std::size_t, std::size_t)>& error,
-              std::vector<char>& keep) {
-  std::vector<std::pair<std::size_t, std::size_t>> stack{{first, last}};
-  while (!stack.empty()) {
-    auto [a, b] = stack.back();
-    stack.pop_back();
-    keep[a] = keep[b] = 1;
-    if (b <= a + 1) continue;
-    double worst = -1;
-    std::size_t worst_i = a;
-    for (std::size_t i = a + 1; i < b; ++i) {
-      const double e = error(a, b, i);
-      if (e > worst) {
-        worst = e;
-        worst_i = i;
-      }
-    }
-    if (worst > bound) {
-      stack.push_back({a, worst_i});
-      stack.push_back({worst_i, b});
-    }
-  }
-}
-
-template <class T>
-std::pair<std::vector<double>, std::vector<T>> kept(const std::vector<double>& key,
-                                                    const std::vector<T>& value,
-                                                    const std::vector<char>& keep) {
-  std::pair<std::vector<double>, std::vector<T>> out;
-  for (std::size_t i = 0; i < key.size(); ++i) {
-    if (keep[i]) {
-      out.first.push_back(key[i]);
-      out.second.push_back(value[i]);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 glm::dvec3 to_scene(glm::dvec3 e) { return {e.y, e.z, e.x}; }
@@ -206,143 +164,296 @@ double angle_between(const glm::dquat& a, const glm::dquat& b) {
 
 namespace {
 
-// Which keys each track keeps: the root's, then one list per rotation track, each indexed by frame.
-struct KeptKeys {
-  std::vector<char> root;
-  std::vector<std::vector<char>> rotations;
+// Shortest-arc slerp between two keys (X3D's rule, as slerp() above), evaluated at ascending fractions with no
+// sine or cosine per sample where the samples are evenly spaced (frames at a fixed rate): the rotation is
+// cos(t) a + sin(t) e (e the unit quaternion orthogonal to a in the plane of a and b, t from 0 to the angle
+// between them), and each sample turns the last one on by the step between them, whose cosine and sine are
+// computed once while the step stays the same. Rounding drifts by about 1e-16 a step.
+class ArcSampler {
+ public:
+  ArcSampler(const glm::dquat& a, glm::dquat b, double key_a, double key_b)
+      : a_(a), key_a_(key_a), span_(key_b - key_a) {
+    double d = glm::dot(a, b);
+    if (d < 0) {
+      b = -b;
+      d = -d;
+    }
+    b_ = b;
+    nearly_same_ = d > 0.9999999;  // as slerp(): linear, then normalised
+    if (!nearly_same_) {
+      theta_ = std::acos(d);
+      e_ = glm::normalize(b - a * d);
+    }
+  }
+  glm::dquat at(double key) {
+    const double u = span_ > 0 ? (key - key_a_) / span_ : 1.0;
+    if (nearly_same_) return glm::normalize(a_ + (b_ - a_) * u);
+    const double step = u * theta_ - angle_;
+    if (std::abs(step - step_) > 1e-13) {
+      step_ = step;
+      step_cos_ = std::cos(step);
+      step_sin_ = std::sin(step);
+    }
+    const double c = cos_ * step_cos_ - sin_ * step_sin_, s = sin_ * step_cos_ + cos_ * step_sin_;
+    cos_ = c;
+    sin_ = s;
+    angle_ += step_;
+    return a_ * cos_ + e_ * sin_;
+  }
+
+ private:
+  glm::dquat a_, b_, e_{1, 0, 0, 0};
+  double key_a_, span_, theta_ = 0;
+  bool nearly_same_ = false;
+  double angle_ = 0, cos_ = 1, sin_ = 0;            // the last sample's angle from a, its cosine and sine
+  double step_ = -1, step_cos_ = 1, step_sin_ = 0;  // the last step's angle, its cosine and sine
 };
 
-// Douglas-Peucker between each two kept keys of one track (all of it when only its ends are kept), so keys
-// put back elsewhere never leave a stretch above its bound. True when a key was added.
-bool refine(double bound, const std::function<double(std::size_t, std::size_t, std::size_t)>& error,
-            std::vector<char>& keep) {
-  const std::size_t before = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
-  std::size_t from = 0;
-  keep.front() = keep.back() = 1;
-  for (std::size_t i = 1; i < keep.size(); ++i) {
-    if (!keep[i]) continue;
-    simplify(from, i, bound, error, keep);
-    from = i;
-  }
-  return static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1)) != before;
-}
+// One track of the full timelines and which of its keys the reduced track keeps, with its own bound: the
+// root's position within `bound` m, a rotation within 1 - |q . q'| <= `bound` (1 - cos(angle / 2): no arc
+// cosine per sample).
+struct KeptTrack {
+  const std::vector<double>* key = nullptr;
+  const std::vector<glm::dvec3>* position = nullptr;  // the root, or
+  const std::vector<glm::dquat>* rotation = nullptr;  // a joint
+  double bound = 0;
+  std::vector<char> keep;
 
-// Each track's own interpolation error held: the root within `root_bound` (m), each joint within
-// `joint_bound` (rad). For rotations the error is measured as 1 - |q . q'|, which grows with the angle
-// between the two (1 - cos(angle / 2)), so no arc cosine is needed per sample. True when a key was added.
-bool refine_tracks(const Timelines& full, double root_bound, double joint_bound, KeptKeys& keep) {
-  const std::vector<double>& key = full.root.key;
-  bool changed = refine(
-      root_bound,
-      [&](std::size_t a, std::size_t b, std::size_t i) {
-        const double u = (key[i] - key[a]) / (key[b] - key[a]);
-        const glm::dvec3 p = full.root.value[a] + (full.root.value[b] - full.root.value[a]) * u;
-        return glm::length(p - full.root.value[i]);
-      },
-      keep.root);
-  const double dot_bound = 1 - std::cos(joint_bound / 2);
-  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-    const std::vector<glm::dquat>& value = full.rotations[r].value;
-    changed |= refine(
-        dot_bound,
-        [&](std::size_t a, std::size_t b, std::size_t i) {
-          const double u = (key[i] - key[a]) / (key[b] - key[a]);
-          return 1 - std::abs(glm::dot(slerp(value[a], value[b], u), value[i]));
-        },
-        keep.rotations[r]);
+  std::size_t previous_kept(std::size_t i) const {
+    while (i > 0 && !keep[i]) --i;
+    return i;
   }
-  return changed;
-}
+  std::size_t next_kept(std::size_t i) const {
+    while (i + 1 < keep.size() && !keep[i]) ++i;
+    return i;
+  }
+  // True when interpolating from key a to key b reproduces every key between within the bound.
+  bool reproduces(std::size_t a, std::size_t b) const {
+    const std::vector<double>& k = *key;
+    if (position) {
+      const glm::dvec3 pa = (*position)[a], delta = (*position)[b] - pa;
+      const double span = k[b] - k[a];
+      for (std::size_t i = a + 1; i < b; ++i) {
+        const glm::dvec3 p = pa + delta * ((k[i] - k[a]) / span);
+        if (glm::length(p - (*position)[i]) > bound) return false;
+      }
+      return true;
+    }
+    if (b <= a + 1) return true;
+    ArcSampler arc((*rotation)[a], (*rotation)[b], k[a], k[b]);
+    for (std::size_t i = a + 1; i < b; ++i) {
+      if (1 - std::abs(glm::dot(arc.at(k[i]), (*rotation)[i])) > bound) return false;
+    }
+    return true;
+  }
+  // Keeps keys between the kept keys `from` and `to` until every stretch reproduces its keys: greedily the
+  // furthest key each stretch can reach, found by doubling then halving, so the work is about the stretch's
+  // length times the log of a kept stretch's length (linear in the frames).
+  void fill(std::size_t from, std::size_t to) {
+    std::size_t a = from;
+    while (a < to) {
+      std::size_t good = a + 1, bad = to + 1;
+      for (std::size_t step = 2;; step *= 2) {
+        const std::size_t next = std::min(a + step, to);
+        if (!reproduces(a, next)) {
+          bad = next;
+          break;
+        }
+        good = next;
+        if (next == to) break;
+      }
+      while (bad <= to && bad - good > 1) {
+        const std::size_t middle = good + (bad - good) / 2;
+        (reproduces(a, middle) ? good : bad) = middle;
+      }
+      keep[good] = 1;
+      a = good;
+    }
+  }
+  // fill() between each two kept keys.
+  void fill_between_kept() {
+    std::size_t from = 0;
+    for (std::size_t i = 1; i < keep.size(); ++i) {
+      if (!keep[i]) continue;
+      fill(from, i);
+      from = i;
+    }
+  }
+  // Keeps key i and re-checks the two stretches it splits. Returns the stretch that changed.
+  std::pair<std::size_t, std::size_t> put_back(std::size_t i) {
+    const std::size_t from = previous_kept(i), to = next_kept(i);
+    keep[i] = 1;
+    fill(from, i);
+    fill(i, to);
+    return {from, to};
+  }
+};
 
-// The rotation tracks that move the foot on `side`: the pelvis and that leg's hip, knee, ankle and toe.
-std::vector<std::size_t> leg_tracks(const Timelines& full, const HumanoidModel& humanoid, Side side) {
-  std::vector<std::size_t> tracks;
-  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-    const JointId id = full.rotations[r].joint;
-    const JointModel& j = humanoid.joint(id);
-    const bool leg = id == JointId::l_hip || id == JointId::l_knee || id == JointId::l_ankle ||
-                     id == JointId::l_toe || id == JointId::r_hip || id == JointId::r_knee ||
-                     id == JointId::r_ankle || id == JointId::r_toe;
-    if ((leg && j.side == side) || id == JointId::sacroiliac) tracks.push_back(r);
+// Evaluates one kept track at successive keys (ascending) of the full timelines, from a segment to the next.
+class TrackCursor {
+ public:
+  TrackCursor(const KeptTrack& track, std::size_t first) : t_(track) { start(t_.previous_kept(first)); }
+  glm::dquat rotation(std::size_t i) {
+    advance(i);
+    if (i == a_) return (*t_.rotation)[a_];
+    if (i == b_) return (*t_.rotation)[b_];
+    if (!arc_) arc_.emplace((*t_.rotation)[a_], (*t_.rotation)[b_], (*t_.key)[a_], (*t_.key)[b_]);
+    return arc_->at((*t_.key)[i]);
+  }
+  glm::dvec3 position(std::size_t i) {
+    advance(i);
+    const std::vector<double>& k = *t_.key;
+    const glm::dvec3 pa = (*t_.position)[a_];
+    if (b_ == a_) return pa;
+    return pa + ((*t_.position)[b_] - pa) * ((k[i] - k[a_]) / (k[b_] - k[a_]));
+  }
+
+ private:
+  void start(std::size_t a) {
+    a_ = a;
+    b_ = a + 1 < t_.keep.size() ? t_.next_kept(a + 1) : a;
+    arc_.reset();  // made when a key inside the segment is asked for (most kept segments have none)
+  }
+  void advance(std::size_t i) {
+    while (i > b_ && b_ > a_) start(b_);
+  }
+  const KeptTrack& t_;
+  std::size_t a_ = 0, b_ = 0;
+  std::optional<ArcSampler> arc_;
+};
+
+// The rotation tracks that move the foot on `side`, in order from the pelvis: sacroiliac, hip, knee, ankle,
+// toe.
+std::array<std::size_t, 5> leg_tracks(const Timelines& full, Side side) {
+  const bool left = side == Side::left;
+  const std::array<JointId, 5> chain = {
+      JointId::sacroiliac, left ? JointId::l_hip : JointId::r_hip, left ? JointId::l_knee : JointId::r_knee,
+      left ? JointId::l_ankle : JointId::r_ankle, left ? JointId::l_toe : JointId::r_toe};
+  std::array<std::size_t, 5> tracks{};
+  for (std::size_t c = 0; c < chain.size(); ++c) {
+    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+      if (full.rotations[r].joint == chain[c]) tracks[c] = r;
+    }
   }
   return tracks;
 }
 
-HumanoidPose pose_at_key(const Timelines& full, std::size_t i) {
-  HumanoidPose pose;
-  pose.root_translation = full.root.value[i];
-  for (const RotationTrack& track : full.rotations) pose.rotation[index(track.joint)] = track.value[i];
-  return pose;
-}
-
-// Where the full timelines put the foot on `side` at every key.
-std::vector<FootPoints> foot_targets(const Timelines& full, const HumanoidModel& humanoid, Side side) {
-  std::vector<FootPoints> target;
-  target.reserve(full.root.key.size());
-  for (std::size_t i = 0; i < full.root.key.size(); ++i)
-    target.push_back(foot_points(humanoid, pose_at_key(full, i), side));
-  return target;
-}
-
-Timelines with_kept_keys(const Timelines& full, const KeptKeys& keep) {
-  Timelines out;
-  out.duration = full.duration;
-  out.frames = full.frames;
-  std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep.root);
-  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-    RotationTrack track;
-    track.joint = full.rotations[r].joint;
-    std::tie(track.key, track.value) =
-        kept(full.rotations[r].key, full.rotations[r].value, keep.rotations[r]);
-    out.rotations.push_back(std::move(track));
+// The joint centres on the way to one foot (root, pelvis, hip, knee, ankle, toe) and its heel and toe-tip
+// sites, read from the humanoid once. Forward kinematics as foot_points() does it: a joint's centre stays
+// where its parent puts it, J_k = J_(k-1) + R_(k-1) (c_k - c_(k-1)), R_k = R_(k-1) q_k.
+struct FootChain {
+  std::array<glm::dvec3, 6> centre{};
+  glm::dvec3 heel{0}, toe_tip{0};
+  FootChain(const HumanoidModel& humanoid, Side side) {
+    const bool left = side == Side::left;
+    const std::array<JointId, 6> chain = {JointId::humanoid_root,
+                                          JointId::sacroiliac,
+                                          left ? JointId::l_hip : JointId::r_hip,
+                                          left ? JointId::l_knee : JointId::r_knee,
+                                          left ? JointId::l_ankle : JointId::r_ankle,
+                                          left ? JointId::l_toe : JointId::r_toe};
+    for (std::size_t i = 0; i < chain.size(); ++i) centre[i] = humanoid.joint(chain[i]).center;
+    heel = humanoid.joint(chain[4]).segment.sites.at(0).position;
+    toe_tip = humanoid.toe_tip[left ? 0 : 1];
   }
-  return out;
-}
+  // `r`: the pelvis, hip, knee, ankle and toe rotations; the root turns by the identity.
+  FootPoints at(const glm::dvec3& root, const std::array<glm::dquat, 5>& r) const {
+    glm::dvec3 joint = root + centre[1];
+    glm::dquat turn = r[0];
+    for (std::size_t k = 2; k <= 4; ++k) {
+      joint += turn * (centre[k] - centre[k - 1]);
+      turn = turn * r[k - 1];
+    }
+    FootPoints f;
+    f.ankle = joint;
+    f.heel = joint + turn * (heel - centre[4]);
+    f.ball = joint + turn * (centre[5] - centre[4]);
+    f.toe = f.ball + (turn * r[4]) * (toe_tip - centre[5]);
+    return f;
+  }
+};
+
+double squared(const glm::dvec3& v) { return glm::dot(v, v); }
 
 // How far the reduced foot is off, as a fraction of what it may be (above 1: too far): its distance from the
 // full one over the bound for a standing or a moving foot, and how much lower any sole point is over the
 // sinking bound.
 double foot_error(const FootPoints& got, const FootPoints& want, bool standing, const ReductionBounds& b) {
-  const double distance = std::max({glm::length(got.ankle - want.ankle), glm::length(got.heel - want.heel),
-                                    glm::length(got.ball - want.ball), glm::length(got.toe - want.toe)});
+  const double distance = std::sqrt(std::max({squared(got.ankle - want.ankle), squared(got.heel - want.heel),
+                                              squared(got.ball - want.ball), squared(got.toe - want.toe)}));
   const double sink = std::max({want.heel.y - got.heel.y, want.ball.y - got.ball.y, want.toe.y - got.toe.y});
   return std::max(distance / (standing ? std::min(b.standing_foot_m, b.foot_m) : b.foot_m), sink / b.sink_m);
 }
 
-// One pass over the foot on one side: for each stretch of keys where the reduced foot is off by more than
-// the bounds allow (foot_error above 1), the key at the stretch's worst frame is put back in the root and the leg's
-// tracks. True when a key was put back.
-bool restore_foot_keys(const Timelines& reduced, const Timelines& full, const HumanoidModel& humanoid,
-                       Side side, const std::vector<FootPoints>& target, const std::vector<std::size_t>& leg,
-                       const ReductionBounds& bounds, KeptKeys& keep) {
-  const std::vector<double>& key = full.root.key;
-  const std::size_t n = key.size();
-  bool changed = false;
-  std::size_t run_worst = n;
-  double run_error = 0;
-  auto close_run = [&]() {
-    if (run_worst == n) return;
-    keep.root[run_worst] = 1;
-    for (std::size_t r : leg) keep.rotations[r][run_worst] = 1;
-    changed = true;
-    run_worst = n;
-    run_error = 0;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool standing = !full.standing.empty() && full.standing[i][side == Side::left ? 0 : 1];
-    const double error =
-        foot_error(foot_points(humanoid, evaluate_pose(reduced, key[i]), side), target[i], standing, bounds);
-    if (error > 1) {
-      if (error > run_error) {
-        run_error = error;
-        run_worst = i;
-      }
+// One foot's check: where the full timelines put it at every key, and the stretches of keys still to check.
+struct FootCheck {
+  Side side = Side::left;
+  FootChain chain;
+  std::array<std::size_t, 5> leg{};  // rotation tracks from the pelvis to the toe
+  std::vector<FootPoints> target;
+  std::vector<std::pair<std::size_t, std::size_t>> to_check;  // [first, last] key ranges
+  // True when the root and every leg track keep key i: the foot is where the full timelines put it.
+  bool exact(const KeptTrack& root, const std::vector<KeptTrack>& rotations, std::size_t i) const {
+    if (!root.keep[i]) return false;
+    for (std::size_t r : leg) {
+      if (!rotations[r].keep[i]) return false;
+    }
+    return true;
+  }
+};
+
+// The foot's error at keys first..last of the reduced timelines (root and leg tracks as kept).
+std::vector<double> foot_errors(const FootCheck& foot, const KeptTrack& root,
+                                const std::vector<KeptTrack>& rotations, const Timelines& full,
+                                const ReductionBounds& bounds, std::size_t first, std::size_t last) {
+  TrackCursor root_at(root, first);
+  std::vector<TrackCursor> chain;
+  chain.reserve(foot.leg.size());
+  for (std::size_t r : foot.leg) chain.emplace_back(rotations[r], first);
+  std::array<glm::dquat, 5> turns;
+  std::vector<double> errors;
+  errors.reserve(last - first + 1);
+  const std::size_t s = foot.side == Side::left ? 0 : 1;
+  for (std::size_t i = first; i <= last; ++i) {
+    if (foot.exact(root, rotations, i)) {  // every track on the way to the foot has its key here
+      errors.push_back(0);
+      continue;
+    }
+    const glm::dvec3 root_translation = root_at.position(i);
+    for (std::size_t c = 0; c < chain.size(); ++c) turns[c] = chain[c].rotation(i);
+    const bool standing = !full.standing.empty() && full.standing[i][s];
+    errors.push_back(foot_error(foot.chain.at(root_translation, turns), foot.target[i], standing, bounds));
+  }
+  return errors;
+}
+
+// Sorted, overlapping or touching ranges merged.
+std::vector<std::pair<std::size_t, std::size_t>> merged(
+    std::vector<std::pair<std::size_t, std::size_t>> ranges) {
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (const auto& r : ranges) {
+    if (!out.empty() && r.first <= out.back().second + 1) {
+      out.back().second = std::max(out.back().second, r.second);
     } else {
-      close_run();
+      out.push_back(r);
     }
   }
-  close_run();
-  return changed;
+  return out;
+}
+
+template <class T>
+std::pair<std::vector<double>, std::vector<T>> kept(const std::vector<double>& key,
+                                                    const std::vector<T>& value,
+                                                    const std::vector<char>& keep) {
+  std::pair<std::vector<double>, std::vector<T>> out;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (keep[i]) {
+      out.first.push_back(key[i]);
+      out.second.push_back(value[i]);
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -351,27 +462,103 @@ Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, cons
   if (full.root.key.size() <= 2) return full;
   constexpr double margin = 0.95;  // room for the writers' text rounding
   const std::size_t n = full.root.key.size();
-  KeptKeys keep{std::vector<char>(n, 0),
-                std::vector<std::vector<char>>(full.rotations.size(), std::vector<char>(n, 0))};
-  const std::array<Side, 2> sides = {Side::left, Side::right};
-  std::array<std::vector<FootPoints>, 2> target;
-  std::array<std::vector<std::size_t>, 2> leg;
-  for (std::size_t s = 0; s < 2; ++s) {
-    target[s] = foot_targets(full, humanoid, sides[s]);
-    leg[s] = leg_tracks(full, humanoid, sides[s]);
+  const std::vector<double>& key = full.root.key;
+  // Each track on its own first: the root within half the foot bound, each joint within the joint bound.
+  KeptTrack root{&key, &full.root.value, nullptr, margin * bounds.foot_m / 2, std::vector<char>(n, 0)};
+  std::vector<KeptTrack> rotations;
+  const double dot_bound = 1 - std::cos(margin * bounds.joint_rad / 2);
+  for (const RotationTrack& track : full.rotations)
+    rotations.push_back({&key, nullptr, &track.value, dot_bound, std::vector<char>(n, 0)});
+  // A standing foot keeps every key of the root, the pelvis and its leg: held to 0.25 mm through five joints
+  // interpolated each on its own, it needs nearly all of them anyway (a search kept 98-100 % of the root's,
+  // the pelvis's and the hip's keys at 30 fps, and more keys at 60 fps), and the search for the few it could
+  // drop cost three times the rest of the reduction.
+  if (!full.standing.empty()) {
+    for (std::size_t s = 0; s < 2; ++s) {
+      const auto leg = leg_tracks(full, s == 0 ? Side::left : Side::right);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!full.standing[i][s]) continue;
+        root.keep[i] = 1;
+        for (std::size_t r : leg) rotations[r].keep[i] = 1;
+      }
+    }
   }
+  for (KeptTrack* track : [&] {
+         std::vector<KeptTrack*> all{&root};
+         for (KeptTrack& r : rotations) all.push_back(&r);
+         return all;
+       }()) {
+    track->keep.front() = track->keep.back() = 1;
+    track->fill_between_kept();
+  }
+  // Then the feet: wherever one is off by more than its bound, the key at the worst frame of that stretch is
+  // put back in the root and that leg's tracks, and the stretches those keys change are checked again (for
+  // both feet where the root or the pelvis changed), until no foot is off. Every key put back makes the foot
+  // exact at its frame, so this ends.
   ReductionBounds with_margin = bounds;
   with_margin.foot_m *= margin;
   with_margin.standing_foot_m *= margin;
   with_margin.sink_m *= margin;
-  for (int pass = 0; pass < 10000; ++pass) {
-    bool changed = refine_tracks(full, margin * bounds.foot_m / 2, margin * bounds.joint_rad, keep);
-    Timelines reduced = with_kept_keys(full, keep);
-    for (std::size_t s = 0; s < 2; ++s)
-      changed |= restore_foot_keys(reduced, full, humanoid, sides[s], target[s], leg[s], with_margin, keep);
-    if (!changed) return reduced;
+  std::array<FootCheck, 2> feet{FootCheck{Side::left, FootChain(humanoid, Side::left), {}, {}, {}},
+                                FootCheck{Side::right, FootChain(humanoid, Side::right), {}, {}, {}}};
+  for (FootCheck& foot : feet) {
+    foot.leg = leg_tracks(full, foot.side);
+    std::array<glm::dquat, 5> turns;
+    // Only where the foot is not exact already (keys are only ever added, so it stays exact there).
+    foot.target.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (foot.exact(root, rotations, i)) continue;
+      for (std::size_t c = 0; c < foot.leg.size(); ++c) turns[c] = full.rotations[foot.leg[c]].value[i];
+      foot.target[i] = foot.chain.at(full.root.value[i], turns);
+    }
+    foot.to_check = {{0, n - 1}};
   }
-  return full;
+  while (!feet[0].to_check.empty() || !feet[1].to_check.empty()) {
+    for (std::size_t s = 0; s < 2; ++s) {
+      const auto ranges = merged(std::move(feet[s].to_check));
+      feet[s].to_check.clear();
+      std::vector<std::size_t> worst_keys;
+      for (const auto& [first, last] : ranges) {
+        const std::vector<double> errors =
+            foot_errors(feet[s], root, rotations, full, with_margin, first, last);
+        std::size_t run_worst = n;
+        double run_error = 0;
+        for (std::size_t i = 0; i <= errors.size(); ++i) {
+          if (i < errors.size() && errors[i] > 1) {
+            if (errors[i] > run_error) {
+              run_error = errors[i];
+              run_worst = first + i;
+            }
+          } else if (run_worst != n) {
+            worst_keys.push_back(run_worst);
+            run_worst = n;
+            run_error = 0;
+          }
+        }
+      }
+      for (std::size_t i : worst_keys) {
+        auto recheck = [&](std::pair<std::size_t, std::size_t> changed, bool both) {
+          feet[s].to_check.push_back(changed);
+          if (both) feet[1 - s].to_check.push_back(changed);
+        };
+        recheck(root.put_back(i), true);
+        for (std::size_t c = 0; c < feet[s].leg.size(); ++c)
+          recheck(rotations[feet[s].leg[c]].put_back(i), c == 0);  // the pelvis moves both feet
+      }
+    }
+  }
+  Timelines out;
+  out.duration = full.duration;
+  out.frames = full.frames;
+  std::tie(out.root.key, out.root.value) = kept(key, full.root.value, root.keep);
+  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+    RotationTrack track;
+    track.joint = full.rotations[r].joint;
+    std::tie(track.key, track.value) =
+        kept(full.rotations[r].key, full.rotations[r].value, rotations[r].keep);
+    out.rotations.push_back(std::move(track));
+  }
+  return out;
 }
 
 }  // namespace stride::x3d

@@ -115,17 +115,23 @@ PROTO Humanoid [
 }
 )";
 
-// A field value as VRML97 writes it: TRUE / FALSE, quoted strings, lists in brackets.
-std::string value_text(const tree::Value& value) {
-  if (const bool* b = std::get_if<bool>(&value)) return *b ? "TRUE" : "FALSE";
-  if (const std::string* s = std::get_if<std::string>(&value)) return detail::quoted(*s);
-  if (const tree::Strings* list = std::get_if<tree::Strings>(&value)) {
-    std::string text = "[";
-    for (const std::string& s : list->values) text += " " + detail::quoted(s);
-    return text + " ]";
+// A field value as VRML97 writes it, appended to `out`: TRUE / FALSE, quoted strings, lists in brackets.
+void append_value(std::string& out, const tree::Value& value) {
+  if (const bool* b = std::get_if<bool>(&value)) {
+    out += *b ? "TRUE" : "FALSE";
+  } else if (const std::string* s = std::get_if<std::string>(&value)) {
+    out += detail::quoted(*s);
+  } else if (const tree::Strings* list = std::get_if<tree::Strings>(&value)) {
+    out += '[';
+    for (const std::string& item : list->values) (out += ' ') += detail::quoted(item);
+    out += " ]";
+  } else if (detail::is_list(value)) {
+    out += "[ ";
+    detail::append_number_text(out, value);
+    out += " ]";
+  } else {
+    detail::append_number_text(out, value);
   }
-  if (detail::is_list(value)) return "[ " + detail::number_text(value) + " ]";
-  return detail::number_text(value);
 }
 
 bool is_index_list(const tree::Field& f) { return std::holds_alternative<tree::Int32s>(f.value); }
@@ -139,14 +145,19 @@ bool is_index_list(const tree::Field& f) { return std::holds_alternative<tree::I
 // - a Group holding only children opens them on its own line ("DEF terrain Group { children [").
 class ClassicEncoder {
  public:
-  explicit ClassicEncoder(std::ostream& out) : out_(out) {}
+  explicit ClassicEncoder(std::string& out) : out_(out) {}
 
   void node(const tree::Node& n, const std::string& prefix) {
     const std::string head = prefix + (n.def.empty() ? "" : "DEF " + n.def + " ") + n.type;
     if (one_line(n)) {
-      std::string text = head + " {";
-      for (const tree::Field& f : n.fields) text += " " + f.name + " " + value_text(f.value);
-      line(text + " }");
+      indent();
+      out_ += head;
+      out_ += " {";
+      for (const tree::Field& f : n.fields) {
+        ((out_ += ' ') += f.name) += ' ';
+        append_value(out_, f.value);
+      }
+      out_ += " }\n";
     } else if (n.type == "Group" && n.fields.empty() && n.children.size() == 1 &&
                n.children.front().name == "children") {
       open(head + " { children [");
@@ -155,21 +166,21 @@ class ClassicEncoder {
     } else {
       open(head + " {");
       for (const tree::Field& f : n.fields) {
-        if (!is_index_list(f)) line(f.name + " " + value_text(f.value));
+        if (!is_index_list(f)) field_line(f);
       }
       for (const tree::NodeField& field : n.children) node_field(n, field);
       for (const tree::Field& f : n.fields) {
-        if (is_index_list(f)) line(f.name + " " + value_text(f.value));
+        if (is_index_list(f)) field_line(f);
       }
       close();
     }
   }
 
   void document(const tree::Document& doc, const std::string& title) {
-    out_ << "#VRML V2.0 utf8\n";
-    out_ << "# " << title
-         << "\n# Written by stride: an H-Anim 1.1 humanoid walking, driven by interpolators.\n\n";
-    if (doc.hanim_1_1_protos) out_ << hanim_protos << '\n';
+    out_ += "#VRML V2.0 utf8\n";
+    out_ +=
+        "# " + title + "\n# Written by stride: an H-Anim 1.1 humanoid walking, driven by interpolators.\n\n";
+    if (doc.hanim_1_1_protos) (out_ += hanim_protos) += '\n';
     for (const tree::Node& n : doc.nodes) node(n, "");
     for (const tree::Route& r : doc.routes) {
       const std::string to = r.to_field.rfind("set_", 0) == 0 ? r.to_field : "set_" + r.to_field;
@@ -203,8 +214,17 @@ class ClassicEncoder {
     }
   }
 
+  void indent() { out_.append(static_cast<std::size_t>(2 * depth_), ' '); }
   void line(const std::string& text) {
-    out_ << std::string(static_cast<std::size_t>(2 * depth_), ' ') << text << '\n';
+    indent();
+    (out_ += text) += '\n';
+  }
+  // "name value" on a line of its own, the value appended in place (a key list is some 100 kB).
+  void field_line(const tree::Field& f) {
+    indent();
+    (out_ += f.name) += ' ';
+    append_value(out_, f.value);
+    out_ += '\n';
   }
   void open(const std::string& text) {
     line(text);
@@ -215,16 +235,23 @@ class ClassicEncoder {
     line(text);
   }
 
-  std::ostream& out_;
+  std::string& out_;
   int depth_ = 0;
 };
 
 }  // namespace
 
-stride::Status write_vrml(std::ostream& out, const Scene& scene) {
-  std::ostringstream text;
+namespace detail {
+std::string vrml_text(const Scene& scene) {
+  std::string text;
+  text.reserve(expected_bytes(scene));
   ClassicEncoder(text).document(tree::for_vrml97(tree::build_document(scene)), scene.title);
-  return detail::put(out, text.str());
+  return text;
+}
+}  // namespace detail
+
+stride::Status write_vrml(std::ostream& out, const Scene& scene) {
+  return detail::put(out, detail::vrml_text(scene));
 }
 
 }  // namespace stride::x3d

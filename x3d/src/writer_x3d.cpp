@@ -13,15 +13,9 @@
 namespace stride::x3d {
 
 std::string format_number(double value, int decimals) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", decimals, value);
-  std::string s = text;
-  if (s.find('.') != std::string::npos) {
-    while (!s.empty() && s.back() == '0') s.pop_back();
-    if (!s.empty() && s.back() == '.') s.pop_back();
-  }
-  if (s == "-0" || s.empty()) return "0";
-  return s;
+  std::string text;
+  detail::append_number(text, value, decimals);
+  return text;
 }
 
 namespace {
@@ -32,9 +26,13 @@ using detail::write_error;
 // An XML document built in memory with xmlTextWriter. Every call records the first failure.
 class XmlOut {
  public:
-  explicit XmlOut(bool full_end_tags) : full_end_(full_end_tags) {
-    buffer_ = xmlBufferCreate();
-    if (buffer_) writer_ = xmlNewTextWriterMemory(buffer_, 0);
+  // `expected_bytes`: the text is reserved once at that size.
+  explicit XmlOut(bool full_end_tags, std::size_t expected_bytes = 0) : full_end_(full_end_tags) {
+    text_.reserve(expected_bytes);
+    // libxml2 writes straight into text_ (its own memory buffer grows by copying, and the result would be
+    // copied once more).
+    xmlOutputBufferPtr output = xmlOutputBufferCreateIO(&XmlOut::append, &XmlOut::close, &text_, nullptr);
+    if (output) writer_ = xmlNewTextWriter(output);  // owns `output` from here on
     ok_ = writer_ != nullptr;
     if (ok_) {
       xmlTextWriterSetIndent(writer_, 1);
@@ -43,7 +41,6 @@ class XmlOut {
   }
   ~XmlOut() {
     if (writer_) xmlFreeTextWriter(writer_);
-    if (buffer_) xmlBufferFree(buffer_);
   }
   XmlOut(const XmlOut&) = delete;
   XmlOut& operator=(const XmlOut&) = delete;
@@ -64,6 +61,12 @@ class XmlOut {
   void attr(const char* name, const std::string& value) {
     if (ok_) check(xmlTextWriterWriteAttribute(writer_, x(name), x(value.c_str())));
   }
+  // An attribute whose value needs no escaping (numbers), copied as it is.
+  void raw_attr(const char* name, const std::string& value) {
+    if (ok_) check(xmlTextWriterStartAttribute(writer_, x(name)));
+    if (ok_) check(xmlTextWriterWriteRaw(writer_, x(value.c_str())));
+    if (ok_) check(xmlTextWriterEndAttribute(writer_));
+  }
   void text(const std::string& value) {
     if (ok_) check(xmlTextWriterWriteString(writer_, x(value.c_str())));
   }
@@ -80,13 +83,19 @@ class XmlOut {
   std::optional<std::string> finish() {
     if (ok_) check(xmlTextWriterEndDocument(writer_));
     if (ok_) check(xmlTextWriterFlush(writer_));
+    if (writer_) xmlFreeTextWriter(writer_);
+    writer_ = nullptr;
     if (!ok_) return std::nullopt;
-    return std::string(reinterpret_cast<const char*>(xmlBufferContent(buffer_)),
-                       static_cast<std::size_t>(xmlBufferLength(buffer_)));
+    return std::move(text_);
   }
 
  private:
-  xmlBufferPtr buffer_ = nullptr;
+  static int append(void* text, const char* buffer, int length) {
+    static_cast<std::string*>(text)->append(buffer, static_cast<std::size_t>(length));
+    return length;
+  }
+  static int close(void*) { return 0; }
+  std::string text_;
   xmlTextWriterPtr writer_ = nullptr;
   bool full_end_ = false;
   bool ok_ = false;
@@ -116,6 +125,11 @@ std::string attribute_text(const tree::Value& value) {
   return detail::number_text(value);
 }
 
+bool is_number(const tree::Value& value) {
+  return !std::holds_alternative<bool>(value) && !std::holds_alternative<std::string>(value) &&
+         !std::holds_alternative<tree::Strings>(value);
+}
+
 // The XML encoding: a node is an element named after its type, DEF or USE first, its value fields as
 // attributes, containerField when its parent's field is not the type's default, its child nodes inside.
 struct XmlEncoder {
@@ -125,7 +139,14 @@ struct XmlEncoder {
     out.start(n.type.c_str());
     if (!n.use.empty()) out.attr("USE", n.use);
     if (!n.def.empty()) out.attr("DEF", n.def);
-    for (const tree::Field& f : n.fields) out.attr(f.name.c_str(), attribute_text(f.value));
+    for (const tree::Field& f : n.fields) {
+      // Number text is digits, signs, points, spaces and commas: nothing to escape.
+      if (is_number(f.value)) {
+        out.raw_attr(f.name.c_str(), detail::number_text(f.value));
+      } else {
+        out.attr(f.name.c_str(), attribute_text(f.value));
+      }
+    }
     if (container != default_container(n.type)) out.attr("containerField", container);
     for (const tree::NodeField& field : n.children) {
       for (const tree::Node& child : field.nodes) node(child, field.name);
@@ -149,7 +170,7 @@ struct XmlEncoder {
 std::optional<std::string> x3d_document(const Scene& scene) {
   const tree::Document doc = tree::build_document(scene);
   const bool v4 = doc.version == X3dVersion::v4_0;
-  XmlOut out(false);
+  XmlOut out(false, detail::expected_bytes(scene));
   out.start_document();
   if (v4) {
     out.doctype("X3D", "ISO//Web3D//DTD X3D 4.0//EN", "https://www.web3d.org/specifications/x3d-4.0.dtd");
@@ -240,6 +261,8 @@ stride::Status validate(const PageOptions& options) {
   }
   return Ok{};
 }
+
+std::optional<std::string> detail::x3d_text(const Scene& scene) { return x3d_document(scene); }
 
 stride::Status write_x3d(std::ostream& out, const Scene& scene) {
   auto doc = x3d_document(scene);

@@ -85,11 +85,15 @@ struct ReductionBounds {
 // Drops keys the interpolation reproduces: at every key of `full`, each reduced joint rotation is within
 // bounds.joint_rad of the full one, and each foot's ankle, heel, ball and toe (foot_points) within
 // bounds.foot_m of where the full timelines put them (bounds.standing_foot_m where the foot stands), none of
-// heel, ball and toe more than bounds.sink_m below it. First and last keys are always kept. Method: per track,
-// Douglas-Peucker on the interpolation error (the root with half the foot bound); then forward kinematics at
-// every key, and wherever a foot is off by more than its bound, the key at the worst frame of that stretch is
-// put back in the root, the pelvis and that leg's tracks, until no foot is off. Bounds are met with a 5%
-// margin for the text rounding of the writers.
+// heel, ball and toe more than bounds.sink_m below it. First and last keys are always kept. Method: where a
+// foot stands, every key of the root, the pelvis and that leg is kept (0.25 mm through five joints each
+// interpolated on its own needs nearly all of them anyway); each track then keeps, greedily, the furthest key
+// each stretch can reach within the track's own bound (the root with half the foot bound); then forward
+// kinematics at every key where the foot is not exact, and wherever a foot is off by more than its bound, the
+// key at the worst frame of that stretch is put back in the root, the pelvis and that leg's tracks, and only
+// the stretches those keys changed are checked again, until no foot is off. The work is linear in the frames
+// (times the log of a kept stretch's length), with no sine or cosine per sample where frames are evenly
+// spaced. Bounds are met with a 5% margin for the text rounding of the writers.
 Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds);
 
 }  // namespace stride::x3d
