@@ -15,6 +15,8 @@ std::vector<Error> Body::broken_rules() const {
   return errors;
 }
 
+double preferred_step_length(const Body& body) { return body.gait.step_length; }
+
 Status Body::validate() const {
   const std::vector<Error> errors = broken_rules();
   if (errors.empty()) return Ok{};

@@ -95,4 +95,8 @@ struct Body {
   bool operator==(const Body&) const = default;
 };
 
+// The step length the walk prefers on level ground, m: the one source the planner (candidate order, costs,
+// look-ahead window, step range) takes it from. Today the body's gait.step_length.
+double preferred_step_length(const Body& body);
+
 }  // namespace stride

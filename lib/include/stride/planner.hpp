@@ -24,7 +24,7 @@
 //     1e-9). A candidate whose foot is not fully on one level surface (foothold_at) is dropped before any
 //     step is synthesised.
 //   Target length and order (paper planner).  With r = goal - x metres still to go, the step aims at
-//     r / max(1, round(r / preferred)): the preferred length (body.gait.step_length) stretched or shrunk so that
+//     r / max(1, round(r / preferred)): the preferred length (preferred_step_length) stretched or shrunk so that
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
 //     tried by increasing |length - target|; on a tie the longer step first.
 //   Stairs and gradual steps (both searches; people's gait, not the paper's).  A step's risers

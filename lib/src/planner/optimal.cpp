@@ -84,11 +84,11 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
   std::priority_queue<Entry, std::vector<Entry>, Later> open;
   double least = 1e9;  // the least deviation from the preferred length any candidate length has
   for (std::int64_t l = lengths.min; l <= lengths.max; ++l) {
-    least = std::min(least, std::abs(static_cast<double>(l) * res - body.gait.step_length));
+    least = std::min(least, std::abs(static_cast<double>(l) * res - preferred_step_length(body)));
   }
   least = std::max(0.0, least - 1e-12);
   auto h = [&](std::int64_t k) {
-    return cost_to_go(settings.weights, goal_line - cache.x(k), body.gait.step_length, least, longest);
+    return cost_to_go(settings.weights, goal_line - cache.x(k), preferred_step_length(body), least, longest);
   };
   auto overshoot = [&](std::int64_t k) {
     const double beyond = cache.x(k) - (goal + 0.5 * res);

@@ -40,7 +40,7 @@ bool PaperSearch::breaks_length_rule(std::int64_t previous_level, std::int64_t l
 void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, std::int64_t previous_level,
                                    bool strict) {
   std::vector<std::int64_t> lengths;
-  order_lengths(lengths, lengths_, goal_ - cache_->x(k), cache_->body().gait.step_length,
+  order_lengths(lengths, lengths_, goal_ - cache_->x(k), preferred_step_length(cache_->body()),
                 cache_->resolution());
   out.clear();
   for (std::int64_t l : lengths) {

@@ -51,14 +51,14 @@ Status validate(const Route& route) {
 StepRange step_range(const Body& body) {
   const double leg = body.leg_length();
   StepRange r;
-  r.min = std::min(0.5 * body.foot_length(), body.gait.step_length);
-  r.max =
-      std::min(std::max(2 * leg * std::sin(std::abs(body.limits.hip.min)), body.gait.step_length), 1.6 * leg);
+  r.min = std::min(0.5 * body.foot_length(), preferred_step_length(body));
+  r.max = std::min(std::max(2 * leg * std::sin(std::abs(body.limits.hip.min)), preferred_step_length(body)),
+                   1.6 * leg);
   return r;
 }
 
 int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
-  const double window_end = x + 3 * body.gait.step_length;
+  const double window_end = x + 3 * preferred_step_length(body);
   const auto segments = terrain.segments();
   auto flat_like = [](const TerrainSegment& a, const TerrainSegment& b) {
     return a.solid && b.solid && a.level() && b.level() && a.z1 == b.z0;
@@ -81,7 +81,7 @@ int automatic_lookahead(const Terrain& terrain, const Body& body, double x) {
 
 double step_cost(const CostWeights& w, const Body& body, Foothold from, Foothold to) {
   const double rise = to.height - from.height;
-  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - body.gait.step_length) +
+  return w.per_step + w.length_deviation * std::abs((to.x - from.x) - preferred_step_length(body)) +
          w.climb * std::max(0.0, rise) + w.drop * std::max(0.0, -rise);
 }
 
