@@ -60,6 +60,10 @@ constexpr double level_ground_ahead = 0.5;  // m ahead of the toe that must be l
 constexpr double stance_knee_least = 5 * degrees;
 constexpr double stance_knee_ramp = 0.3;  // of the landing phase over which it comes in
 constexpr double toe_off_window = 0.3;    // of the passing phase over which toe-off blends into the paper's
+// The toes uncurl from their toe-off dorsiflexion over this share of the passing phase (longer than the foot's
+// blend: 40 deg of toe in 30% of a brisk passing phase would turn the toe joint at 800 deg/s, and people's toes
+// straighten over the early swing). A dorsiflexed toe only lifts the toe tip, so the swing stays clear.
+constexpr double toe_uncurl_window = 0.8;
 // The shares tried for a step whose joints would leave their ranges at the full amplitudes.
 constexpr double shares[] = {1.0, 0.5, 0.25, 0.0};
 
@@ -171,7 +175,7 @@ void leave_from_forefoot(const HumanOverlay& h, StepPose& pose, double s) {
   const double w = 1 - smooth(s / toe_off_window);
   pose.trailing.ankle += w * h.toe_off_ankle_shift;
   pose.trailing.pitch += w * h.toe_off_pitch_shift;
-  pose.trailing.toe = w * h.toe_off_toe;
+  pose.trailing.toe = (1 - smooth(s / toe_uncurl_window)) * h.toe_off_toe;
   if (s <= 0 && h.toe_off_toe > 0) pose.trailing.contact = Contact::ball;
 }
 
@@ -278,8 +282,11 @@ HumanOverlay overlay_for(const StepGeometry& g, double share, HumanJoin start, H
   return h;
 }
 
+// The largest turn of any joint of either leg, the toe joints included (the clocks hold them to
+// max_joint_speed too), rad.
 double largest_turn(const StepPose& a, const StepPose& b) {
-  return std::max(largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg));
+  return std::max({largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg),
+                   std::abs(a.trailing.toe - b.trailing.toe), std::abs(a.leading.toe - b.leading.toe)});
 }
 
 // How far a foot's sole (heel to ball, ball to toe tip with the toe joint) is above the terrain (negative:
@@ -324,7 +331,12 @@ bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
       if (terrain && std::min(sole_clearance(body, *terrain, pose->trailing),
                               sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
         return false;
-      if (last) turns.push_back(largest_turn(*last, *pose));
+      if (last) {
+        // As step.cpp's piece_turn: the piece is timed for its faster half.
+        const Result<StepPose> middle = step_pose(body, g, phase, 0.5 * (piece_edge(i - 1) + piece_edge(i)));
+        turns.push_back(middle ? 2 * std::max(largest_turn(*last, *middle), largest_turn(*middle, *pose))
+                               : largest_turn(*last, *pose));
+      }
       last = *pose;
     }
   }

@@ -125,7 +125,8 @@ PhaseClock lift_clock(const Body& body, const std::function<Frame(double s)>& po
   Frame last = pose_at(0.0);
   for (int i = 1; i <= pieces_per_phase; ++i) {
     const Frame next = pose_at(piece_edge(i));
-    turns.push_back(largest_turn(last, next));
+    const Frame middle = pose_at(0.5 * (piece_edge(i - 1) + piece_edge(i)));  // timed for its faster half
+    turns.push_back(2 * std::max(largest_turn(last, middle), largest_turn(middle, next)));
     last = next;
   }
   return phase_clock(body, turns, preferred);
@@ -167,6 +168,10 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_
     };
     emit(0.0, lift_clock(body, lifting, start_time), lifting, false);
   }
+  // Where the last step left its swing foot and where this one starts it differ when the body's lift changed
+  // between them (a live input): the landing swing then starts from the old place and blends into its own
+  // path over the first half of the phase, so the foot does not jump.
+  const glm::dvec2 swing_offset = steps_ > 0 ? last_raised_ - step.raised_beside_trailing : glm::dvec2{0};
   ++steps_;
   const Foot leading = leading_, trailing = other(leading_);
   const double total = clocks.total(), land = clocks.land.duration(), both = clocks.double_support.duration();
@@ -181,8 +186,14 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_
   auto frame_of = [&](Phase phase, double s) {
     // A feasible step evaluates at every s (it was checked densely); a pose that fails between the checks
     // keeps the previous frame rather than inventing one.
-    const Result<StepPose> pose = step_pose(body, step, phase, s);
+    Result<StepPose> pose = step_pose(body, step, phase, s);
     if (!pose) return motion_.frames.empty() ? Frame{} : motion_.frames.back();
+    if (phase == Phase::land && swing_offset != glm::dvec2{0}) {
+      const double u = std::clamp(2 * s, 0.0, 1.0), w = 1 - u * u * (3 - 2 * u);
+      const Result<LegAngles> leg =
+          solve_leg(body, pose->pelvis, pose->leading.ankle + w * swing_offset, pose->leading.pitch);
+      if (leg && within_limits(body, *leg)) pose->leading_leg = *leg;
+    }
     Frame f;
     f.phase = phase;
     f.pelvis = pose->pelvis;

@@ -255,6 +255,16 @@ double largest_turn(const StepPose& a, const StepPose& b) {
   return std::max(largest_turn(a.trailing_leg, b.trailing_leg), largest_turn(a.leading_leg, b.leading_leg));
 }
 
+// The turn the clock times piece i (from edge i - 1 to edge i, poses a and b) by, rad: twice the larger of the
+// turns over its two halves, so a joint that turns unevenly within the piece (a knee straightening toward the
+// leg's full length turns fastest at the end) is timed for its faster half, not for the piece's mean.
+double piece_turn(const Body& body, const StepGeometry& g, Phase phase, int i, const StepPose& a,
+                  const StepPose& b) {
+  const Result<StepPose> middle = step_pose(body, g, phase, 0.5 * (piece_edge(i - 1) + piece_edge(i)));
+  if (!middle) return largest_turn(a, b);
+  return 2 * std::max(largest_turn(a, *middle), largest_turn(*middle, b));
+}
+
 // The first point of a phase (checked at the pieces_per_phase + 1 piece edges) where a leg is out of
 // reach or out of its joint range. With stance_only, only the trailing (standing) leg of the landing phase is
 // checked, which needs no swing curve. Otherwise `turns`, when given, receives each piece's largest joint
@@ -288,7 +298,7 @@ std::optional<Error> phase_violation(const Body& body, const StepGeometry& g, Ph
       }
       if (pose) x = pose->pelvis.x;
       if (pose && turns) {
-        if (last) turns->push_back(largest_turn(*last, *pose));
+        if (last) turns->push_back(piece_turn(body, g, phase, i, *last, *pose));
         last = *pose;
       }
     }

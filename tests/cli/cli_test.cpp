@@ -163,7 +163,7 @@ TEST(Usage, HelpAndVersion) {
                                                                                   << sub.out;
     EXPECT_NE(sub.out.find("default"), std::string::npos) << command << "\n" << sub.out;
   }
-  EXPECT_NE(walk_help.out.find("else 30)"), std::string::npos) << "the default fps\n" << walk_help.out;
+  EXPECT_NE(walk_help.out.find("else 60)"), std::string::npos) << "the default fps\n" << walk_help.out;
   Outcome version = stride("--version", dir);
   EXPECT_EQ(version.code, 0);
   EXPECT_EQ(version.out.rfind("stride ", 0), 0u) << version.out;

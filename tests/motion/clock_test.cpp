@@ -91,34 +91,31 @@ double largest_frame_turn(const Motion& m) {
 }
 
 // Stairs up: the swing knee folds far, so the clocks must slow the step; whatever max_joint_speed asks, no
-// frame turns a joint by more than it allows (with 20% for the uneven turning within a piece), at 30 and at
-// 60 frames per second.
+// joint turns faster than it allows between any two frames, at 30 and at 60 frames per second (the clocks
+// keep a margin for the uneven turning within a piece).
 TEST(PhaseClock, NoJointTurnsFasterThanTheBodyAllowsOnStairs) {
   const Terrain terrain =
       Terrain::from_features(std::vector{F::flat(2), F::stairs(6, 0.17, 0.30), F::flat(2)}).value();
   std::vector<double> holds{0.5, 1.1, 1.755};
   for (int i = 0; i < 6; ++i) holds.push_back(2.055 + 0.30 * i);
   holds.push_back(holds.back() + 0.5);
-  for (double speed : {120.0, 250.0, 400.0}) {
+  for (double speed : {120.0, 250.0, 450.0}) {
     for (double fps : {30.0, 60.0}) {
       SCOPED_TRACE(::testing::Message() << speed << " deg/s at " << fps << " fps");
       Body body;
       body.limits.max_joint_speed = speed * degrees;
       const Result<Motion> m = walk(terrain, body, holds, WalkOptions{fps});
       ASSERT_TRUE(m.ok()) << m.error().message;
-      EXPECT_LE(largest_frame_turn(*m), 1.2 * body.limits.max_joint_speed / fps);
-      // The per-frame checks hold 10 degrees a frame, which a body faster than 250 deg/s may pass at 30 fps.
-      if (speed <= 250) {
-        const std::vector<std::string> failures = testing::check_walk(terrain, *m);
-        EXPECT_TRUE(failures.empty()) << testing::join(failures);
-      }
+      EXPECT_LE(largest_frame_turn(*m),
+                testing::WalkCheckLimits{}.speed_overshoot * body.limits.max_joint_speed / fps);
+      const std::vector<std::string> failures = testing::check_walk(terrain, *m);
+      EXPECT_TRUE(failures.empty()) << testing::join(failures);
     }
   }
 }
 
-// On level ground at the preferred step the clocks change little: the trailing knee folds toward toe-off
-// at close to 250 deg/s in double support, so that phase stretches a little, and the step as a whole keeps
-// within 10% of its preferred time.
+// On level ground at the preferred step the clocks change little: the step as a whole keeps within 10% of its
+// preferred time.
 TEST(PhaseClock, LevelWalkKeepsCloseToItsPreferredTiming) {
   const Terrain terrain = Terrain::from_features(std::vector{F::flat(10)}).value();
   const Body body;

@@ -127,7 +127,7 @@ TEST(WorldReader, DefaultsWhenAbsent) {
   const Body body;
   EXPECT_EQ(w->world().body.gait.step_length, body.gait.step_length);
   EXPECT_EQ(w->world().planner.lookahead, PlannerSettings{}.lookahead);
-  EXPECT_EQ(w->world().walk.fps, 30);
+  EXPECT_EQ(w->world().walk.fps, 60);
 }
 
 TEST(WorldReader, LookaheadAuto) {

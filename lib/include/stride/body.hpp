@@ -57,11 +57,13 @@ struct JointLimits {
   JointRange ankle{-40 * degrees, 30 * degrees};
   // How far the heel may rise about the toe before the toe leaves the ground.
   double max_heel_rise = 50 * degrees;
-  // The fastest any joint turns, rad/s. The swinging knee of a brisk walk peaks near 350 deg/s (Winter's gait
-  // data); we hold every joint to 250 deg/s, so that at 30 fps no joint turns more than 10 degrees between
-  // frames (8.3 on average over a phase's piece, and the margin covers the uneven turning within a piece).
-  // A step that would turn faster takes longer where it must (step.hpp, PhaseClock).
-  double max_joint_speed = 250 * degrees;
+  // The fastest any joint turns, rad/s: what people reach. The swinging knee is the fastest joint of a walk;
+  // its extension before landing and its flexion after toe-off peak near 350 deg/s at natural cadence and
+  // 400-450 deg/s at fast cadence (Winter 1991; DESIGN.md: 350-450 deg/s at brisk speeds). We take the top of
+  // that range, 450 deg/s: the limit is a ceiling for every joint at every speed up to 1.8 m/s, and the human
+  // gait's knee, ankle and toe need 400-430 deg/s at 1.3 m/s, so a level walk keeps its preferred timing and
+  // only a stair swing folding the knee far takes longer where it must (step.hpp, PhaseClock).
+  double max_joint_speed = 450 * degrees;
   bool operator==(const JointLimits&) const = default;
 };
 

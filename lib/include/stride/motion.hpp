@@ -66,7 +66,7 @@ struct Footstep {
 
 struct Motion {
   Body body;  // the body the walk was made for (at its end, when inputs changed it)
-  double fps = 30;
+  double fps = 60;
   double duration = 0;        // s
   std::vector<Frame> frames;  // at times k / fps, k = 0 .. floor(duration * fps), plus one at `duration`
   std::vector<Footstep>
@@ -78,7 +78,7 @@ struct Motion {
 LegPoints frame_leg(const Body& body, const Frame& frame, Foot foot);
 
 struct WalkOptions {
-  double fps = 30;          // frames per second, in [1, 1000]
+  double fps = 60;          // frames per second, in [1, 1000]
   Gait gait = Gait::human;  // which keyframes (Gait above)
   bool operator==(const WalkOptions&) const = default;
 };

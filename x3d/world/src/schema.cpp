@@ -72,7 +72,7 @@ const char* world_schema() {
     <xs:attribute name="ankleMin" type="number"><xs:annotation><xs:documentation>plantarflexion limit; in [-90, 0] deg, default -40</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit; in [0, 90] deg, greater than the ankle minimum, default 30</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe; in (0, 80] deg, default 50</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns; a step that would turn faster takes longer; in [30, 2000] deg/s, default 250</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns; a step that would turn faster takes longer; in [30, 2000] deg/s, default 450</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground; at least 0.1 m, at most 1.6 leg length, default 0.65</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground as it passes the stance foot; at least 0 m, at most leg length / 2, default 0.03</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground; in [0.1, 5] m/s, default 1.25</xs:documentation></xs:annotation></xs:attribute>
@@ -142,7 +142,7 @@ const char* world_schema() {
 
   <xs:complexType name="motion">
     <xs:annotation><xs:documentation>The walk's options (stride::WalkOptions, walk_fields).</xs:documentation></xs:annotation>
-    <xs:attribute name="fps" type="number"><xs:annotation><xs:documentation>frames per second of the motion; in [1, 1000] frames/s, default 30</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="fps" type="number"><xs:annotation><xs:documentation>frames per second of the motion; in [1, 1000] frames/s, default 60</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="gait">
       <xs:annotation><xs:documentation>human (a bent stance knee, heel strike and toe roll, pelvis rotation, list and shift) or paper (the paper's keyframes); default human</xs:documentation></xs:annotation>
       <xs:simpleType>

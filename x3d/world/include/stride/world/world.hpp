@@ -7,7 +7,7 @@
 //     <planner lookahead="3" search="paper">                      every PlannerSettings field (planner_fields)
 //       <weights perStep="1" lengthDeviation="2" climb="3" drop="1.5"/>       (cost_weight_fields)
 //     </planner>
-//     <motion fps="30"/>                                          WalkOptions (walk_fields)
+//     <motion fps="60"/>                                          WalkOptions (walk_fields)
 //     <terrain startX="0" startHeight="0" width="1.2">            features laid end to end (terrain.hpp)
 //       <flat length="2"/> <stairs count="8" rise="0.17" tread="0.30"/> <step rise="-0.3"/>
 //       <block length="0.1" height="0.15"/> <gap length="0.4"/> <profile points="0 0  1 0  1 0.2  2 0.2"/>
