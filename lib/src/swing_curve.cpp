@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "stride/leg_ik.hpp"
 
@@ -80,78 +81,121 @@ constexpr double raise_step = 0.01;  // m
 
 namespace {
 
+constexpr double coarse_raise_step =
+    0.04;  // m: heights tried first; the 1 cm ones below the first that clears
+
+// Whether the leg can follow a curve and its sole clears the terrain at every sample (the sample's sole, and
+// the heel and toe paths from the sample before, so a corner passed between two samples is still seen). The
+// samples are checked in any order, the one where the last curve failed first: the curves of one swing mostly
+// fail at the same place (a stair nose, the riser at toe-off), so a failing curve costs about two samples
+// instead of all those before that place. The verdict is the same in any order; the error's details (where a
+// curve first hit, what kept the leg from following) are those of the first failures found.
+class CurveCheck {
+ public:
+  CurveCheck(const Terrain& terrain, const Body& body, const SwingProblem& problem)
+      : terrain_(terrain), body_(body), problem_(problem), samples_(std::max(problem.samples, 2)) {
+    samples_at_.resize(static_cast<std::size_t>(samples_) + 1);
+  }
+  // Starts on a curve (forgetting the last one's samples).
+  void start(const CubicBezier& curve) {
+    curve_ = &curve;
+    for (Sample& f : samples_at_) f.known = false;
+  }
+  // Why the leg cannot follow the curve's middle (s = 0.5; empty when it can): raising takes the middle out
+  // of reach first, so it tells whether raising further can still help.
+  std::string middle_problem() {
+    if (samples_ % 2 == 0) return at(samples_ / 2).problem;  // the middle is a sample: the same foot
+    return problem_.foot(0.5, problem_.ankle_at(0.5, *curve_)).problem;
+  }
+  bool accepts() {
+    if (!passes(hint_)) return false;
+    for (int i = 0; i <= samples_; ++i) {
+      if (i != hint_ && !passes(i)) return false;
+    }
+    return true;
+  }
+  double hit_x() const { return hit_x_; }                              // NaN until a curve hit the terrain
+  const std::string& reach_problem() const { return reach_problem_; }  // the first found
+
+ private:
+  struct Sample {
+    bool known = false;
+    std::string problem;  // why the leg cannot reach it (empty: it can)
+    glm::dvec2 ankle{0}, heel{0}, toe{0};
+  };
+  const Sample& at(int i) {
+    Sample& f = samples_at_[static_cast<std::size_t>(i)];
+    if (!f.known) {
+      const double s = static_cast<double>(i) / samples_;
+      f.ankle = problem_.ankle_at(s, *curve_);
+      SwingFoot foot = problem_.foot(s, f.ankle);
+      f.problem = std::move(foot.problem);
+      f.heel = heel_point(body_, f.ankle, foot.pitch);
+      f.toe = toe_point(body_, f.ankle, foot.pitch);
+      f.known = true;
+    }
+    return f;
+  }
+  // Sample i within reach, its sole clear and (i > 0) the heel and toe paths from sample i - 1 clear.
+  bool passes(int i) {
+    const Sample& f = at(i);
+    if (!f.problem.empty()) {
+      if (reach_problem_.empty()) reach_problem_ = f.problem;
+      hint_ = i;
+      return false;
+    }
+    const double step = 1.0 / samples_;
+    const double s = static_cast<double>(i) / samples_;
+    double shortfall = clearance_shortfall(terrain_, body_, problem_, s, f.heel, f.toe);
+    if (i > 0) {
+      const Sample& before = at(i - 1);
+      // Along a path the ramped requirement is the smaller of its two ends'.
+      const double s_path = std::min(s, 1 - s) < std::min(s - step, 1 - s + step) ? s : s - step;
+      shortfall =
+          std::max({shortfall, clearance_shortfall(terrain_, body_, problem_, s_path, before.heel, f.heel),
+                    clearance_shortfall(terrain_, body_, problem_, s_path, before.toe, f.toe)});
+    }
+    if (!(shortfall <= 1e-9)) {  // NaN (a non-finite point) is not clear either
+      if (std::isnan(hit_x_)) hit_x_ = f.ankle.x;
+      hint_ = i;
+      return false;
+    }
+    return true;
+  }
+  const Terrain& terrain_;
+  const Body& body_;
+  const SwingProblem& problem_;
+  int samples_;
+  const CubicBezier* curve_ = nullptr;
+  std::vector<Sample> samples_at_;
+  int hint_ = 0;
+  double hit_x_ = std::nan("");
+  std::string reach_problem_;
+};
+
 // What trying one height of the search found.
 struct LevelResult {
   std::optional<CubicBezier> curve;  // the first clear curve the leg can follow, in widening order
   bool any_followable = false;       // the middle of some curve at this height is within the leg's reach
 };
 
-// Whether a curve's sole clears the terrain at every sample, and the first reason the leg cannot follow it
-// (empty when it can follow it all the way).
-struct CurveCheck {
-  bool clear = true;
-  std::string reach_problem;
-};
-
-CurveCheck check_curve(const Terrain& terrain, const Body& body, const SwingProblem& problem,
-                       const CubicBezier& curve, double& hit_x) {
-  // Each sample's sole, and the paths of heel and toe from the sample before (so a corner passed between two
-  // samples is still seen).
-  const int samples = std::max(problem.samples, 2);
-  const double step = 1.0 / samples;
-  CurveCheck check;
-  glm::dvec2 last_heel{0}, last_toe{0};
-  for (int i = 0; i <= samples; ++i) {
-    const double s = static_cast<double>(i) / samples;
-    const glm::dvec2 ankle = problem.ankle_at(s, curve);
-    SwingFoot foot = problem.foot(s, ankle);
-    if (check.reach_problem.empty()) check.reach_problem = std::move(foot.problem);
-    const glm::dvec2 heel = heel_point(body, ankle, foot.pitch), toe = toe_point(body, ankle, foot.pitch);
-    double shortfall = clearance_shortfall(terrain, body, problem, s, heel, toe);
-    if (i > 0) {
-      // Along a path the ramped requirement is the smaller of its two ends'.
-      const double s_path = std::min(s, 1 - s) < std::min(s - step, 1 - s + step) ? s : s - step;
-      shortfall = std::max({shortfall, clearance_shortfall(terrain, body, problem, s_path, last_heel, heel),
-                            clearance_shortfall(terrain, body, problem, s_path, last_toe, toe)});
-    }
-    last_heel = heel;
-    last_toe = toe;
-    if (!(shortfall <= 1e-9)) {  // NaN (a non-finite point) is not clear either
-      if (std::isnan(hit_x)) hit_x = ankle.x;
-      check.clear = false;
-      return check;
-    }
-  }
-  return check;
-}
-
-LevelResult try_height(const Terrain& terrain, const Body& body, const SwingProblem& problem, double raise,
-                       double& hit_x, std::string& reach_reason) {
+LevelResult try_height(const SwingProblem& problem, CurveCheck& check, double raise) {
   LevelResult result;
   for (double level : {0.0, 1.0}) {
     for (double widen : widen_steps) {
       const CubicBezier curve = problem.candidate(raise, widen, level);
       // The base makes no difference when the endpoints are level: the second family is tried only otherwise.
       if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) return result;
-      // The middle of the curve is where raising takes it out of reach first: it tells whether raising
-      // further can still help.
-      std::string reason = problem.foot(0.5, problem.ankle_at(0.5, curve)).problem;
-      if (reason.empty()) result.any_followable = true;
-      const CurveCheck check = check_curve(terrain, body, problem, curve, hit_x);
-      const bool clear = check.clear;
-      if (reason.empty()) reason = check.reach_problem;
-      if (clear && reason.empty()) {
+      check.start(curve);
+      if (check.middle_problem().empty()) result.any_followable = true;
+      if (check.accepts()) {
         result.curve = curve;
         return result;
       }
-      if (!reason.empty() && (reach_reason.empty() || clear)) reach_reason = reason;
     }
   }
   return result;
 }
-
-constexpr double coarse_raise_step =
-    0.04;  // m: heights tried first; the 1 cm ones below the first that clears
 
 }  // namespace
 
@@ -160,19 +204,16 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
     return Error::invalid_argument("problem", "the swing problem needs candidate, ankle_at and foot");
   }
   const double max_raise = body.leg_length();
-  double hit_x = std::nan("");
-  std::string reach_reason;
+  CurveCheck check(terrain, body, problem);
   bool ever_followable = false;
   // Coarse heights first; at the first that clears, the finer heights just below it are tried lowest first,
   // so the curve kept is the lowest of the 1 cm grid as long as clearing does not come and go within 4 cm.
   for (double coarse = 0; coarse <= max_raise + 1e-12; coarse += coarse_raise_step) {
-    const LevelResult level = try_height(terrain, body, problem, coarse, hit_x, reach_reason);
+    const LevelResult level = try_height(problem, check, coarse);
     if (level.curve) {
       for (double raise = std::max(0.0, coarse - coarse_raise_step + raise_step); raise < coarse - 1e-12;
            raise += raise_step) {
-        if (LevelResult finer = try_height(terrain, body, problem, raise, hit_x, reach_reason); finer.curve) {
-          return *finer.curve;
-        }
+        if (LevelResult finer = try_height(problem, check, raise); finer.curve) return *finer.curve;
       }
       return *level.curve;
     }
@@ -181,6 +222,8 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
     if (level.any_followable) ever_followable = true;
     if (ever_followable && !level.any_followable) break;
   }
+  const double hit_x = check.hit_x();
+  const std::string& reach_reason = check.reach_problem();
   char text[256];
   if (std::isnan(hit_x)) {
     std::snprintf(text, sizeof text, "the swing leg cannot follow any swing curve (%s)",
