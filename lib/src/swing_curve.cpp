@@ -114,7 +114,16 @@ class CurveCheck {
     }
     return true;
   }
-  double hit_x() const { return hit_x_; }                              // NaN until a curve hit the terrain
+  double hit_x() const { return hit_x_; }  // NaN until a sample was found not clear
+  // Where the curve's sole first (in sample order) misses its clearance, reach aside, or NaN when it never
+  // does: where a curve hit, for the error of a swing whose samples all failed on reach first.
+  double first_hit(const CubicBezier& curve) {
+    start(curve);
+    for (int i = 0; i <= samples_; ++i) {
+      if (!clear(i)) return at(i).ankle.x;
+    }
+    return std::nan("");
+  }
   const std::string& reach_problem() const { return reach_problem_; }  // the first found
 
  private:
@@ -136,17 +145,14 @@ class CurveCheck {
     }
     return f;
   }
-  // Sample i within reach, its sole clear and (i > 0) the heel and toe paths from sample i - 1 clear.
-  bool passes(int i) {
+  // Sample i's sole clear and (i > 0) the heel and toe paths from sample i - 1 clear.
+  bool clear(int i) {
     const Sample& f = at(i);
-    if (!f.problem.empty()) {
-      if (reach_problem_.empty()) reach_problem_ = f.problem;
-      hint_ = i;
-      return false;
-    }
     const double step = 1.0 / samples_;
     const double s = static_cast<double>(i) / samples_;
     double shortfall = clearance_shortfall(terrain_, body_, problem_, s, f.heel, f.toe);
+    // A sole that misses its clearance needs no paths (nor the sample before) to fail.
+    if (!(shortfall <= 1e-9)) return false;
     if (i > 0) {
       const Sample& before = at(i - 1);
       // Along a path the ramped requirement is the smaller of its two ends'.
@@ -155,7 +161,17 @@ class CurveCheck {
           std::max({shortfall, clearance_shortfall(terrain_, body_, problem_, s_path, before.heel, f.heel),
                     clearance_shortfall(terrain_, body_, problem_, s_path, before.toe, f.toe)});
     }
-    if (!(shortfall <= 1e-9)) {  // NaN (a non-finite point) is not clear either
+    return shortfall <= 1e-9;  // NaN (a non-finite point) is not clear either
+  }
+  // Sample i within reach and clear.
+  bool passes(int i) {
+    const Sample& f = at(i);
+    if (!f.problem.empty()) {
+      if (reach_problem_.empty()) reach_problem_ = f.problem;
+      hint_ = i;
+      return false;
+    }
+    if (!clear(i)) {
       if (std::isnan(hit_x_)) hit_x_ = f.ankle.x;
       hint_ = i;
       return false;
@@ -222,7 +238,18 @@ Result<CubicBezier> find_swing_curve(const Terrain& terrain, const Body& body, c
     if (level.any_followable) ever_followable = true;
     if (ever_followable && !level.any_followable) break;
   }
-  const double hit_x = check.hit_x();
+  double hit_x = check.hit_x();
+  // Every failure found was out of reach: where the first curve of the grid that hits the terrain hits it.
+  for (double coarse = 0; std::isnan(hit_x) && coarse <= max_raise + 1e-12; coarse += coarse_raise_step) {
+    for (double level : {0.0, 1.0}) {
+      for (double widen : widen_steps) {
+        if (!std::isnan(hit_x)) break;
+        const CubicBezier curve = problem.candidate(coarse, widen, level);
+        if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) break;
+        hit_x = check.first_hit(curve);
+      }
+    }
+  }
   const std::string& reach_reason = check.reach_problem();
   char text[256];
   if (std::isnan(hit_x)) {

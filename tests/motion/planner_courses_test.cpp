@@ -36,21 +36,16 @@ struct Exhaustive {
   std::size_t syntheses = 0;
 };
 
-// Breadth-first reachability over the candidate footholds of planner.hpp: grid x = from + k * resolution,
-// step lengths k * resolution from ceil(min / res) to floor(max / res) of step_range, the goal reached at x
-// >= to - res / 2. Written apart from the planner on purpose.
-Exhaustive exhaustive_search(const Terrain& terrain, const Body& body, const Route& route, double res,
-                             StepCache& cache) {
+// Breadth-first reachability over the candidate footholds of planner.hpp: grid points k (their footholds
+// where the cache places them: CandidatesStandWholeWithinTheirCell checks that), step lengths k * resolution
+// from ceil(min / res) to floor(max / res) of step_range, the goal reached at a foothold x >= to - res / 2.
+// Written apart from the planner's searches on purpose.
+Exhaustive exhaustive_search(const Body& body, const Route& route, double res, StepCache& cache) {
   const StepRange range = step_range(body);
   const long shortest = std::max(1L, static_cast<long>(std::ceil(range.min / res - 1e-9)));
   const long longest = std::max(shortest, static_cast<long>(std::floor(range.max / res + 1e-9)));
-  auto x_of = [&](long k) { return route.from + static_cast<double>(k) * res; };
-  std::map<long, std::optional<Foothold>> holds;
-  auto hold = [&](long k) {
-    auto it = holds.find(k);
-    if (it == holds.end()) it = holds.emplace(k, foothold_at(terrain, body, x_of(k))).first;
-    return it->second;
-  };
+  auto hold = [&](long k) { return cache.foothold(k); };
+  auto x_of = [&](long k) { return hold(k)->x; };
   Exhaustive out;
   out.furthest = route.from;
   if (!hold(0)) return out;
@@ -87,8 +82,8 @@ TEST(PlannerCourses, StepCacheAgreesWithTheEngine) {
     StepCache cache(terrain, body, course.from, test_resolution);
     for (int j = 0; j < 20; ++j) {
       const std::int64_t a = rng() % 80, b = a + 3 + rng() % 14;
-      const std::optional<Foothold> fa = foothold_at(terrain, body, cache.x(a)),
-                                    fb = foothold_at(terrain, body, cache.x(b));
+      // The cache's footholds (a grid point's foot may stand off it, within its cell: planner.hpp).
+      const std::optional<Foothold> fa = cache.foothold(a), fb = cache.foothold(b);
       const bool engine = fa && fb && synthesise_step(terrain, body, *fa, *fb).ok();
       EXPECT_EQ(cache.feasible(a, b), engine) << course.description << " " << a << " -> " << b;
       EXPECT_EQ(cache.feasible(a, b), engine);  // and again, from the cache
@@ -97,6 +92,48 @@ TEST(PlannerCourses, StepCacheAgreesWithTheEngine) {
     }
   }
   EXPECT_GT(feasible, 0);
+}
+
+// planner.hpp, Candidates: a grid point's foot stands at its x if the whole foot fits there, otherwise at the
+// nearest x of its cell where it fits, otherwise nowhere. Checked against foothold_at sampled across each cell
+// every millimetre.
+TEST(PlannerCourses, CandidatesStandWholeWithinTheirCell) {
+  const Body body;
+  testing::CourseGenerator generator(5);
+  int moved = 0;
+  for (int i = 0; i < 20; ++i) {
+    const testing::Course course = generator.next(2);
+    const Terrain terrain = Terrain::from_features(course.features).value();
+    StepCache cache(terrain, body, course.from, test_resolution);
+    for (std::int64_t k = 1; k < 120; ++k) {
+      const double x = cache.x(k);
+      const std::optional<Foothold> placed = cache.foothold(k);
+      double nearest = std::nan("");  // the sampled x nearest to the grid point where the foot fits
+      for (int mm = -25; mm < 25; ++mm) {
+        const double at = x + 0.001 * mm;
+        if (foothold_at(terrain, body, at) && !(std::abs(at - x) >= std::abs(nearest - x))) nearest = at;
+      }
+      if (foothold_at(terrain, body, x)) {
+        ASSERT_TRUE(placed) << course.description << " k " << k;
+        EXPECT_EQ(placed->x, x);
+        continue;
+      }
+      // (A foot may fit over less than the millimetre between two samples: then only the planner sees it.)
+      if (!placed) {
+        EXPECT_TRUE(std::isnan(nearest)) << course.description << " k " << k << " fits at " << nearest;
+        continue;
+      }
+      ++moved;
+      EXPECT_GE(placed->x, x - 0.5 * test_resolution);
+      EXPECT_LT(placed->x, x + 0.5 * test_resolution);
+      const std::optional<Foothold> whole = foothold_at(terrain, body, placed->x);
+      EXPECT_TRUE(whole && whole->height == placed->height) << course.description << " k " << k;
+      if (!std::isnan(nearest)) {
+        EXPECT_LE(std::abs(placed->x - x), std::abs(nearest - x) + 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(moved, 0);
 }
 
 constexpr int lookaheads[3] = {1, 3, 5};
@@ -122,7 +159,7 @@ void run_course(const testing::Course& course, const Body& body, Tally& tally) {
   const Route route{course.from, course.to};
   StepCache cache(terrain, body, route.from, test_resolution);
   const auto t0 = std::chrono::steady_clock::now();
-  const Exhaustive truth = exhaustive_search(terrain, body, route, test_resolution, cache);
+  const Exhaustive truth = exhaustive_search(body, route, test_resolution, cache);
   tally.exhaustive_seconds += seconds_since(t0);
   tally.syntheses += truth.syntheses;
   tally.ways += truth.reachable;

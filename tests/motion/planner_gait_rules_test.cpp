@@ -7,10 +7,12 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <optional>
 #include <set>
 
 #include "course.hpp"
 #include "stride/planner.hpp"
+#include "walk_checks.hpp"
 
 namespace stride {
 namespace {
@@ -55,16 +57,16 @@ void expect_one_tread_per_step(const Terrain& terrain, const Plan& plan, double 
   }
 }
 
-// Rise 0.10-0.20 m by 0.02, tread 0.28-0.40 m by 0.03, up and down, with a landing. (Treads of 0.25 m hold
-// the default foot with its margins at one x only, which the 2 cm candidate grid misses on every other
-// tread; the engine does not stand a heel over a nose.)
+// Rise 0.10-0.20 m by 0.02, tread 0.25-0.40 m by 0.03, up and down, with a landing. A 0.25 m tread holds the
+// default foot with its margins at one x only: the planner places the foot there from the grid point whose
+// cell holds it (planner.hpp, Candidates), and every foothold has the whole foot on its tread.
 TEST(PlannerGaitRules, GeneratedStaircasesUseEveryTreadOnce) {
   const Body body;
   int plans = 0;
   for (double direction : {1.0, -1.0}) {
     for (int r = 0; r <= 5; ++r) {
-      for (int t = 0; t <= 4; ++t) {
-        const double rise = direction * (0.10 + 0.02 * r), tread = 0.28 + 0.03 * t;
+      for (int t = 0; t <= 5; ++t) {
+        const double rise = direction * (0.10 + 0.02 * r), tread = 0.25 + 0.03 * t;
         const Terrain terrain = staircase(rise, tread, 4);
         const Route route{0.3, terrain.end_x() - 1.0};
         PlannerSettings settings;
@@ -76,12 +78,55 @@ TEST(PlannerGaitRules, GeneratedStaircasesUseEveryTreadOnce) {
           const Result<Plan> plan = plan_route(terrain, body, settings, route);
           ASSERT_TRUE(plan.ok()) << what << ": " << plan.error().message;
           expect_one_tread_per_step(terrain, *plan, rise, what);
+          for (const Foothold& f : plan->footholds) {
+            const std::optional<Foothold> whole = foothold_at(terrain, body, f.x);
+            EXPECT_TRUE(whole && whole->height == f.height) << what << ": foot at x = " << f.x;
+          }
           ++plans;
         }
       }
     }
   }
-  EXPECT_GE(plans, 80);
+  EXPECT_GE(plans, 96);
+}
+
+// The stairs grid of the CLI's tests (stride stairs --count 5: 1.5 m lead-in, the flight, for up-down a 1.2 m
+// landing and the flight down, 1.5 m run-out, the route from 0.3 m to 0.5 m before the end), with 0.25 and
+// 0.40 m treads added, planned and walked with the default settings: one tread per step, and every frame
+// passes the per-frame checks (walk_checks.hpp).
+TEST(PlannerGaitRules, CliStairsGridWalksOneTreadPerStepWithThePerFrameChecks) {
+  const Body body;
+  int walks = 0;
+  for (int mode = 0; mode < 3; ++mode) {  // up, down, up-down
+    for (double rise : {0.10, 0.15, 0.20}) {
+      for (double tread : {0.25, 0.26, 0.30, 0.35, 0.40}) {
+        std::vector<TerrainFeature> features{TerrainFeature::flat(1.5),
+                                             TerrainFeature::stairs(5, mode == 1 ? -rise : rise, tread)};
+        if (mode == 2) {
+          features.push_back(TerrainFeature::flat(1.2));
+          features.push_back(TerrainFeature::stairs(5, -rise, tread));
+        }
+        features.push_back(TerrainFeature::flat(1.5));
+        const Terrain terrain = Terrain::from_features(features).value();
+        const Route route{0.3, std::round((terrain.end_x() - 0.5) * 1000) / 1000};
+        char what[120];
+        std::snprintf(what, sizeof what, "%s rise %.2f tread %.2f",
+                      mode == 0   ? "up"
+                      : mode == 1 ? "down"
+                                  : "up-down",
+                      rise, tread);
+        const Result<Plan> plan = plan_route(terrain, body, PlannerSettings{}, route);
+        ASSERT_TRUE(plan.ok()) << what << ": " << plan.error().message;
+        expect_one_tread_per_step(terrain, *plan, rise, what);
+        const Result<Motion> motion = walk_route(terrain, body, PlannerSettings{}, route);
+        ASSERT_TRUE(motion.ok()) << what << ": " << motion.error().message;
+        const auto failures = testing::check_walk(terrain, *motion);
+        EXPECT_TRUE(failures.empty()) << what << ":\n" << testing::join(failures);
+        ++walks;
+      }
+    }
+  }
+  EXPECT_EQ(walks, 45);
 }
 
 TEST(PlannerGaitRules, TwoRisersAStepWhenTheSettingsAskForIt) {
@@ -171,7 +216,9 @@ bool gradual_way_exists(StepCache& cache, const Body& body, const Route& route) 
       const std::optional<Foothold> a = cache.foothold(k), b = cache.foothold(c);
       if (!b) continue;
       const bool level = a->height == b->height;
-      if (level && led > 0 && std::abs(static_cast<double>(l - led)) * res > max_length_change + 1e-9)
+      // The lengths are the footholds' distances (a foot may stand off its grid point, within its cell).
+      if (level && led > 0 &&
+          std::abs((b->x - a->x) - (a->x - cache.foothold(k - led)->x)) > max_length_change + 1e-9)
         continue;
       const std::pair<long, long> next{c, level ? l : 0};
       if (seen.count(next) || !cache.feasible(k, c)) continue;

@@ -17,12 +17,15 @@
 //
 // Rules the paper leaves open, chosen here:
 //
-//   Candidates.  Footholds lie on a grid along x: x = route.from + k * resolution (k >= 0, integer), so the
-//     standing foot is always on the grid and every step length is a whole number of grid spacings. The
-//     lengths tried run from step_range(body).min to step_range(body).max (see StepRange), every spacing in
-//     between: lengths k * resolution for k = ceil(min / resolution - 1e-9) .. floor(max / resolution +
-//     1e-9). A candidate whose foot is not fully on one level surface (foothold_at) is dropped before any
-//     step is synthesised.
+//   Candidates.  Candidate footholds come from a grid along x: grid point k at x = route.from + k *
+//     resolution (k >= 0, integer). The lengths tried run from step_range(body).min to step_range(body).max
+//     (see StepRange), every spacing in between: k * resolution for k = ceil(min / resolution - 1e-9) ..
+//     floor(max / resolution + 1e-9). A grid point's foot stands at its x when the whole foot fits there on
+//     one level surface (foothold_at); otherwise at the nearest x of its cell [x - resolution / 2, x +
+//     resolution / 2) where it fits (so a tread that holds the foot at one x only, 0.25 m for the default
+//     body, is used wherever the grid falls); with none, the grid point is dropped before any step is
+//     synthesised. The start (k = 0) stands at route.from or nowhere. Step lengths, the gradual-step rule,
+//     costs and the goal use the footholds' x; the paper planner's candidate order uses the grid lengths.
 //   Target length and order (paper planner).  With r = goal - x metres still to go, the step aims at
 //     r / max(1, round(r / preferred)): the preferred length (preferred_step_length) stretched or shrunk so that
 //     the remaining distance is covered in whole, even steps, and exactly r for the last step. Candidates are
@@ -39,8 +42,9 @@
 //     only when its look-ahead sees no other way. The optimal planner prices both (Cost).
 //   Foot placement on stairs.  The engine stands a foot only with the whole sole on one level surface
 //     (foothold_at, synthesise_step), so the planner never lets a heel overhang a nose: the whole foot is on
-//     the tread, and a tread must hold the foot plus its edge margins (0.25 m for the default body) at a
-//     candidate grid point.
+//     the tread, which must hold the foot plus its edge margins (0.25 m for the default body; the foot is
+//     placed within a grid cell where it fits, see Candidates). Going up, the candidate order (closest to
+//     the preferred length) puts the foot toward the front of each tread, the toe near the next riser.
 //   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
 //     rounded to the grid, or anywhere beyond it when no foot can stand there). A route whose start already
 //     reaches the goal has no steps.
@@ -195,7 +199,7 @@ class StepCache {
   bool fits(const Terrain& terrain, const Body& body, double origin, double resolution, bool reuse) const;
 
   double x(std::int64_t k) const;  // the x of grid point k, m
-  // Where a foot at grid point k stands, or nothing (foothold_at, cached).
+  // Where the foot of grid point k stands (at its x or within its cell, see Candidates), or nothing; cached.
   std::optional<Foothold> foothold(std::int64_t k);
   // Whether the step from grid point `from` to `to` is feasible (synthesise_step succeeds; both feet
   // supported). With reuse, a step on open level ground (one level surface from one leg-plus-foot length

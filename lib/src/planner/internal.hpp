@@ -66,7 +66,7 @@ class PaperSearch {
     int off_stride;             // risers more or fewer than the stair stride (level steps: 0)
     bool abrupt;                // breaks the gradual-step rule
   };
-  bool breaks_length_rule(std::int64_t previous_level, std::int64_t length) const;
+  bool breaks_length_rule(std::int64_t k, std::int64_t previous_level, std::int64_t c) const;
   void order_candidates(std::vector<Candidate>& out, std::int64_t k, std::int64_t previous_level,
                         bool strict);
   bool search(std::int64_t k, std::int64_t previous_level, int remaining, bool strict, std::int64_t* first);
@@ -96,7 +96,7 @@ class RoutePlanner {
   const Body& body() const { return body_; }
   double goal() const { return goal_; }
   std::int64_t current() const { return current_; }
-  bool at_goal() const { return reaches_goal(cache_->x(current_), goal_, settings_.resolution); }
+  bool at_goal() const { return reaches_goal(cache_->foothold(current_)->x, goal_, settings_.resolution); }
   // The next grid point; adds the nodes searched to stats. Errors carry the standing foot's x.
   Result<std::int64_t> next(PlanStats& stats);
   void advance(std::int64_t k) {

@@ -87,13 +87,14 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
     least = std::min(least, std::abs(static_cast<double>(l) * res - preferred_step_length(body)));
   }
   least = std::max(0.0, least - 1e-12);
+  // Distances are the footholds' (a foothold may lie off its grid point: planner.hpp, Candidates).
+  auto x_of = [&](std::int64_t k) { return cache.foothold(k)->x; };
   auto h = [&](std::int64_t k) {
-    return cost_to_go(settings.weights, goal_line - cache.x(k), preferred_step_length(body), least, longest);
+    return cost_to_go(settings.weights, goal_line - x_of(k), preferred_step_length(body), least, longest);
   };
   auto overshoot = [&](std::int64_t k) {
-    const double beyond = cache.x(k) - (goal + 0.5 * res);
-    return beyond > 0 && reaches_goal(cache.x(k), goal, res) ? settings.weights.length_deviation * beyond
-                                                             : 0.0;
+    const double beyond = x_of(k) - (goal + 0.5 * res);
+    return beyond > 0 && reaches_goal(x_of(k), goal, res) ? settings.weights.length_deviation * beyond : 0.0;
   };
   open.push({h(from), 0.0, from, previous});
   std::int64_t furthest = from, reached = -1;
@@ -107,15 +108,14 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
     closed[slot(e.node)] = 1;
     parent[slot(e.node)] = e.node == from ? -1 : e.parent;
     furthest = std::max(furthest, e.node);
-    if (reaches_goal(cache.x(e.node), goal, res)) {
+    if (reaches_goal(x_of(e.node), goal, res)) {
       reached = e.node;
       break;
     }
     const std::optional<Foothold> here = cache.foothold(e.node);
     // The level step that led here, for the gradual-step term (0: none, or it changed height).
-    const double led_here = e.parent >= 0 && cache.risers(e.parent, e.node) == 0
-                                ? static_cast<double>(e.node - e.parent) * res
-                                : 0.0;
+    const double led_here =
+        e.parent >= 0 && cache.risers(e.parent, e.node) == 0 ? here->x - x_of(e.parent) : 0.0;
     for (std::int64_t l = lengths.min; l <= lengths.max; ++l) {
       const std::int64_t c = e.node + l;
       if (c > last) break;
@@ -124,12 +124,12 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
       if (!there) continue;
       const double g = e.g + step_cost(settings.weights, body, *here, *there) +
                        transition_cost(settings.weights, settings.stair_stride, cache.risers(e.node, c),
-                                       static_cast<double>(l) * res, led_here) +
+                                       there->x - here->x, led_here) +
                        overshoot(c);
       open.push({g + h(c), g, c, e.node});
     }
   }
-  if (reached < 0) return no_way(budget, goal, cache.x(furthest));
+  if (reached < 0) return no_way(budget, goal, x_of(furthest));
   std::vector<std::int64_t> path;
   for (std::int64_t k = reached; k >= 0; k = parent[slot(k)]) path.push_back(k);
   std::reverse(path.begin(), path.end());

@@ -31,16 +31,19 @@ std::uint64_t memo_key(std::int64_t k, std::int64_t previous_level, bool strict)
 }
 }  // namespace
 
-bool PaperSearch::breaks_length_rule(std::int64_t previous_level, std::int64_t length) const {
+// The lengths are the footholds' distances (a foothold may lie off its grid point: planner.hpp, Candidates).
+bool PaperSearch::breaks_length_rule(std::int64_t k, std::int64_t previous_level, std::int64_t c) const {
   if (previous_level <= 0) return false;
-  const double change = std::abs(static_cast<double>(length - previous_level)) * cache_->resolution();
+  const double here = cache_->foothold(k)->x;
+  const double change =
+      std::abs((cache_->foothold(c)->x - here) - (here - cache_->foothold(k - previous_level)->x));
   return change > max_length_change + 1e-9;
 }
 
 void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, std::int64_t previous_level,
                                    bool strict) {
   std::vector<std::int64_t> lengths;
-  order_lengths(lengths, lengths_, goal_ - cache_->x(k), preferred_step_length(cache_->body()),
+  order_lengths(lengths, lengths_, goal_ - cache_->foothold(k)->x, preferred_step_length(cache_->body()),
                 cache_->resolution());
   out.clear();
   for (std::int64_t l : lengths) {
@@ -48,7 +51,7 @@ void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, 
     if (!cache_->foothold(c)) continue;
     const int risers = cache_->risers(k, c);
     const int off_stride = risers > 0 ? std::abs(risers - settings_->stair_stride) : 0;
-    const bool abrupt = risers == 0 && breaks_length_rule(previous_level, l);
+    const bool abrupt = risers == 0 && breaks_length_rule(k, previous_level, c);
     if (strict && (off_stride > 0 || abrupt)) continue;
     out.push_back({c, risers == 0 ? l : 0, off_stride, abrupt});
   }
@@ -63,7 +66,7 @@ void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, 
 
 bool PaperSearch::search(std::int64_t k, std::int64_t previous_level, int remaining, bool strict,
                          std::int64_t* first) {
-  if (reaches_goal(cache_->x(k), goal_, cache_->resolution()) || remaining == 0) return true;
+  if (reaches_goal(cache_->foothold(k)->x, goal_, cache_->resolution()) || remaining == 0) return true;
   const bool memo = settings_->reuse_feasibility;
   const std::uint64_t key = memo_key(k, previous_level, strict);
   if (memo) {
@@ -112,7 +115,7 @@ Result<std::int64_t> PaperSearch::next(StepCache& cache, const PlannerSettings& 
   bool found = search(from, previous_level, lookahead, true, &first);
   if (!found && !budget.exhausted()) found = search(from, previous_level, lookahead, false, &first);
   char text[200];
-  const double x = cache.x(from);
+  const double x = cache.foothold(from)->x;
   if (budget.exhausted()) {
     std::snprintf(text, sizeof text, "the paper planner ran out of its %s planning from x = %.3f m",
                   budget.why().c_str(), x);

@@ -28,7 +28,7 @@ RoutePlanner::RoutePlanner(const Terrain& terrain, const Body& body, const Plann
 
 int RoutePlanner::lookahead_for_current() const {
   if (settings_.lookahead > 0) return settings_.lookahead;
-  return automatic_lookahead(*terrain_, body_, cache_->x(current_));
+  return automatic_lookahead(*terrain_, body_, cache_->foothold(current_)->x);
 }
 
 void RoutePlanner::set_body(const Body& body) {
@@ -66,7 +66,7 @@ Result<std::int64_t> RoutePlanner::next(PlanStats& stats) {
     path_position_ = 0;
   }
   if (path_position_ + 1 >= path_.size())
-    return no_plan("the planned route has no further step", cache_->x(current_));
+    return no_plan("the planned route has no further step", cache_->foothold(current_)->x);
   return path_[path_position_ + 1];
 }
 

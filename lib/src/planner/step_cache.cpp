@@ -87,11 +87,39 @@ double StepCache::resolution() const { return state_->resolution; }
 std::size_t StepCache::syntheses() const { return state_->syntheses; }
 std::size_t StepCache::known_steps() const { return state_->steps.size(); }
 
+namespace {
+// Where a foot of grid point k stands (planner.hpp: Candidates): at its x where the whole foot fits there,
+// otherwise (but for the start, k = 0) at the nearest x of its cell [x - res/2, x + res/2) where the whole foot
+// fits on one level surface, nothing when there is none.
+std::optional<Foothold> placed(const Terrain& terrain, const Body& body,
+                               const std::vector<LevelSurface>& surfaces, double x, double resolution,
+                               bool start) {
+  if (std::optional<Foothold> here = foothold_at(terrain, body, x); here || start) return here;
+  const double half = 0.5 * resolution;
+  const double behind = body.geometry.heel_length + body.gait.edge_margin,
+               ahead = body.geometry.toe_length + body.gait.edge_margin;
+  std::optional<Foothold> best;
+  // The surfaces whose foot places [x0 + behind, x1 - ahead] may meet the cell.
+  auto it = std::upper_bound(surfaces.begin(), surfaces.end(), x - half,
+                             [](double v, const LevelSurface& s) { return v < s.x1; });
+  for (; it != surfaces.end() && it->x0 + behind < x + half; ++it) {
+    const double lo = it->x0 + behind, hi = it->x1 - ahead;
+    if (lo > hi) continue;
+    const double at = std::clamp(x, lo, hi);
+    if (at < x - half || at >= x + half) continue;
+    if (best && std::abs(best->x - x) <= std::abs(at - x)) continue;
+    if (std::optional<Foothold> there = foothold_at(terrain, body, at)) best = there;
+  }
+  return best;
+}
+}  // namespace
+
 std::optional<Foothold> StepCache::foothold(std::int64_t k) {
   State& s = *state_;
-  if (!s.reuse) return foothold_at(*s.terrain, s.body, s.x(k));
+  auto place = [&] { return placed(*s.terrain, s.body, s.surfaces, s.x(k), s.resolution, k == 0); };
+  if (!s.reuse) return place();
   auto [it, inserted] = s.holds.try_emplace(k);
-  if (inserted) it->second = foothold_at(*s.terrain, s.body, s.x(k));
+  if (inserted) it->second = place();
   return it->second;
 }
 
@@ -141,8 +169,9 @@ bool StepCache::feasible(std::int64_t from, std::int64_t to) {
   const std::uint64_t key = pair_key(from, to);
   if (auto it = s.known.find(key); it != s.known.end()) return it->second;
   bool ok = false;
-  const std::optional<Foothold> a = foothold(from);
-  if (to > from && a && on_open_ground(*s.terrain, s.body, s.x(from), s.x(to), a->height)) {
+  const std::optional<Foothold> a = foothold(from), b = foothold(to);
+  if (to > from && a && b && b->x - a->x == s.x(to) - s.x(from) &&
+      on_open_ground(*s.terrain, s.body, a->x, b->x, a->height)) {
     auto [it, inserted] = s.open_ground.try_emplace(to - from, false);
     if (inserted) it->second = step(from, to) != nullptr;
     ok = it->second;
