@@ -1,7 +1,8 @@
-// Planner benchmarks: planning time per committed step (median and worst, counters in ms) for the paper
-// planner with n = 1, 3, 5 and the optimal planner on flat ground, stairs and the trap; the paper's plain
-// depth-first search against the one reusing feasibility, as a ratio; a 100-step route planned optimally.
-// Each iteration plans from scratch (a fresh StepCache), so the numbers include every step synthesis.
+// Planner benchmarks: planning time per committed step (median, worst, the first and the worst later step;
+// counters in ms) for the paper planner with n = 1, 3, 5 and the optimal planner on flat ground, stairs and the
+// trap; the paper's plain depth-first search against the one reusing feasibility, as a ratio; a 100-step route
+// planned optimally. Each iteration plans from scratch (a fresh StepCache), so the numbers include every step
+// synthesis.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -36,16 +37,25 @@ Route route_on(int world) {
   return world == stairs ? Route{0.3, 7.5} : world == flat ? Route{0.3, 11.5} : Route{0.3, 5.0};
 }
 
-void report_steps(benchmark::State& state, std::vector<double> seconds, std::size_t checks,
-                  std::size_t nodes) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0 : v[v.size() / 2];
+}
+
+void report_steps(benchmark::State& state, std::vector<double> seconds, const std::vector<double>& first,
+                  const std::vector<double>& later_worst, std::size_t checks, std::size_t nodes) {
   // Median and worst planning time of a committed step over all iterations, the mean per step (the optimal
-  // planner spends all of it before the first step); steps, syntheses and nodes of one plan.
+  // planner spends all of it before the first step); the first step (it plans the whole look-ahead from
+  // standing) and the worst of the later ones (each adds about one step at the look-ahead's end), each the
+  // median over the iterations; steps, syntheses and nodes of one plan.
   if (seconds.empty()) return;
   double total = 0;
   for (double s : seconds) total += s;
   std::sort(seconds.begin(), seconds.end());
   state.counters["median_ms"] = 1e3 * seconds[seconds.size() / 2];
   state.counters["worst_ms"] = 1e3 * seconds.back();
+  state.counters["first_ms"] = 1e3 * median(first);
+  state.counters["worst_later_ms"] = 1e3 * median(later_worst);
   state.counters["mean_ms"] = 1e3 * total / static_cast<double>(seconds.size());
   state.counters["steps"] = static_cast<double>(seconds.size()) / static_cast<double>(state.iterations());
   state.counters["syntheses"] = static_cast<double>(checks);
@@ -61,7 +71,7 @@ void BM_PlanPerStep(benchmark::State& state) {
   settings.search = n == 0 ? Search::optimal : Search::paper;
   settings.lookahead = n == 0 ? 3 : n;
   state.SetLabel(std::string(world_name(world)) + (n == 0 ? " optimal" : " paper n=" + std::to_string(n)));
-  std::vector<double> seconds;
+  std::vector<double> seconds, first, later_worst;
   std::size_t checks = 0, nodes = 0;
   bool ok = true;
   for (auto _ : state) {
@@ -72,12 +82,17 @@ void BM_PlanPerStep(benchmark::State& state) {
                      plan.error().message);
       continue;
     }
-    seconds.insert(seconds.end(), plan->stats.seconds_per_step.begin(), plan->stats.seconds_per_step.end());
+    const std::vector<double>& per_step = plan->stats.seconds_per_step;
+    seconds.insert(seconds.end(), per_step.begin(), per_step.end());
+    if (per_step.size() > 1) {
+      first.push_back(per_step.front());
+      later_worst.push_back(*std::max_element(per_step.begin() + 1, per_step.end()));
+    }
     checks = plan->stats.feasibility_checks;
     nodes = plan->stats.nodes;
     benchmark::DoNotOptimize(plan);
   }
-  if (ok) report_steps(state, seconds, checks, nodes);
+  if (ok) report_steps(state, seconds, first, later_worst, checks, nodes);
 }
 BENCHMARK(BM_PlanPerStep)
     ->ArgsProduct({{flat, stairs, trap}, {1, 3, 5, 0}})
