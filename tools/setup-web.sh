@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Installs the browser-side pieces the exporter's page tests use, with npm, into a gitignored folder:
+# Installs the browser-side pieces, with npm, into a gitignored folder: the players `stride walk --web-runtime
+# local|embed` copies beside or into its pages (the pinned versions of x3d/include/stride/x3d/web_runtime.hpp),
+# and what the page tests drive them with:
 #   x3dom        X3DOM (npm ships the core build: no HAnim nodes; the X3DOM page uses plain Transforms)
 #   x_ite        X_ITE (plays HAnim nodes)
 #   playwright-core  drives Debian's chromium (no browser download)
 # Folder: $STRIDE_WEB_DIR, default build/web in the repository (build*/ is gitignored). Idempotent: when the pinned
-# versions are already there nothing is fetched. The tests look in the same place (tests/x3d/browser_test.cpp).
+# versions are already there nothing is fetched. The tests and the stride command look in the same place
+# (tests/x3d/browser_test.cpp; stride --web-dir, STRIDE_WEB_DIR, else build/web beside build/tools/stride).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 web_dir=${STRIDE_WEB_DIR:-$PWD/build/web}

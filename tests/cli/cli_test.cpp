@@ -305,6 +305,61 @@ TEST(Walk, OverridesAndFormats) {
   EXPECT_GT(duration(slow.out), duration(fast.out) + 0.5);
 }
 
+// --web-runtime: embed writes one page holding its player; local writes the player's folder beside the page;
+// with no npm packages where --web-dir says, local and embed fail with exit 4 naming the missing file and the
+// setup script, and write nothing. (Playing the pages offline: tests/x3d/browser_test.cpp.)
+TEST(Walk, WebRuntimeFindsThePlayerOrSaysWhereItLooked) {
+  const fs::path world = worlds_dir / "flat.xml";
+  const fs::path dir = fresh_dir("web_runtime");
+  const fs::path nowhere = dir / "no-players";
+  for (const char* mode : {"local", "embed"}) {
+    Outcome run = stride("walk " + quote(world.string()) + " -o " + quote((dir / "p.xite.html").string()) +
+                             " --web-runtime " + mode + " --web-dir " + quote(nowhere.string()),
+                         dir);
+    EXPECT_EQ(run.code, 4) << mode << "\n" << run.err;
+    EXPECT_NE(run.err.find("x_ite/package.json"), std::string::npos) << run.err;
+    EXPECT_NE(run.err.find("tools/setup-web.sh"), std::string::npos) << run.err;
+  }
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{});
+  Outcome bad = stride("walk " + quote(world.string()) + " -o " + quote((dir / "p.html").string()) +
+                           " --web-runtime somewhere",
+                       dir);
+  EXPECT_EQ(bad.code, 2) << bad.err;
+  // cdn needs no packages.
+  Outcome cdn = stride("walk " + quote(world.string()) + " -o " + quote((dir / "cdn.html").string()) +
+                           " --web-runtime cdn --web-dir " + quote(nowhere.string()),
+                       dir);
+  EXPECT_EQ(cdn.code, 0) << cdn.err;
+  EXPECT_NE(read_all(dir / "cdn.html").find("integrity=\"sha384-"), std::string::npos);
+
+  const char* web = std::getenv("STRIDE_WEB_DIR");
+  const fs::path players = web ? fs::path(web) : source_dir / "build" / "web";
+  if (!fs::exists(players / "node_modules" / "x_ite" / "package.json") ||
+      !fs::exists(players / "node_modules" / "x3dom" / "package.json")) {
+    GTEST_SKIP() << "no npm players in " << players.string() << ": run tools/setup-web.sh";
+  }
+  fs::create_directories(dir / "embed");
+  fs::create_directories(dir / "local");
+  for (const char* page : {"e.html", "e.xite.html"}) {
+    Outcome run = stride("walk " + quote(world.string()) + " -o " + quote((dir / "embed" / page).string()) +
+                             " --web-runtime embed --web-dir " + quote(players.string()),
+                         dir);
+    EXPECT_EQ(run.code, 0) << run.err;
+    EXPECT_EQ(run.err.find("stride:"), std::string::npos) << run.err;
+    Outcome local = stride("walk " + quote(world.string()) + " -o " + quote((dir / "local" / page).string()) +
+                               " --web-runtime local --web-dir " + quote(players.string()),
+                           dir);
+    EXPECT_EQ(local.code, 0) << local.err;
+  }
+  EXPECT_EQ(files_in(dir / "embed"), (std::vector<std::string>{"e.html", "e.xite.html"}));
+  EXPECT_NE(read_all(dir / "embed" / "e.xite.html").find("<script type=\"importmap\">"), std::string::npos);
+  EXPECT_EQ(read_all(dir / "embed" / "e.xite.html").find("src=\"https://"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "local" / "x_ite" / "x_ite.min.js"));
+  EXPECT_TRUE(fs::exists(dir / "local" / "x_ite" / "assets" / "components" / "HAnimComponent.min.js"));
+  EXPECT_TRUE(fs::exists(dir / "local" / "x3dom" / "x3dom.js"));
+  EXPECT_NE(read_all(dir / "local" / "e.html").find("src=\"x3dom/x3dom.js\""), std::string::npos);
+}
+
 // The world file's terrain width is the width of the scene's terrain boxes (the ground stays wider); stairs
 // --width does the same for the scene it writes.
 TEST(Walk, TerrainWidthFromTheWorldFile) {

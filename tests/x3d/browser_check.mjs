@@ -6,7 +6,10 @@
 //   node browser_check.mjs --web <node_modules dir> --pages <dir> --chromium <path> x3dom:scene.html xite:scene.xite.html
 //
 // Serves <dir> at /pages/ and the node_modules dir at /web/ on 127.0.0.1 (a free port); the pages load their
-// scripts from ../web/... Prints one JSON line per page and exits 1 when any check fails. With
+// scripts from ../web/... A page given as kind:FILE:file is opened from file:// instead, with every network
+// request refused (and counted as an error); kind:FILE:offline likewise, and the check is then that the page
+// says its player did not load (#stride_status names it) and throws nothing. Prints one JSON line per page
+// and exits 1 when any check fails. With
 // STRIDE_BROWSER_SHOTS=<dir> it also saves the first picture of each page there (<kind>.png).
 import http from "node:http";
 import fs from "node:fs";
@@ -162,15 +165,32 @@ const context = await chromium.launchPersistentContext(userDataDir, {
   viewport: { width: 1100, height: 800 },
 });
 try {
-  for (const [kind, file] of pages) {
-    const result = { page: file, kind, errors: [] };
+  for (const [kind, file, how = "served"] of pages) {
+    const result = { page: file, kind, how, errors: [] };
     const page = await context.newPage();
+    if (how !== "served") {
+      await page.route(/^(https?|wss?):/, (route) => {
+        result.errors.push(`network request: ${route.request().url()}`);
+        return route.abort();
+      });
+    }
     page.on("console", (m) => {
       if (m.type() === "error") result.errors.push(`console: ${m.text()}`);
     });
     page.on("pageerror", (e) => result.errors.push(`page error: ${e.message}`));
     page.on("requestfailed", (r) => result.errors.push(`request failed: ${r.url()}`));
-    await page.goto(`http://127.0.0.1:${port}/pages/${file}`, { waitUntil: "load" });
+    const address = how === "served" ? `http://127.0.0.1:${port}/pages/${file}` : `file://${path.join(pagesDir, file)}`;
+    await page.goto(address, { waitUntil: "load" });
+    if (how === "offline") {
+      await page.waitForTimeout(1000);
+      result.status = await page.evaluate(() => document.getElementById("stride_status")?.textContent ?? "");
+      const pageErrors = result.errors.filter((e) => e.startsWith("page error"));
+      result.ok = /did not load/.test(result.status) && pageErrors.length === 0;
+      if (!result.ok) failed = true;
+      console.log(JSON.stringify(result));
+      await page.close();
+      continue;
+    }
     try {
       await page.waitForFunction(ready[kind], null, { timeout: 30000 });
     } catch (e) {

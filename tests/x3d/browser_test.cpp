@@ -8,9 +8,13 @@
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "stride/x3d/export.hpp"
+#include "stride/x3d/web_runtime.hpp"
 #include "test_walks.hpp"
 
 namespace stride::x3d {
@@ -75,6 +79,92 @@ TEST(Browser, X3domAndXitePagesPlayTheWalk) {
   EXPECT_NE(output.find("\"page\":\"stairs.xite.html\""), std::string::npos) << output;
   EXPECT_EQ(output.find("\"ok\":false"), std::string::npos) << output;
   if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// --web-runtime local and embed from file:// with the network off (every request refused and counted as an
+// error): each page plays (the same checks as above); a cdn page offline says in the page that its player did
+// not load. Local pages get their player's folder beside them (write_scene_file writes it).
+TEST(Browser, LocalAndEmbeddedPagesPlayFromFilesWithNoNetwork) {
+  const auto modules = web_dir() / "node_modules";
+  for (const char* package : {"x3dom/x3dom.js", "x_ite/dist/x_ite.min.js", "playwright-core/package.json"}) {
+    if (!std::filesystem::exists(modules / package)) {
+      GTEST_SKIP() << "no " << (modules / package).string() << ": run tools/setup-web.sh";
+    }
+  }
+  const std::string chromium = chromium_path();
+  if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
+  if (!testing::have_program("node")) GTEST_SKIP() << "node not installed (Debian package nodejs)";
+  STRIDE_MAKE_WALK(w, "stairs_up");
+  auto x3dom = read_web_runtime(false, modules.string());
+  auto xite = read_web_runtime(true, modules.string());
+  ASSERT_TRUE(x3dom) << x3dom.error().message;
+  ASSERT_TRUE(xite) << xite.error().message;
+
+  const auto dir = testing::fresh_dir("browser_offline");
+  std::vector<std::string> pages;
+  for (const WebRuntime runtime : {WebRuntime::local, WebRuntime::embed, WebRuntime::cdn}) {
+    const std::string mode = to_string(runtime);
+    std::filesystem::create_directories(dir / mode);
+    ExportOptions options;
+    options.title = std::string("stride: stairs up, ") + mode;
+    options.web_runtime = runtime;
+    options.runtime_files = std::make_shared<const WebRuntimeFiles>(*x3dom);
+    if (runtime == WebRuntime::cdn) options.runtime_files.reset();
+    ASSERT_TRUE(write_scene_file((dir / mode / "stairs.html").string(), w.terrain, w.motion,
+                                 Format::x3dom_html, options)
+                    .ok());
+    options.x3d_version = X3dVersion::v4_0;
+    if (runtime != WebRuntime::cdn) options.runtime_files = std::make_shared<const WebRuntimeFiles>(*xite);
+    ASSERT_TRUE(write_scene_file((dir / mode / "stairs.xite.html").string(), w.terrain, w.motion,
+                                 Format::xite_html, options)
+                    .ok());
+    const std::string how = runtime == WebRuntime::cdn ? "offline" : "file";
+    pages.push_back("x3dom:" + mode + "/stairs.html:" + how);
+    pages.push_back("xite:" + mode + "/stairs.xite.html:" + how);
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "local" / "x_ite" / "x_ite.min.js"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "local" / "x3dom" / "x3dom.js"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "embed" / "x_ite")) << "an embedded page needs no folder";
+
+  const auto script = testing::source_dir() / "tests" / "x3d" / "browser_check.mjs";
+  std::string command = "node '" + script.string() + "' --web '" + modules.string() + "' --pages '" +
+                        dir.string() + "' --chromium '" + chromium + "'";
+  for (const std::string& page : pages) command += " '" + page + "'";
+  const auto [status, output] = run(command);
+  EXPECT_EQ(status, 0) << output;
+  for (const std::string& page : pages) {
+    const std::string file = page.substr(page.find(':') + 1, page.rfind(':') - page.find(':') - 1);
+    EXPECT_NE(output.find("\"page\":\"" + file + "\""), std::string::npos) << file << "\n" << output;
+  }
+  EXPECT_EQ(output.find("\"ok\":false"), std::string::npos) << output;
+  if (!HasFailure()) std::filesystem::remove_all(dir);
+}
+
+// The cdn pages load pinned versions with integrity, and the hashes are those of the npm packages' files
+// (which jsDelivr serves unchanged).
+TEST(Browser, CdnIntegrityHashesAreTheNpmFiles) {
+  const auto modules = web_dir() / "node_modules";
+  if (!std::filesystem::exists(modules / "x_ite/dist/x_ite.min.js") ||
+      !std::filesystem::exists(modules / "x3dom/x3dom.js")) {
+    GTEST_SKIP() << "no npm packages in " << modules.string() << ": run tools/setup-web.sh";
+  }
+  if (!testing::have_program("openssl")) GTEST_SKIP() << "openssl not installed";
+  const std::pair<std::string, const char*> files[] = {
+      {"x3dom/x3dom.js", x3dom_cdn_script_integrity},
+      {"x3dom/x3dom.css", x3dom_cdn_css_integrity},
+      {"x_ite/dist/x_ite.min.js", x_ite_cdn_script_integrity}};
+  for (const auto& [file, integrity] : files) {
+    const auto [status, output] =
+        run("openssl dgst -sha384 -binary '" + (modules / file).string() + "' | openssl base64 -A");
+    ASSERT_EQ(status, 0) << output;
+    EXPECT_EQ("sha384-" + output, integrity) << file;
+  }
+  STRIDE_MAKE_WALK(w, "flat");
+  std::ostringstream page;
+  ASSERT_TRUE(write_scene(page, w.terrain, w.motion, Format::xite_html, ExportOptions{}).ok());
+  EXPECT_NE(page.str().find(std::string("src=\"") + x_ite_cdn_script + "\""), std::string::npos);
+  EXPECT_NE(page.str().find(std::string("integrity=\"") + x_ite_cdn_script_integrity + "\""),
+            std::string::npos);
 }
 
 }  // namespace

@@ -18,7 +18,7 @@
 
 namespace stride::cli {
 
-enum Exit : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_no_plan = 3 };
+enum Exit : int { exit_ok = 0, exit_failure = 1, exit_usage = 2, exit_no_plan = 3, exit_no_web_player = 4 };
 
 // The one place an error becomes an exit code: the file system failed (io) 1; the user's file, options or
 // world (invalid_argument) 2; no way on (no_plan, infeasible, unreachable) 3.
@@ -53,7 +53,9 @@ struct SceneOptions {
   bool pelvis_path = false;
   bool once = false;
   std::string title;
-  std::string url;  // X3D identifier meta
+  std::string url;          // X3D identifier meta
+  std::string web_runtime;  // cdn | local | embed (add_scene_options sets the default)
+  std::string web_dir;      // where tools/setup-web.sh installed the players (holds node_modules)
 };
 void add_scene_options(CLI::App* command, SceneOptions& options);
 
@@ -63,7 +65,8 @@ void add_world_argument(CLI::App* command, std::string& world);
 // The exit codes, for the end of each command's --help.
 inline constexpr const char* exit_codes_help =
     "Exit codes: 0 done; 2 bad usage or bad world (the message names FILE:LINE and the field);\n"
-    "3 no feasible plan (the message names the x where the walk is blocked); 1 anything else (I/O).\n"
+    "3 no feasible plan (the message names the x where the walk is blocked); 1 anything else (I/O);\n"
+    "4 --web-runtime local or embed and the web player's npm package not found (tools/setup-web.sh).\n"
     "A failed command never leaves a partial output file; an existing one stays as it was.";
 
 // Reads and checks the world file (printing the problems on failure); exit code in `exit_code` when it fails.

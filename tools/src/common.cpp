@@ -5,8 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <span>
 #include <variant>
 
@@ -170,6 +173,18 @@ void add_scene_options(CLI::App* command, SceneOptions& options) {
   command->add_flag("--once", options.once, "Play the walk once when the scene opens (default: loop)")
       ->group("Scene");
   command->add_option("--title", options.title, "Scene title (default: the world's name)")->group("Scene");
+  const auto& runtime = *find_field<x3d::PageOptions>(x3d::page_option_fields, "web_runtime");
+  options.web_runtime = choice_name(runtime, runtime.member.get(x3d::PageOptions{}));
+  command->add_option("--web-runtime", options.web_runtime, help_text(runtime, ""))
+      ->check(CLI::IsMember(std::vector<std::string>(runtime.choices.begin(), runtime.choices.end())))
+      ->capture_default_str()
+      ->group("Scene");
+  command
+      ->add_option("--web-dir", options.web_dir,
+                   "Folder tools/setup-web.sh installed the web players into (it holds node_modules), for "
+                   "--web-runtime local and embed (default: $STRIDE_WEB_DIR, else web/ beside the folder of "
+                   "the stride binary, as build/web for build/tools/stride)")
+      ->group("Scene");
   command
       ->add_option("--url", options.url,
                    "Address the scene is published at, for the X3D identifier meta (ending in '/': a folder, "
@@ -234,6 +249,17 @@ std::optional<WalkedWorld> load_and_walk(const std::string& path, const WorldOve
   return WalkedWorld{std::move(loaded).value(), std::move(*walked)};
 }
 
+// Where the web players are: --web-dir, else $STRIDE_WEB_DIR, else web/ beside the binary's folder (build/web
+// for build/tools/stride, where tools/setup-web.sh puts them by default).
+std::string web_player_dir(const std::string& given) {
+  if (!given.empty()) return given;
+  if (const char* dir = std::getenv("STRIDE_WEB_DIR"); dir && *dir) return dir;
+  std::error_code error;
+  const std::filesystem::path binary = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return "build/web";
+  return (binary.parent_path().parent_path() / "web").string();
+}
+
 int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion& motion,
                 const SceneOptions& options) {
   const World& world = loaded.world();
@@ -262,6 +288,23 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
   exporter.title = options.title.empty() ? world.name : options.title;
   exporter.url = options.url;
   exporter.terrain_width_m = world.width;
+  const auto& runtime = *find_field<x3d::PageOptions>(x3d::page_option_fields, "web_runtime");
+  runtime.member.set(exporter, choice_value(runtime, options.web_runtime).value_or(0));
+  const bool page = *format == x3d::Format::x3dom_html || *format == x3d::Format::xite_html;
+  if (page && exporter.web_runtime != x3d::WebRuntime::cdn) {
+    const std::string dir = web_player_dir(options.web_dir);
+    auto files = x3d::read_web_runtime(*format == x3d::Format::xite_html,
+                                       (std::filesystem::path(dir) / "node_modules").string());
+    if (!files) {
+      std::cerr << "stride: --web-runtime " << options.web_runtime << " needs the "
+                << (*format == x3d::Format::xite_html ? "X_ITE" : "X3DOM")
+                << " player from npm: " << files.error().message
+                << "\n  run tools/setup-web.sh (it installs into " << dir
+                << "), or give --web-dir or STRIDE_WEB_DIR\n";
+      return exit_no_web_player;
+    }
+    exporter.runtime_files = std::make_shared<const x3d::WebRuntimeFiles>(std::move(*files));
+  }
   // Bad scene options (e.g. a --title with a control character) are bad usage, not an I/O failure.
   if (auto status = x3d::validate(exporter); !status) {
     std::cerr << "stride: scene option " << status.error().field << ": " << status.error().message << '\n';

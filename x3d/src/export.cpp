@@ -121,7 +121,24 @@ stride::Status write_scene_file(const std::string& path, const stride::Terrain& 
     error.message = path + ": " + error.message;
     return error;
   }
-  return files::write_file_atomically(path, *bytes);
+  if (auto status = files::write_file_atomically(path, *bytes); !status) return status;
+  // A local page's player goes into its folder beside the page.
+  const bool page = format == Format::x3dom_html || format == Format::xite_html;
+  if (page && options.web_runtime == WebRuntime::local && options.runtime_files) {
+    const std::filesystem::path folder =
+        std::filesystem::path(path).parent_path() / options.runtime_files->folder;
+    for (const WebRuntimeFiles::File& f : options.runtime_files->files) {
+      const std::filesystem::path target = folder / f.path;
+      std::error_code error;
+      std::filesystem::create_directories(target.parent_path(), error);
+      if (error)
+        return Error::io(
+            target.parent_path().string(),
+            target.parent_path().string() + ": cannot make the folder (" + error.message() + ")");
+      if (auto status = files::write_file_atomically(target.string(), f.bytes); !status) return status;
+    }
+  }
+  return Ok{};
 }
 
 }  // namespace stride::x3d

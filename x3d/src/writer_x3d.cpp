@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <sstream>
+#include <string_view>
 
+#include "stride/x3d/web_runtime.hpp"
 #include "stride/x3d/writers.hpp"
 #include "writer_common.hpp"
 
@@ -215,15 +218,207 @@ void open_page(XmlOut& page, const std::string& title) {
   page.end();
 }
 
-void script_element(XmlOut& page, const std::string& src) {
+// <script src> (with its integrity and CORS mode when `integrity` is given).
+void script_element(XmlOut& page, const std::string& src, const std::string& integrity = {}) {
   page.start("script");
   page.attr("type", "text/javascript");
   page.attr("src", src);
+  if (!integrity.empty()) {
+    page.attr("integrity", integrity);
+    page.attr("crossorigin", "anonymous");
+  }
   page.text("");
   page.end();
 }
 
-// The page's style sheet, the end of its head, and the start of its body with the title as a heading.
+// Script text made safe inside <script>...</script>: "</script" and "<!--" cannot end or change the element
+// (in JavaScript "<\/" and "<\!" mean the same inside strings, regular expressions and templates).
+std::string inline_script_text(std::string_view code) {
+  std::string out;
+  out.reserve(code.size() + 64);
+  for (std::size_t i = 0; i < code.size(); ++i) {
+    if (code[i] == '<' && i + 1 < code.size() && (code[i + 1] == '/' || code[i + 1] == '!')) {
+      const std::string_view rest = code.substr(i + 1);
+      if (rest.size() >= 7 && (rest.substr(0, 7) == "/script" || rest.substr(0, 7) == "/SCRIPT")) {
+        out += "<\\";
+        continue;
+      }
+      if (rest.substr(0, 3) == "!--") {
+        out += "<\\";
+        continue;
+      }
+    }
+    out += code[i];
+  }
+  return out;
+}
+
+void inline_script(XmlOut& page, std::string_view code, const char* type = "text/javascript") {
+  page.start("script");
+  page.attr("type", type);
+  page.raw("\n" + inline_script_text(code) + "\n");
+  page.end();
+}
+
+std::string base64(std::string_view bytes) {
+  static constexpr char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  for (std::size_t i = 0; i < bytes.size(); i += 3) {
+    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
+    std::uint32_t v = 0;
+    for (std::size_t k = 0; k < 3; ++k)
+      v = (v << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out += k <= n ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+  }
+  return out;
+}
+
+std::string data_url(const char* type, std::string_view bytes) {
+  return std::string("data:") + type + ";base64," + base64(bytes);
+}
+
+// A JavaScript string literal (JSON rules) of ASCII text.
+std::string js_string(std::string_view text) {
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned char>(c));
+      out += escape;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+const WebRuntimeFiles::File& runtime_file(const WebRuntimeFiles& runtime, const std::string& path) {
+  static const WebRuntimeFiles::File none;
+  const WebRuntimeFiles::File* f = runtime.find(path);
+  return f ? *f : none;
+}
+
+// X_ITE from file:// (web_runtime.hpp): the import map that maps its components' addresses (beside the page in
+// x_ite/, where a local page has them and where an embedded X_ITE is told it is) to data: URLs, and the
+// script that maps the style sheet's and the WebAssembly helper's addresses to theirs.
+void xite_file_shims(XmlOut& page, const WebRuntimeFiles& runtime) {
+  std::string imports = "{ \"imports\": {";
+  bool first = true;
+  for (const WebRuntimeFiles::File& f : runtime.files) {
+    if (f.path.rfind("assets/components/", 0) != 0) continue;
+    imports += first ? "\n  " : ",\n  ";
+    first = false;
+    imports += js_string("./" + runtime.folder + "/" + f.path) + ": " +
+               js_string(data_url("text/javascript", f.bytes));
+  }
+  imports += "\n} }";
+  inline_script(page, imports, "importmap");
+  // The style sheet with the images it names inline (its own address is a data: URL, against which
+  // url(assets/...) means nothing).
+  std::string css = runtime_file(runtime, "x_ite.css").bytes;
+  for (std::size_t at = css.find("url(assets/"); at != std::string::npos;
+       at = css.find("url(assets/", at + 1)) {
+    const std::size_t end = css.find(')', at);
+    if (end == std::string::npos) break;
+    const std::string path = css.substr(at + 4, end - at - 4);
+    const char* type =
+        path.size() > 4 && path.compare(path.size() - 4, 4, ".svg") == 0 ? "image/svg+xml" : "image/png";
+    const std::string inline_url = "url(\"" + data_url(type, runtime_file(runtime, path).bytes) + "\")";
+    css.replace(at, end - at + 1, inline_url);
+    at += inline_url.size() - 1;
+  }
+  std::string files = "{";
+  first = true;
+  auto add_file = [&](const std::string& path, const std::string& url) {
+    files += first ? "\n    " : ",\n    ";
+    first = false;
+    files += js_string(path) + ": " + js_string(url);
+  };
+  add_file("x_ite.css", data_url("text/css", css));
+  for (const WebRuntimeFiles::File& f : runtime.files) {
+    if (f.path.rfind("assets/lib/", 0) == 0) add_file(f.path, data_url("application/wasm", f.bytes));
+    if (f.path.rfind("assets/fonts/", 0) == 0) add_file(f.path, data_url("font/woff2", f.bytes));
+  }
+  files += "\n  }";
+  inline_script(
+      page,
+      "// stride: X_ITE's style sheet, font and WebAssembly helper as data: URLs (file:// pages may not\n"
+      "// fetch files): for fetch(), a <link>'s href (its integrity is that of the file, not of the copy\n"
+      "// with the images inline) and FontFace.\n"
+      "(function () {\n"
+      "  const folder = new URL(" +
+          js_string(runtime.folder + "/") +
+          ", document.baseURI).href;\n"
+          "  const files = " +
+          files +
+          ";\n"
+          "  const inline = (url) => {\n"
+          "    try {\n"
+          "      const href = new URL(String(url), document.baseURI).href;\n"
+          "      return href.startsWith(folder) ? files[href.slice(folder.length)] : undefined;\n"
+          "    } catch (e) {\n"
+          "      return undefined;\n"
+          "    }\n"
+          "  };\n"
+          "  const fetchFile = window.fetch.bind(window);\n"
+          "  window.fetch = (input, init) =>\n"
+          "    fetchFile((typeof input === \"string\" || input instanceof URL) && inline(input) || input, "
+          "init);\n"
+          "  const setAttribute = Element.prototype.setAttribute;\n"
+          "  Element.prototype.setAttribute = function (name, value) {\n"
+          "    if (this instanceof HTMLLinkElement && name === \"href\" && inline(value)) {\n"
+          "      this.removeAttribute(\"integrity\");\n"
+          "      value = inline(value);\n"
+          "    }\n"
+          "    return setAttribute.call(this, name, value);\n"
+          "  };\n"
+          "  const NativeFontFace = window.FontFace;\n"
+          "  window.FontFace = function (family, source, descriptors) {\n"
+          "    if (typeof source === \"string\")\n"
+          "      source = source.replace(/url\\(([^)]*)\\)/g, (all, url) => {\n"
+          "        const file = inline(url.replace(/[\"']/g, \"\"));\n"
+          "        return file ? `url(${file})` : all;\n"
+          "      });\n"
+          "    return new NativeFontFace(family, source, descriptors);\n"
+          "  };\n"
+          "  window.FontFace.prototype = NativeFontFace.prototype;\n"
+          "})();");
+}
+
+// The line that says what the page is doing and, when the player fails, why; the page's scripts fill it.
+void status_line(XmlOut& page, const std::string& text) {
+  page.start("p");
+  page.attr("id", "stride_status");
+  page.attr("role", "status");
+  page.text(text);
+  page.end();
+}
+
+// The message when the player's script did not load, per runtime.
+std::string player_missing_message(const char* player, WebRuntime runtime, const std::string& source) {
+  std::string m = std::string("The ") + player + " player did not load";
+  switch (runtime) {
+    case WebRuntime::cdn:
+      m +=
+          " from " + source +
+          " (no network, or the address is blocked). A page written with --web-runtime embed plays without a "
+          "network.";
+      break;
+    case WebRuntime::local:
+      m += " from " + source + " beside this page (the folder must be copied with it).";
+      break;
+    case WebRuntime::embed:
+      m += " (the page is damaged, or the browser cannot run it).";
+      break;
+  }
+  return m;
+}
+
+// The style sheet, the end of the head, and the start of the body with the title as a heading.
 void open_body(XmlOut& page, const std::string& title, const std::string& style) {
   page.start("style");
   page.text(style);
@@ -244,6 +439,22 @@ stride::Status close_page(XmlOut& page, std::ostream& out, const char* failure) 
   if (!text) return write_error(failure);
   return put(out, "<!DOCTYPE html>\n" + *text);
 }
+
+// Local and embed pages need the player's files.
+stride::Status check_runtime(const PageOptions& options, const char* folder, const char* player) {
+  if (options.web_runtime == WebRuntime::cdn) return Ok{};
+  if (!options.runtime_files || options.runtime_files->folder != folder) {
+    return Error::invalid_argument("runtime_files", std::string("--web-runtime ") +
+                                                        to_string(options.web_runtime) + " needs the " +
+                                                        player + " player's files (read_web_runtime)");
+  }
+  return Ok{};
+}
+
+const char* page_style =
+    "body { font-family: sans-serif; } x3d, x3d-canvas { display: block; width: 960px; height: 540px; "
+    "border: 1px "
+    "solid #888; } #stride_status { color: #a00; } #stride_status:empty { display: none; }";
 
 }  // namespace
 
@@ -271,17 +482,43 @@ stride::Status write_x3d(std::ostream& out, const Scene& scene) {
 }
 
 stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const PageOptions& options) {
-  const std::string script = options.x3dom_script.empty() ? default_x3dom_script : options.x3dom_script;
-  const std::string css = options.x3dom_css.empty() ? default_x3dom_css : options.x3dom_css;
+  if (auto status = check_runtime(options, "x3dom", "X3DOM"); !status) return status;
+  const bool own_address = !options.x3dom_script.empty();
+  const std::string script = own_address ? options.x3dom_script : x3dom_cdn_script;
+  const std::string css = options.x3dom_css.empty() ? x3dom_cdn_css : options.x3dom_css;
   XmlOut page(true);
   open_page(page, scene.title);
-  page.start("link");
-  page.attr("rel", "stylesheet");
-  page.attr("type", "text/css");
-  page.attr("href", css);
-  page.end_short();
-  script_element(page, script);
-  open_body(page, scene.title, "body { font-family: sans-serif; } x3d { border: 1px solid #888; }");
+  std::string source = script;
+  switch (options.web_runtime) {
+    case WebRuntime::cdn:
+      page.start("link");
+      page.attr("rel", "stylesheet");
+      page.attr("type", "text/css");
+      page.attr("href", css);
+      if (options.x3dom_css.empty()) {
+        page.attr("integrity", x3dom_cdn_css_integrity);
+        page.attr("crossorigin", "anonymous");
+      }
+      page.end_short();
+      script_element(page, script, own_address ? "" : x3dom_cdn_script_integrity);
+      break;
+    case WebRuntime::local:
+      page.start("link");
+      page.attr("rel", "stylesheet");
+      page.attr("type", "text/css");
+      page.attr("href", "x3dom/x3dom.css");
+      page.end_short();
+      source = "x3dom/x3dom.js";
+      script_element(page, source);
+      break;
+    case WebRuntime::embed:
+      page.start("style");
+      page.raw(inline_script_text(runtime_file(*options.runtime_files, "x3dom.css").bytes));
+      page.end();
+      inline_script(page, runtime_file(*options.runtime_files, "x3dom.js").bytes);
+      break;
+  }
+  open_body(page, scene.title, page_style);
   page.start("x3d");
   page.attr("id", "stride_x3d");
   page.attr("width", "960px");
@@ -290,45 +527,88 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Pag
   XmlEncoder{page}.scene_nodes(tree::for_x3dom(tree::build_document(scene)));
   page.end();  // scene
   page.end();  // x3d
+  status_line(page, "Loading the X3DOM player...");
   page.start("p");
   page.text(
       "Viewpoints: side view and three-quarter view (PgUp / PgDn). The skeleton is made of Transforms named "
       "after the H-Anim joints.");
   page.end();
+  inline_script(page,
+                "(function () {\n"
+                "  const status = document.getElementById(\"stride_status\");\n"
+                "  if (typeof x3dom === \"undefined\") {\n"
+                "    status.textContent = " +
+                    js_string(player_missing_message("X3DOM", options.web_runtime, source)) +
+                    ";\n"
+                    "    return;\n"
+                    "  }\n"
+                    "  x3dom.runtime.ready = function () {\n"
+                    "    status.textContent = \"\";\n"
+                    "    document.body.dataset.strideLoaded = \"true\";\n"
+                    "  };\n"
+                    "})();");
   return close_page(page, out, "libxml2 could not write the X3DOM page");
 }
 
 stride::Status write_xite_page(std::ostream& out, const Scene& scene, const PageOptions& options) {
-  const std::string script = options.x_ite_script.empty() ? default_x_ite_script : options.x_ite_script;
+  if (auto status = check_runtime(options, "x_ite", "X_ITE"); !status) return status;
+  const bool own_address = !options.x_ite_script.empty();
+  const std::string script = own_address ? options.x_ite_script : x_ite_cdn_script;
   auto x3d = x3d_document(scene);
   if (!x3d) return write_error("libxml2 could not write the X3D document");
-  XmlOut page(true);
+  XmlOut page(true, x3d->size() + (options.runtime_files ? 4 * (1u << 20) : 0));
   open_page(page, scene.title);
-  script_element(page, script);
-  open_body(
-      page, scene.title,
-      "body { font-family: sans-serif; } x3d-canvas { width: 960px; height: 540px; border: 1px solid #888; "
-      "}");
+  std::string source = script;
+  switch (options.web_runtime) {
+    case WebRuntime::cdn:
+      script_element(page, script, own_address ? "" : x_ite_cdn_script_integrity);
+      break;
+    case WebRuntime::local:
+      xite_file_shims(page, *options.runtime_files);
+      source = "x_ite/x_ite.min.js";
+      script_element(page, source);
+      break;
+    case WebRuntime::embed:
+      xite_file_shims(page, *options.runtime_files);
+      // X_ITE finds its files from its own address: the one a local copy would have, while its script runs.
+      inline_script(page,
+                    "Object.defineProperty(document, \"currentScript\", { configurable: true,\n"
+                    "  get: () => ({ src: new URL(\"x_ite/x_ite.min.js\", document.baseURI).href }) });");
+      inline_script(page, runtime_file(*options.runtime_files, "x_ite.min.js").bytes);
+      inline_script(page, "delete document.currentScript;");
+      break;
+  }
+  open_body(page, scene.title, page_style);
   page.start("x3d-canvas");
   page.attr("id", "stride_canvas");
   page.text("");
   page.end();
+  status_line(page, "Loading the X_ITE player...");
   page.start("script");
   page.attr("type", "model/x3d+xml");
   page.attr("id", "stride_scene");
   page.raw("\n" + *x3d);
   page.end();
-  page.start("script");
-  page.attr("type", "text/javascript");
-  page.raw(
-      "\n(async function () {\n"
-      "  const browser = X3D.getBrowser(\"#stride_canvas\");\n"
-      "  const text = document.getElementById(\"stride_scene\").textContent.trim();\n"
-      "  const scene = await browser.createX3DFromString(text);\n"
-      "  await browser.replaceWorld(scene);\n"
-      "  document.body.dataset.strideLoaded = \"true\";\n"
-      "})();\n");
-  page.end();
+  inline_script(page,
+                "(async function () {\n"
+                "  const status = document.getElementById(\"stride_status\");\n"
+                "  if (typeof X3D === \"undefined\") {\n"
+                "    status.textContent = " +
+                    js_string(player_missing_message("X_ITE", options.web_runtime, source)) +
+                    ";\n"
+                    "    return;\n"
+                    "  }\n"
+                    "  try {\n"
+                    "    const browser = X3D.getBrowser(\"#stride_canvas\");\n"
+                    "    const text = document.getElementById(\"stride_scene\").textContent.trim();\n"
+                    "    const scene = await browser.createX3DFromString(text);\n"
+                    "    await browser.replaceWorld(scene);\n"
+                    "    status.textContent = \"\";\n"
+                    "    document.body.dataset.strideLoaded = \"true\";\n"
+                    "  } catch (error) {\n"
+                    "    status.textContent = \"X_ITE could not load the scene: \" + error;\n"
+                    "  }\n"
+                    "})();");
   return close_page(page, out, "libxml2 could not write the X_ITE page");
 }
 

@@ -77,7 +77,18 @@ inline constexpr Field<SceneOptions> scene_option_fields[] = {
      .doc = "the address the scene is published at (X3D identifier meta; ending in '/': a folder)"},
 };
 
+inline constexpr const char* web_runtime_names[] = {"cdn", "local",
+                                                    "embed"};  // WebRuntime's values, in order
+
 inline constexpr Field<PageOptions> page_option_fields[] = {
+    {.name = "web_runtime",
+     .attribute = "webRuntime",
+     .member = member<&PageOptions::web_runtime>,
+     .kind = FieldKind::choice,
+     .doc =
+         "the HTML page's X3D player: cdn (pinned jsDelivr addresses with integrity), local (copied into a "
+         "folder beside the page) or embed (inside the page: plays from file:// with no network)",
+     .choices = web_runtime_names},
     {.name = "x3dom_script",
      .attribute = "x3domScript",
      .member = member<&PageOptions::x3dom_script>,

@@ -22,23 +22,26 @@
 //                      <script type="model/x3d+xml"> block, loaded with Browser.createX3DFromString.
 // When the TimeSensor does not loop, a large ProximitySensor starts it when the page or file is opened.
 
+#include <memory>
 #include <ostream>
 #include <string>
 
 #include "stride/result.hpp"
 #include "stride/x3d/scene.hpp"
+#include "stride/x3d/web_runtime.hpp"
 
 namespace stride::x3d {
 
-// Default script addresses (the projects' published builds).
-inline constexpr const char* default_x3dom_script = "https://www.x3dom.org/download/1.8.3/x3dom.js";
-inline constexpr const char* default_x3dom_css = "https://www.x3dom.org/download/1.8.3/x3dom.css";
-inline constexpr const char* default_x_ite_script =
-    "https://cdn.jsdelivr.net/npm/x_ite@15.0.1/dist/x_ite.min.js";
-
-// The HTML pages' script and style sheet addresses; empty: the projects' published addresses above.
+// The HTML pages' player (web_runtime.hpp): from a CDN (the pinned jsDelivr addresses, with integrity), from
+// a folder beside the page, or inside the page.
 struct PageOptions {
+  // cdn only: other addresses for the scripts and style sheet (written without integrity); empty: the pinned
+  // ones.
   std::string x3dom_script, x3dom_css, x_ite_script;
+  WebRuntime web_runtime = WebRuntime::cdn;
+  // local and embed: the player's files (read_web_runtime; X3DOM's for .html, X_ITE's for .xite.html).
+  // write_scene_file writes them beside a local page.
+  std::shared_ptr<const WebRuntimeFiles> runtime_files;
 };
 // Rules: no address contains a quote, '<', '>' or a control character.
 stride::Status validate(const PageOptions& options);
