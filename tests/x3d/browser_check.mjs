@@ -1,7 +1,7 @@
 // Opens the exporter's HTML pages in headless Chromium (Debian's, driven by playwright-core) and checks each:
 // no console error or page error, a canvas that is not blank, and a humanoid whose pose differs between two
 // moments (read from the browser's own scene graph: root translation, hip and knee rotations), and pictures that
-// differ.
+// differ; then the page's controls: after Pause the pose holds, and moving the time slider changes it.
 //
 //   node browser_check.mjs --web <node_modules dir> --pages <dir> --chromium <path> x3dom:scene.html xite:scene.xite.html
 //
@@ -212,7 +212,25 @@ try {
     result.changedPixels = pixelsDiffer(shotA, shotB);
     result.poseDiffers = !!(poseA && poseB && poseA.some((v, i) => Math.abs(v - poseB[i]) > 1e-4));
     result.nonBlank = shotA.colours > 20 && shotA.deviation > 5;
-    result.ok = result.errors.length === 0 && result.nonBlank && result.poseDiffers && result.changedPixels > 50;
+    // The page's controls: paused, the pose holds; the time slider moved, it changes.
+    const differ = (a, b) => !!(a && b && a.some((v, i) => Math.abs(v - b[i]) > 1e-4));
+    result.controls = await page.evaluate(() => document.body.dataset.strideControls === "true");
+    if (result.controls) {
+      await page.click("#stride_play");
+      await page.waitForTimeout(300);
+      const held = await page.evaluate(readPose[kind]);
+      await page.waitForTimeout(700);
+      result.pausedHolds = !differ(held, await page.evaluate(readPose[kind]));
+      const slider = await page.$eval("#stride_time", (e) => Number(e.value));
+      await page.$eval("#stride_time", (e, v) => {
+        e.value = String(v);
+        e.dispatchEvent(new Event("input"));
+      }, slider < 500 ? 800 : 200);
+      await page.waitForTimeout(500);
+      result.sliderMoves = differ(held, await page.evaluate(readPose[kind]));
+    }
+    result.ok = result.errors.length === 0 && result.nonBlank && result.poseDiffers && result.changedPixels > 50 &&
+      result.controls && result.pausedHolds && result.sliderMoves;
     if (!result.ok) failed = true;
     console.log(JSON.stringify(result));
     await page.close();

@@ -69,6 +69,14 @@ TEST(ExportFields, EveryRowReachesItsOwnMember) {
   }
   for (const auto& row : page_option_fields) {
     PageOptions options;
+    if (row.kind == FieldKind::choice) {  // web_runtime: each choice reaches the member
+      for (std::size_t i = 0; i < row.choices.size(); ++i) {
+        row.member.set(options, static_cast<double>(i));
+        EXPECT_EQ(row.member.get(options), static_cast<double>(i)) << row.name;
+        EXPECT_STREQ(row.choices[i], to_string(options.web_runtime));
+      }
+      continue;
+    }
     row.member.set_text(options, "https://example.org/a.js");
     EXPECT_EQ(row.member.text(options), "https://example.org/a.js") << row.name;
     EXPECT_TRUE(validate(options).ok()) << row.name;

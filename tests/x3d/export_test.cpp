@@ -89,7 +89,10 @@ TEST(Export, EachFormatStartsAsItShould) {
   ASSERT_TRUE(write_scene(x3dom, w.terrain, w.motion, Format::x3dom_html, {}).ok());
   ASSERT_TRUE(write_scene(xite, w.terrain, w.motion, Format::xite_html, {}).ok());
   EXPECT_EQ(x3dom.str().find("HAnim"), std::string::npos);
-  EXPECT_EQ(x3dom.str().find("/>", x3dom.str().find("<x3d")), std::string::npos);
+  // Inside <x3d> every element has an explicit closing tag (the page's own HTML after it may have void ones).
+  const std::size_t x3d_start = x3dom.str().find("<x3d"), x3d_end = x3dom.str().find("</x3d>");
+  ASSERT_NE(x3d_end, std::string::npos);
+  EXPECT_GT(x3dom.str().find("/>", x3d_start), x3d_end);
   EXPECT_NE(x3dom.str().find("</Transform>"), std::string::npos);
   EXPECT_NE(xite.str().find("<HAnimHumanoid"), std::string::npos);
 }

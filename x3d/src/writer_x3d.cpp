@@ -456,6 +456,122 @@ const char* page_style =
     "border: 1px "
     "solid #888; } #stride_status { color: #a00; } #stride_status:empty { display: none; }";
 
+// The page's controls (play / pause, a time slider, speed, the viewpoints, loop or once) and the script that
+// runs them: the page owns the clock (the scene's walk_clock is switched off) and sends each frame's fraction
+// to every interpolator walk_clock drives; the player's script calls strideControls with how to do that in
+// its browser. The bar stays hidden until then.
+void page_controls(XmlOut& page, const Scene& scene) {
+  const tree::Document doc = tree::build_document(scene);
+  std::string interpolators = "[";
+  for (const tree::Route& r : doc.routes) {
+    if (r.from_node != "walk_clock" || r.from_field != "fraction_changed") continue;
+    interpolators += (interpolators.size() > 1 ? ", " : "") + js_string(r.to_node);
+  }
+  interpolators += "]";
+  page.start("div");
+  page.attr("id", "stride_controls");
+  page.attr("hidden", "hidden");
+  page.start("button");
+  page.attr("id", "stride_play");
+  page.attr("type", "button");
+  page.text("Pause");
+  page.end();
+  page.start("input");
+  page.attr("id", "stride_time");
+  page.attr("type", "range");
+  page.attr("min", "0");
+  page.attr("max", "1000");
+  page.attr("value", "0");
+  page.attr("aria-label", "Time");
+  page.end_short();
+  page.start("label");
+  page.text(" Speed ");
+  page.start("select");
+  page.attr("id", "stride_speed");
+  for (const char* speed : {"0.25", "0.5", "1", "2"}) {
+    page.start("option");
+    page.attr("value", speed);
+    if (std::string_view(speed) == "1") page.attr("selected", "selected");
+    page.text(std::string(speed) + "x");
+    page.end();
+  }
+  page.end();  // select
+  page.end();  // label
+  page.start("label");
+  page.text(" View ");
+  page.start("select");
+  page.attr("id", "stride_view");
+  for (const ViewpointModel& v : scene.viewpoints) {
+    page.start("option");
+    page.attr("value", v.name);
+    page.text(v.description);
+    page.end();
+  }
+  page.end();  // select
+  page.end();  // label
+  page.start("label");
+  page.start("input");
+  page.attr("id", "stride_loop");
+  page.attr("type", "checkbox");
+  if (scene.loop) page.attr("checked", "checked");
+  page.end_short();
+  page.text(" Loop");
+  page.end();  // label
+  page.end();  // div
+  char duration[32];
+  std::snprintf(duration, sizeof duration, "%.6f", scene.timelines.duration);
+  inline_script(
+      page, std::string("// stride: the page's clock and its controls.\n"
+                        "window.strideControls = function (player) {\n"
+                        "  const duration = ") +
+                duration + ", interpolators = " + interpolators +
+                ";\n"
+                "  const $ = (id) => document.getElementById(id);\n"
+                "  const play = $(\"stride_play\"), time = $(\"stride_time\"), speed = $(\"stride_speed\");\n"
+                "  const view = $(\"stride_view\"), loop = $(\"stride_loop\");\n"
+                "  player.stopClock();\n"
+                "  let t = 0, playing = true, last = performance.now();\n"
+                "  const show = () => {\n"
+                "    const f = Math.min(1, Math.max(0, t / duration));\n"
+                "    player.setFraction(interpolators, f);\n"
+                "    time.value = String(Math.round(f * 1000));\n"
+                "  };\n"
+                "  const setPlaying = (on) => {\n"
+                "    playing = on;\n"
+                "    play.textContent = on ? \"Pause\" : \"Play\";\n"
+                "  };\n"
+                "  play.onclick = () => {\n"
+                "    if (!playing && t >= duration) t = 0;\n"
+                "    setPlaying(!playing);\n"
+                "  };\n"
+                "  time.oninput = () => {\n"
+                "    t = (Number(time.value) / 1000) * duration;\n"
+                "    show();\n"
+                "  };\n"
+                "  view.onchange = () => player.bind(view.value);\n"
+                "  const tick = (now) => {\n"
+                "    const dt = Math.min(0.25, (now - last) / 1000);\n"
+                "    last = now;\n"
+                "    if (playing) {\n"
+                "      t += dt * Number(speed.value);\n"
+                "      if (t >= duration) {\n"
+                "        if (loop.checked) t %= duration;\n"
+                "        else {\n"
+                "          t = duration;\n"
+                "          setPlaying(false);\n"
+                "        }\n"
+                "      }\n"
+                "      show();\n"
+                "    }\n"
+                "    requestAnimationFrame(tick);\n"
+                "  };\n"
+                "  show();\n"
+                "  requestAnimationFrame(tick);\n"
+                "  $(\"stride_controls\").hidden = false;\n"
+                "  document.body.dataset.strideControls = \"true\";\n"
+                "};");
+}
+
 }  // namespace
 
 stride::Status validate(const PageOptions& options) {
@@ -528,25 +644,35 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Pag
   page.end();  // scene
   page.end();  // x3d
   status_line(page, "Loading the X3DOM player...");
+  page_controls(page, scene);
   page.start("p");
   page.text(
       "Viewpoints: side view and three-quarter view (PgUp / PgDn). The skeleton is made of Transforms named "
       "after the H-Anim joints.");
   page.end();
-  inline_script(page,
-                "(function () {\n"
-                "  const status = document.getElementById(\"stride_status\");\n"
-                "  if (typeof x3dom === \"undefined\") {\n"
-                "    status.textContent = " +
-                    js_string(player_missing_message("X3DOM", options.web_runtime, source)) +
-                    ";\n"
-                    "    return;\n"
-                    "  }\n"
-                    "  x3dom.runtime.ready = function () {\n"
-                    "    status.textContent = \"\";\n"
-                    "    document.body.dataset.strideLoaded = \"true\";\n"
-                    "  };\n"
-                    "})();");
+  inline_script(
+      page,
+      "(function () {\n"
+      "  const status = document.getElementById(\"stride_status\");\n"
+      "  if (typeof x3dom === \"undefined\") {\n"
+      "    status.textContent = " +
+          js_string(player_missing_message("X3DOM", options.web_runtime, source)) +
+          ";\n"
+          "    return;\n"
+          "  }\n"
+          "  const node = (def) => document.querySelector(`[DEF='${def}']`);\n"
+          "  x3dom.runtime.ready = function () {\n"
+          "    status.textContent = \"\";\n"
+          "    strideControls({\n"
+          "      stopClock: () => node(\"walk_clock\").setAttribute(\"enabled\", \"false\"),\n"
+          "      setFraction: (names, f) => {\n"
+          "        for (const name of names) node(name).setAttribute(\"set_fraction\", String(f));\n"
+          "      },\n"
+          "      bind: (def) => node(def).setAttribute(\"set_bind\", \"true\"),\n"
+          "    });\n"
+          "    document.body.dataset.strideLoaded = \"true\";\n"
+          "  };\n"
+          "})();");
   return close_page(page, out, "libxml2 could not write the X3DOM page");
 }
 
@@ -584,6 +710,7 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Page
   page.text("");
   page.end();
   status_line(page, "Loading the X_ITE player...");
+  page_controls(page, scene);
   page.start("script");
   page.attr("type", "model/x3d+xml");
   page.attr("id", "stride_scene");
@@ -604,6 +731,14 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Page
                     "    const scene = await browser.createX3DFromString(text);\n"
                     "    await browser.replaceWorld(scene);\n"
                     "    status.textContent = \"\";\n"
+                    "    const node = (def) => browser.currentScene.getNamedNode(def);\n"
+                    "    strideControls({\n"
+                    "      stopClock: () => { node(\"walk_clock\").enabled = false; },\n"
+                    "      setFraction: (names, f) => {\n"
+                    "        for (const name of names) node(name).set_fraction = f;\n"
+                    "      },\n"
+                    "      bind: (def) => { node(def).set_bind = true; },\n"
+                    "    });\n"
                     "    document.body.dataset.strideLoaded = \"true\";\n"
                     "  } catch (error) {\n"
                     "    status.textContent = \"X_ITE could not load the scene: \" + error;\n"
