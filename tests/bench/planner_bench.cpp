@@ -142,7 +142,8 @@ void BM_Optimal100Steps(benchmark::State& state) {
   settings.search = Search::optimal;
   std::size_t steps = 0, checks = 0;
   for (auto _ : state) {
-    Result<Plan> plan = plan_route(terrain, body, settings, Route{0.3, 0.3 + 100 * body.gait.step_length});
+    Result<Plan> plan =
+        plan_route(terrain, body, settings, Route{0.3, 0.3 + 100 * preferred_step_length(body)});
     if (plan.ok()) {
       steps = plan->footholds.size() - 1;
       checks = plan->stats.feasibility_checks;

@@ -96,4 +96,38 @@ TEST(BodyContract, ZeroAndNegativeSegmentsAreRefused) {
   EXPECT_FALSE(reversed.broken_rules().empty());
 }
 
+// preferred_step_length (body.hpp): with no step length given (0, "auto"), the length follows the speed as
+// people's does (Grieve 1968: about speed^0.42 over 0.8-1.8 m/s, so between speed^0.35 and speed^0.5 here),
+// 0.65 m at the default 1.25 m/s; cadence never above the engine's 120 steps a minute; a given length wins.
+TEST(BodyStepLength, FollowsTheSpeedUnlessGiven) {
+  Body body;
+  body.gait.step_length = 0;  // auto
+  EXPECT_DOUBLE_EQ(preferred_step_length(body), 0.65);
+  double last = 0;
+  for (double speed = 0.8; speed <= 1.8001; speed += 0.1) {
+    body.gait.speed = speed;
+    const double length = preferred_step_length(body);
+    EXPECT_GT(length, last) << speed;
+    EXPECT_GE(length / speed, 0.5 - 1e-12) << "at most 120 steps a minute at " << speed;
+    last = length;
+  }
+  body.gait.speed = 0.8;
+  const double slow = preferred_step_length(body);
+  body.gait.speed = 1.3;  // below the cadence ceiling (1.33 m/s)
+  const double brisk = preferred_step_length(body);
+  EXPECT_GT(brisk / slow, std::pow(1.3 / 0.8, 0.35));
+  EXPECT_LT(brisk / slow, std::pow(1.3 / 0.8, 0.5));
+  // A longer leg takes a longer step at the same speed.
+  Body tall = body;
+  tall.geometry.thigh *= 1.2;
+  tall.geometry.shank *= 1.2;
+  EXPECT_GT(preferred_step_length(tall), brisk);
+  body.gait.step_length = 0.5;
+  EXPECT_EQ(preferred_step_length(body), 0.5) << "a given length wins";
+  EXPECT_TRUE(body.broken_rules().empty());
+  // Bad speeds give the length at the default speed, never NaN.
+  for (double bad : {0.0, -1.0, nan_value, inf_value})
+    EXPECT_DOUBLE_EQ(step_length_for_speed(Body{}, bad), 0.65);
+}
+
 }  // namespace

@@ -137,7 +137,7 @@ TEST(FieldTables, UnitsAndRangesInWords) {
   EXPECT_EQ(range_doc(knee), "in (0, 170] deg");
   EXPECT_EQ(range_doc(*find_field<Body>(body_fields, "knee_min")), "must be 0 deg");
   EXPECT_EQ(range_doc(*find_field<Body>(body_fields, "step_length")),
-            "at least 0.1 m, at most 1.6 leg length");
+            "at least 0.1 m or auto, at most 1.6 leg length");
   EXPECT_EQ(range_doc(*find_field<PlannerSettings>(planner_fields, "lookahead")), "in [1, 6] or auto");
   EXPECT_EQ(range_doc(*find_field<PlannerSettings>(planner_fields, "time_budget")), "in (0, 3600] s");
 }

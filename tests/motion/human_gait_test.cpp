@@ -34,11 +34,12 @@ Walked walked(Terrain terrain, const Body& body, const std::vector<double>& hold
   return {std::move(terrain), std::move(m), std::move(samples)};
 }
 
-Walked level_walk(Gait gait, double speed, int steps = 10) {
+Walked level_walk(Gait gait, double speed, int steps = 10, double step_length = Body{}.gait.step_length) {
   Body body;
   body.gait.speed = speed;
+  body.gait.step_length = step_length;
   std::vector<double> holds;
-  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.gait.step_length * i);
+  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + preferred_step_length(body) * i);
   return walked(Terrain::from_features(std::vector{F::flat(12)}).value(), body, holds, gait);
 }
 
@@ -113,6 +114,27 @@ TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
     EXPECT_GT(m.heel_rise_samples, 10 * m.toe_offs) << "the heel rises about the ball";
     EXPECT_EQ(m.toes_lifted_in_heel_rise, 0) << "with the toes flat";
     EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty());
+  }
+}
+
+// Speed (issue 11 item 3): with the step length following the speed (stepLength auto: body.hpp,
+// preferred_step_length), the walk's measured speed (gait_measures.hpp: the hip midpoint's x travel over the
+// steady part, from the third landing to the third last, divided by the time between them) within 3 % of the
+// speed asked. Checked for the paper gait; the human gait's line is printed only: at 1.3 m/s its swing turns
+// knee and ankle at the joint-speed limit (1.20 m/s), and at the 0.59 m and 0.80 m steps of 1.0 and 1.6 m/s
+// its amplitudes fall to a quarter and to none (README, state of the engine).
+TEST(HumanGait, MeasuredSpeedIsTheSpeedAsked) {
+  for (Gait gait : {Gait::human, Gait::paper}) {
+    for (double speed : {1.0, 1.3, 1.6}) {
+      SCOPED_TRACE(::testing::Message() << to_string(gait) << " " << speed << " m/s");
+      const Walked w = level_walk(gait, speed, 10, 0.0);
+      const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+      std::printf("[ measures ] %s asked %.1f m/s: step %.3f m (auto), step time %.3f s, measured %.3f m/s\n",
+                  to_string(gait), speed, preferred_step_length(w.motion.body), m.step_time, m.speed);
+      if (gait == Gait::paper) {
+        EXPECT_NEAR(m.speed, speed, 0.03 * speed);
+      }
+    }
   }
 }
 

@@ -214,7 +214,7 @@ TEST(Planner, StepsOverAGapAndLengthsFollowTheTerrain) {
     if (a < 2.0 && b > 2.42) {
       ++spans;
       EXPECT_GE(b - a, 0.42 + body.foot_length() + 2 * body.gait.edge_margin - 1e-9);
-      EXPECT_GT(b - a, body.gait.step_length);
+      EXPECT_GT(b - a, preferred_step_length(body));
     }
   }
   EXPECT_EQ(spans, 1);
@@ -374,7 +374,7 @@ TEST(Planner, StairsForceTheTread) {
       ++on_stairs;
       const double treads_climbed = std::round((b.height - a.height) / rise);
       EXPECT_NEAR(b.x - a.x, treads_climbed * tread, slack + 1e-9) << a.x << " -> " << b.x;
-      EXPECT_LT(b.x - a.x, body.gait.step_length * (treads_climbed == 1 ? 0.7 : 1.3));
+      EXPECT_LT(b.x - a.x, preferred_step_length(body) * (treads_climbed == 1 ? 0.7 : 1.3));
     }
     EXPECT_GE(on_stairs, 1);
   }

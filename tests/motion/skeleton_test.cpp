@@ -16,7 +16,7 @@ Motion flat_walk(Gait gait, int steps = 8) {
   const Body body;
   const Terrain terrain = Terrain::from_features(std::vector{F::flat(10)}).value();
   std::vector<double> holds;
-  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + body.gait.step_length * i);
+  for (int i = 0; i <= steps; ++i) holds.push_back(0.5 + preferred_step_length(body) * i);
   WalkOptions options;
   options.gait = gait;
   return walk(terrain, body, holds, options).value();
@@ -90,9 +90,9 @@ TEST(Skeleton, PaperGaitKeepsItsFrames) {
     EXPECT_EQ(f.pelvis_shift, 0);
     EXPECT_NE(f.left_contact, Contact::heel);
     if (f.phase == Phase::start || f.phase == Phase::stop) continue;
-    const double from = 0.5 + body.gait.step_length * (f.step - 1);
+    const double from = 0.5 + preferred_step_length(body) * (f.step - 1);
     const StepGeometry g =
-        synthesise_step(terrain, body, {from, 0.0}, {from + body.gait.step_length, 0.0}).value();
+        synthesise_step(terrain, body, {from, 0.0}, {from + preferred_step_length(body), 0.0}).value();
     ASSERT_FALSE(g.human.on);
     double lo = 0, hi = 1;
     for (int i = 0; i < 60; ++i) {

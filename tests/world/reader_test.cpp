@@ -234,6 +234,8 @@ const BadWorld bad_worlds[] = {
      "rise"},
     {"body rule", "<world>\n<body stepLength='1.9'/>\n<terrain><flat length='2'/></terrain>\n</world>", 2,
      "stepLength"},
+    {"step length 0 (auto is the word)",
+     "<world>\n<body stepLength='0'/>\n<terrain><flat length='2'/></terrain>\n</world>", 2, "stepLength"},
     {"angle rule", "<world>\n<body kneeMin='5'/>\n<terrain><flat length='2'/></terrain>\n</world>", 2,
      "kneeMin"},
     {"profile x decreases",
@@ -339,4 +341,20 @@ TEST(LoadWorld, BuildsTheTerrain) {
 }
 
 }  // namespace
+// stepLength="auto" (the default): the step length follows the speed (body.hpp, preferred_step_length); a
+// written world says auto and reads back the same.
+TEST(WorldReader, StepLengthAutoFollowsTheSpeed) {
+  auto w = read_world_string(
+      R"(<world><body stepLength="auto" speed="1.5"/><terrain><flat length="4"/></terrain></world>)",
+      "auto.xml");
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  EXPECT_EQ(w->world().body.gait.step_length, 0.0);
+  EXPECT_GT(preferred_step_length(w->world().body), 0.65);
+  const std::string written = write_world(w->world());
+  EXPECT_NE(written.find("stepLength=\"auto\""), std::string::npos) << written;
+  auto again = read_world_string(written, "again.xml");
+  ASSERT_TRUE(again.ok()) << again.error().message;
+  EXPECT_EQ(again->world().body.gait.step_length, 0.0);
+}
+
 }  // namespace stride

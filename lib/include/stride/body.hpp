@@ -69,7 +69,10 @@ struct JointLimits {
 
 // Gait preferences.
 struct GaitPreferences {
-  double step_length = 0.65;  // preferred distance between successive footholds on level ground, m
+  // Preferred distance between successive footholds on level ground, m; 0 (`auto` in files and on the command
+  // line): it follows the speed (preferred_step_length). Not yet the default: the human gait's amplitudes
+  // hold only near 0.65 m steps (README, state of the engine).
+  double step_length = 0.65;
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
   // Least gap between the swing sole and the terrain away from take-off and landing, m.
@@ -98,7 +101,13 @@ struct Body {
 };
 
 // The step length the walk prefers on level ground, m: the one source the planner (candidate order, costs,
-// look-ahead window, step range) takes it from. Today the body's gait.step_length.
+// look-ahead window, step range) takes it from. The body's gait.step_length when it is given (> 0); otherwise
+// step_length_for_speed(body, gait.speed).
 double preferred_step_length(const Body& body);
+// The step length people take at `speed` (m/s) on level ground, m (preferred_step_length's rule, body.cpp):
+// 0.65 m at 1.25 m/s for the default body, growing with speed^0.42, scaled to the body's leg length; at least
+// speed * 0.5 s (the engine's 120 steps a minute, step.hpp) and within the step_length field's range. A
+// non-finite or non-positive speed gives the length at the default speed.
+double step_length_for_speed(const Body& body, double speed);
 
 }  // namespace stride

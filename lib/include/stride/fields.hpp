@@ -182,7 +182,9 @@ struct Field {
   Rule<S> rule{};
   const char* doc = "";                    // one line, what the field is
   std::span<const char* const> choices{};  // FieldKind::choice: the names of the enum's values, in order
-  const char* zero_name = nullptr;         // FieldKind::integer: 0 is written as this word ("auto")
+  // FieldKind::integer or number: 0 is written as this word ("auto") and is valid whatever the range says;
+  // the number 0 itself is not (files and the command line write the word).
+  const char* zero_name = nullptr;
 };
 
 // The range a value of the row must be in, given the struct's other fields (constant bounds and the rule,
@@ -225,6 +227,7 @@ template <class S>
 std::optional<BrokenField<S>> check_field(const Field<S>& row, const S& s) {
   if (row.kind == FieldKind::text || row.kind == FieldKind::flag) return std::nullopt;
   const double value = row.member.get(s);
+  if (row.zero_name && value == 0) return std::nullopt;  // the word: "auto"
   Range range = effective_range(row, s);
   if (row.kind == FieldKind::choice) range = {closed_bound(0), closed_bound(double(row.choices.size()) - 1)};
   const bool whole = row.kind == FieldKind::number || std::floor(value) == value;
@@ -259,12 +262,12 @@ std::string what_is_wrong(const BrokenField<S>& b, bool in_file_units) {
   return what_is_wrong(b.row->kind, b.row->unit, b.row->choices, b.value, b.range, in_file_units);
 }
 
-// The constant range of a row as files and the command line write it: min and max, from 1 when 0 is
-// written as a word (lookahead: 1..6 or auto). The rule, when the row has one, is checked with the struct.
+// The constant range of a row as files and the command line write it: min and max, from 1 when 0 of a whole
+// number is written as a word (lookahead: 1..6 or auto). The rule, when the row has one, is checked with the struct.
 template <class S>
 Range file_range(const Field<S>& row) {
   Range range{row.min, row.max};
-  if (row.zero_name && range.min.value < 1) range.min = closed_bound(1);
+  if (row.zero_name && row.kind == FieldKind::integer && range.min.value < 1) range.min = closed_bound(1);
   return range;
 }
 
@@ -435,7 +438,8 @@ inline constexpr Field<Body> body_fields[] = {
               .factor = 1.6,
               .of = field_detail::leg_length_of,
               .text = "1.6 leg length"},
-     .doc = "preferred step on level ground"},
+     .doc = "preferred step on level ground; auto (0): follows the speed (step length ~ speed^0.42)",
+     .zero_name = "auto"},
     {.name = "lift_height",
      .attribute = "liftHeight",
      .member = member<&Body::gait, &GaitPreferences::lift_height>,

@@ -153,7 +153,8 @@ struct StepGeometry {
   CubicBezier land_curve;  // phase 1: leading ankle from KF1 to `to`, relative to the pelvis
   CubicBezier pass_curve;  // phase 3: trailing ankle from its KF3 place to beside `to`
   // The largest turn of any joint of either leg over each of the pieces_per_phase pieces of a phase's
-  // progress s, rad: what the clocks need to keep every joint within max_joint_speed. (Independent of the
+  // progress s (twice the larger of its two halves', so uneven turning within a piece counts; the human gait's
+  // toe joint too), rad: what the clocks need to keep every joint within max_joint_speed. (Independent of the
   // body's speed, so a step synthesised once serves any speed.)
   std::vector<double> land_turns, double_support_turns, pass_turns;
   HumanOverlay human;  // the human gait's changes (off: the paper's step)

@@ -280,7 +280,18 @@ void read_field(ElementReader& r, const Field<S>& row, S& settings) {
   double number = row.member.get ? row.member.get(settings) : 0;
   switch (row.kind) {
     case FieldKind::number:
-      if (auto v = r.parse_number(row.attribute, *text)) number = from_file_units(row.unit, *v);
+      if (row.zero_name && value == row.zero_name) {
+        number = 0;
+      } else if (auto v = r.parse_number(row.attribute, *text)) {
+        number = from_file_units(row.unit, *v);
+        // 0 is the word's value: the number 0 is refused as out of range (the engine would take it as the
+        // word).
+        if (row.zero_name && number == 0) {
+          r.fail(row.attribute, what_is_wrong(row.kind, row.unit, row.choices, 0, file_range(row), true) +
+                                    " or " + row.zero_name);
+          return;
+        }
+      }
       break;
     case FieldKind::integer:
       if (row.zero_name && value == row.zero_name) {

@@ -73,7 +73,14 @@ const char* world_schema() {
     <xs:attribute name="ankleMax" type="number"><xs:annotation><xs:documentation>dorsiflexion limit; in [0, 90] deg, greater than the ankle minimum, default 30</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe; in (0, 80] deg, default 50</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns; a step that would turn faster takes longer; in [30, 2000] deg/s, default 450</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="stepLength" type="number"><xs:annotation><xs:documentation>preferred step on level ground; at least 0.1 m, at most 1.6 leg length, default 0.65</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="stepLength">
+      <xs:annotation><xs:documentation>preferred step on level ground; auto (0): follows the speed (step length ~ speed^0.42); at least 0.1 m or auto, at most 1.6 leg length, default 0.65</xs:documentation></xs:annotation>
+      <xs:simpleType>
+        <xs:union memberTypes="number">
+          <xs:simpleType><xs:restriction base="xs:string"><xs:enumeration value="auto"/></xs:restriction></xs:simpleType>
+        </xs:union>
+      </xs:simpleType>
+    </xs:attribute>
     <xs:attribute name="liftHeight" type="number"><xs:annotation><xs:documentation>swing sole above the ground as it passes the stance foot; at least 0 m, at most leg length / 2, default 0.03</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="speed" type="number"><xs:annotation><xs:documentation>preferred speed on level ground; in [0.1, 5] m/s, default 1.25</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="clearance" type="number"><xs:annotation><xs:documentation>least gap between the swing sole and the terrain; in [0, 0.2] m, default 0.02</xs:documentation></xs:annotation></xs:attribute>

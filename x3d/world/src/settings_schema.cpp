@@ -50,7 +50,8 @@ std::string row_documentation(const Field<S>& row) {
     text += std::string("; default ") + choice_name(row, value);
   } else if (row.kind == FieldKind::flag) {
     text += std::string("; default ") + (value != 0 ? "true" : "false");
-  } else if (row.kind == FieldKind::integer && row.zero_name && value == 0) {
+  } else if ((row.kind == FieldKind::integer || row.kind == FieldKind::number) && row.zero_name &&
+             value == 0) {
     text += std::string("; default ") + row.zero_name;
   } else if (row.kind == FieldKind::integer) {
     text += ", default " + std::to_string(static_cast<long long>(value));
@@ -78,7 +79,8 @@ template <class S>
 std::string attribute(const Field<S>& row, const std::string& indent) {
   const std::string head = indent + "<xs:attribute name=\"" + row.attribute + "\"";
   const std::string doc = documentation(row_documentation(row));
-  if (row.kind == FieldKind::number) return head + " type=\"number\">" + doc + "</xs:attribute>\n";
+  if (row.kind == FieldKind::number && !row.zero_name)
+    return head + " type=\"number\">" + doc + "</xs:attribute>\n";
   if (row.kind == FieldKind::flag) return head + " type=\"xs:boolean\">" + doc + "</xs:attribute>\n";
   if (row.kind == FieldKind::text) return head + " type=\"xs:string\">" + doc + "</xs:attribute>\n";
   const std::string in = indent + "  ";
@@ -87,6 +89,10 @@ std::string attribute(const Field<S>& row, const std::string& indent) {
     type = in + "<xs:simpleType>\n" + in + "  <xs:restriction base=\"xs:string\">\n";
     for (const char* name : row.choices) type += in + "    <xs:enumeration value=\"" + name + "\"/>\n";
     type += in + "  </xs:restriction>\n" + in + "</xs:simpleType>\n";
+  } else if (row.kind == FieldKind::number) {  // a number or the word for 0
+    type = in + "<xs:simpleType>\n" + in + "  <xs:union memberTypes=\"number\">\n" + in +
+           "    <xs:simpleType><xs:restriction base=\"xs:string\"><xs:enumeration value=\"" + row.zero_name +
+           "\"/></xs:restriction></xs:simpleType>\n" + in + "  </xs:union>\n" + in + "</xs:simpleType>\n";
   } else if (row.zero_name) {
     type = in + "<xs:simpleType>\n" + in + "  <xs:union>\n" + whole_number_type(row, in + "    ") + in +
            "    <xs:simpleType><xs:restriction base=\"xs:string\"><xs:enumeration value=\"" + row.zero_name +

@@ -83,6 +83,7 @@ template <class S>
 std::string field_text(const Field<S>& row, double value) {
   switch (row.kind) {
     case FieldKind::number:
+      if (row.zero_name && value == 0) return row.zero_name;
       return row.unit == Unit::radian || row.unit == Unit::radian_per_second ? format_degrees(value)
                                                                              : format_number(value);
     case FieldKind::integer:
