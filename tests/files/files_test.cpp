@@ -141,4 +141,30 @@ TEST(NumberText, MatchesPrintf) {
   EXPECT_EQ(files::fixed(1.0 / 3, 3), "0.333");
 }
 
+// json_string escapes exactly what JSON requires: quote, backslash and the control characters, so every
+// byte string reads back as itself (checked here by undoing the escapes).
+TEST(NumberText, JsonStringEscapesQuotesBackslashesAndControlCharacters) {
+  EXPECT_EQ(files::json_string(""), "\"\"");
+  EXPECT_EQ(files::json_string("a \"b\" c\\d"), "\"a \\\"b\\\" c\\\\d\"");
+  EXPECT_EQ(files::json_string("tab\tnew\nline\x1f"), "\"tab\\u0009new\\u000aline\\u001f\"");
+  EXPECT_EQ(files::json_string("caf\xc3\xa9 </script>"), "\"caf\xc3\xa9 </script>\"");
+  std::string every_byte;
+  for (int c = 1; c < 256; ++c) every_byte += static_cast<char>(c);
+  const std::string literal = files::json_string(every_byte);
+  std::string decoded;
+  for (std::size_t i = 1; i + 1 < literal.size(); ++i) {
+    if (literal[i] != '\\') {
+      ASSERT_GE(static_cast<unsigned char>(literal[i]), 0x20) << "unescaped control character at " << i;
+      ASSERT_NE(literal[i], '"') << "unescaped quote at " << i;
+      decoded += literal[i];
+    } else if (literal[i + 1] == 'u') {
+      decoded += static_cast<char>(std::stoi(literal.substr(i + 2, 4), nullptr, 16));
+      i += 5;
+    } else {
+      decoded += literal[++i];
+    }
+  }
+  EXPECT_EQ(decoded, every_byte);
+}
+
 }  // namespace

@@ -17,24 +17,6 @@ struct PlanCommandOptions {
   WorldOverrides overrides;
 };
 
-std::string json_string(const std::string& text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      const char* hex = "0123456789abcdef";
-      out += "\\u00";
-      out += hex[(static_cast<unsigned char>(c) >> 4) & 0xf];
-      out += hex[static_cast<unsigned char>(c) & 0xf];
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string table(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
@@ -64,10 +46,10 @@ std::string json(const World& world, const TimedWalk& walked) {
   const Motion& motion = walked.motion;
   std::ostringstream out;
   out.precision(10);
-  out << "{\n  \"world\": " << json_string(world.name) << ",\n  \"steps\": " << step_count(motion)
+  out << "{\n  \"world\": " << files::json_string(world.name) << ",\n  \"steps\": " << step_count(motion)
       << ",\n  \"duration\": " << motion.duration << ",\n  \"planning_seconds\": " << walked.seconds
       << ",\n  \"search\": \"" << to_string(world.planner.search) << "\",\n  \"lookahead\": "
-      << (world.planner.lookahead == 0 ? json_string("auto") : lookahead_text(world.planner))
+      << (world.planner.lookahead == 0 ? files::json_string("auto") : lookahead_text(world.planner))
       << ",\n  \"route\": {\"from\": " << world.route.from << ", \"to\": " << world.route.to << "},\n"
       << "  \"footsteps\": [";
   for (std::size_t i = 0; i < motion.footsteps.size(); ++i) {

@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string_view>
 
+#include "stride/files/number_text.hpp"
 #include "stride/x3d/web_runtime.hpp"
 #include "stride/x3d/writers.hpp"
 #include "writer_common.hpp"
@@ -25,6 +26,7 @@ namespace {
 
 using detail::put;
 using detail::write_error;
+using files::json_string;
 
 // An XML document built in memory with xmlTextWriter. Every call records the first failure.
 class XmlOut {
@@ -278,24 +280,6 @@ std::string data_url(const char* type, std::string_view bytes) {
   return std::string("data:") + type + ";base64," + base64(bytes);
 }
 
-// A JavaScript string literal (JSON rules) of ASCII text.
-std::string js_string(std::string_view text) {
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char escape[8];
-      std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned char>(c));
-      out += escape;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 const WebRuntimeFiles::File& runtime_file(const WebRuntimeFiles& runtime, const std::string& path) {
   static const WebRuntimeFiles::File none;
   const WebRuntimeFiles::File* f = runtime.find(path);
@@ -312,8 +296,8 @@ void xite_file_shims(XmlOut& page, const WebRuntimeFiles& runtime) {
     if (f.path.rfind("assets/components/", 0) != 0) continue;
     imports += first ? "\n  " : ",\n  ";
     first = false;
-    imports += js_string("./" + runtime.folder + "/" + f.path) + ": " +
-               js_string(data_url("text/javascript", f.bytes));
+    imports += json_string("./" + runtime.folder + "/" + f.path) + ": " +
+               json_string(data_url("text/javascript", f.bytes));
   }
   imports += "\n} }";
   inline_script(page, imports, "importmap");
@@ -336,7 +320,7 @@ void xite_file_shims(XmlOut& page, const WebRuntimeFiles& runtime) {
   auto add_file = [&](const std::string& path, const std::string& url) {
     files += first ? "\n    " : ",\n    ";
     first = false;
-    files += js_string(path) + ": " + js_string(url);
+    files += json_string(path) + ": " + json_string(url);
   };
   add_file("x_ite.css", data_url("text/css", css));
   for (const WebRuntimeFiles::File& f : runtime.files) {
@@ -351,7 +335,7 @@ void xite_file_shims(XmlOut& page, const WebRuntimeFiles& runtime) {
       "// with the images inline) and FontFace.\n"
       "(function () {\n"
       "  const folder = new URL(" +
-          js_string(runtime.folder + "/") +
+          json_string(runtime.folder + "/") +
           ", document.baseURI).href;\n"
           "  const files = " +
           files +
@@ -465,7 +449,7 @@ void page_controls(XmlOut& page, const Scene& scene) {
   std::string interpolators = "[";
   for (const tree::Route& r : doc.routes) {
     if (r.from_node != "walk_clock" || r.from_field != "fraction_changed") continue;
-    interpolators += (interpolators.size() > 1 ? ", " : "") + js_string(r.to_node);
+    interpolators += (interpolators.size() > 1 ? ", " : "") + json_string(r.to_node);
   }
   interpolators += "]";
   page.start("div");
@@ -656,7 +640,7 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Pag
       "  const status = document.getElementById(\"stride_status\");\n"
       "  if (typeof x3dom === \"undefined\") {\n"
       "    status.textContent = " +
-          js_string(player_missing_message("X3DOM", options.web_runtime, source)) +
+          json_string(player_missing_message("X3DOM", options.web_runtime, source)) +
           ";\n"
           "    return;\n"
           "  }\n"
@@ -721,7 +705,7 @@ stride::Status write_xite_page(std::ostream& out, const Scene& scene, const Page
                 "  const status = document.getElementById(\"stride_status\");\n"
                 "  if (typeof X3D === \"undefined\") {\n"
                 "    status.textContent = " +
-                    js_string(player_missing_message("X_ITE", options.web_runtime, source)) +
+                    json_string(player_missing_message("X_ITE", options.web_runtime, source)) +
                     ";\n"
                     "    return;\n"
                     "  }\n"
