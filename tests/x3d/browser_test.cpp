@@ -32,6 +32,19 @@ std::string chromium_path() {
   return {};
 }
 
+// What the page tests need and this machine lacks ("" when nothing): the npm players and playwright-core in
+// `modules` (tools/setup-web.sh), Debian's chromium and node.
+std::string missing_browser_tools(const std::filesystem::path& modules) {
+  for (const char* package : {"x3dom/x3dom.js", "x_ite/dist/x_ite.min.js", "playwright-core/package.json"}) {
+    if (!std::filesystem::exists(modules / package)) {
+      return "no " + (modules / package).string() + ": run tools/setup-web.sh";
+    }
+  }
+  if (chromium_path().empty()) return "chromium not installed (Debian package chromium)";
+  if (!testing::have_program("node")) return "node not installed (Debian package nodejs)";
+  return {};
+}
+
 // Runs a command, returns its exit status and what it printed on stdout and stderr.
 std::pair<int, std::string> run(const std::string& command) {
   std::string output;
@@ -45,14 +58,8 @@ std::pair<int, std::string> run(const std::string& command) {
 
 TEST(Browser, X3domAndXitePagesPlayTheWalk) {
   const auto modules = web_dir() / "node_modules";
-  for (const char* package : {"x3dom/x3dom.js", "x_ite/dist/x_ite.min.js", "playwright-core/package.json"}) {
-    if (!std::filesystem::exists(modules / package)) {
-      GTEST_SKIP() << "no " << (modules / package).string() << ": run tools/setup-web.sh";
-    }
-  }
+  if (const std::string missing = missing_browser_tools(modules); !missing.empty()) GTEST_SKIP() << missing;
   const std::string chromium = chromium_path();
-  if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
-  if (!testing::have_program("node")) GTEST_SKIP() << "node not installed (Debian package nodejs)";
   STRIDE_MAKE_WALK(w, "stairs_up");
 
   const auto dir = testing::fresh_dir("browser");
@@ -86,14 +93,8 @@ TEST(Browser, X3domAndXitePagesPlayTheWalk) {
 // not load. Local pages get their player's folder beside them (write_scene_file writes it).
 TEST(Browser, LocalAndEmbeddedPagesPlayFromFilesWithNoNetwork) {
   const auto modules = web_dir() / "node_modules";
-  for (const char* package : {"x3dom/x3dom.js", "x_ite/dist/x_ite.min.js", "playwright-core/package.json"}) {
-    if (!std::filesystem::exists(modules / package)) {
-      GTEST_SKIP() << "no " << (modules / package).string() << ": run tools/setup-web.sh";
-    }
-  }
+  if (const std::string missing = missing_browser_tools(modules); !missing.empty()) GTEST_SKIP() << missing;
   const std::string chromium = chromium_path();
-  if (chromium.empty()) GTEST_SKIP() << "chromium not installed (Debian package chromium)";
-  if (!testing::have_program("node")) GTEST_SKIP() << "node not installed (Debian package nodejs)";
   STRIDE_MAKE_WALK(w, "stairs_up");
   auto x3dom = read_web_runtime(false, modules.string());
   auto xite = read_web_runtime(true, modules.string());
