@@ -4,6 +4,7 @@
 #include "stride/fields.hpp"
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
+#include "stride/path.hpp"
 #include "stride/planner.hpp"
 #include "stride/result.hpp"
 #include "stride/skeleton.hpp"
