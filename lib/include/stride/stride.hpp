@@ -2,6 +2,7 @@
 // Everything of the motion engine in one include.
 #include "stride/body.hpp"
 #include "stride/fields.hpp"
+#include "stride/height_field.hpp"
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
 #include "stride/path.hpp"
