@@ -23,6 +23,7 @@
 #include "human_gait.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -155,12 +156,25 @@ double reach_with_knee(const Body& body, double knee) {
 // dorsiflexed by the heel's rise); the heel raised further where the moved pelvis is beyond the leg's reach
 // with its knee bent `knee_min`.
 Status forefoot_rocker(const Body& body, const StepGeometry& g, StepPose& pose, double knee_min) {
-  if (pose.trailing.contact == Contact::none) return Ok{};
+  // At share 0 the paper's roll about the toe tip stays: that step only carries the last step's keyframe-1
+  // join out (a long step or a stair up, where the ball's roll cannot reach or passes the ankle's range).
+  if (pose.trailing.contact == Contact::none || g.human.share <= 0) return Ok{};
   const glm::dvec2 v{ball_length(body), -body.geometry.ankle_height};
   const glm::dvec2 ball = g.trailing_ankle + v;
-  const std::optional<double> needed =
+  std::optional<double> needed =
       heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, knee_min));
-  if (!needed) return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
+  if (!needed) {
+    // Rolling about the ball reaches less far than the paper's roll about the toe tip: on a long step the
+    // knee then bends less than knee_min, as much as still reaches (bisection: less bend reaches further).
+    double reaches = 0, too_bent = knee_min;
+    if (!heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, 0.0)))
+      return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (reaches + too_bent);
+      (heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, mid)) ? reaches : too_bent) = mid;
+    }
+    needed = heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, reaches));
+  }
   const double pitch = std::min(pose.trailing.pitch, *needed);
   pose.trailing.pitch = pitch;
   pose.trailing.ankle = ball - rotate(v, pitch);
@@ -221,8 +235,10 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
   switch (phase) {
     case Phase::land: {
       // From keyframe 1 (the stance leg as the last step left it, straight or bent) the least knee bend grows
-      // to stance_knee_least.
-      const double knee_min = stance_knee_least * smooth(s / stance_knee_ramp);
+      // to stance_knee_least (scaled by the step's share: at share 0 the paper's stance leg, so a step that
+      // cannot take any of the human amplitudes still joins the last one's keyframe 1 instead of falling back
+      // to the paper's step, whose stance knee would snap straight in one frame).
+      const double knee_min = h.share * stance_knee_least * smooth(s / stance_knee_ramp);
       if (Status st = forefoot_rocker(body, g, pose, knee_min); !st) return st;
       const double toe_down = h.toe_down_start * (1 - smooth(s / mid_swing_window));
       pose.leading.pitch -= toe_down;
@@ -233,7 +249,8 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
       break;
     }
     case Phase::double_support: {
-      const double knee_min = stance_knee_least + s * (knee_at_toe_off - stance_knee_least);
+      const double least = h.share * stance_knee_least;
+      const double knee_min = least + s * (knee_at_toe_off - least);
       if (Status st = forefoot_rocker(body, g, pose, knee_min); !st) return st;
       const double w = 1 - smooth(s / heel_rocker_share);
       pose.leading = rock(body, pose.leading, w * h.landing_pitch);
@@ -289,6 +306,44 @@ double largest_turn(const StepPose& a, const StepPose& b) {
                    std::abs(a.trailing.toe - b.trailing.toe), std::abs(a.leading.toe - b.leading.toe)});
 }
 
+// Every joint angle the clocks hold to max_joint_speed: both legs' hip, knee and ankle and both toes, rad.
+std::array<double, 8> clocked_angles(const StepPose& p) {
+  return {p.trailing_leg.hip, p.trailing_leg.knee, p.trailing_leg.ankle, p.trailing.toe,
+          p.leading_leg.hip,  p.leading_leg.knee,  p.leading_leg.ankle,  p.leading.toe};
+}
+
+// The turn the clock times a piece by, rad: the piece's fastest rate of turning of any joint (per unit of s)
+// times its length in s. A span is halved where its two halves turn unevenly (a joint speeding up toward a
+// keyframe: a knee straightening at landing), down to eighths of a piece; at the finest level each joint's
+// rate is taken at the span's faster end, its speed taken to change evenly across the span (the halves' mean
+// rates extrapolated half a half further: 3 b - a). Timing by the faster half alone let such a knee pass the
+// limit by 5 % in its last frames.
+double fastest_rate(const Body& body, const StepGeometry& g, Phase phase, double s0, const StepPose& start,
+                    double s1, const StepPose& end, int depth) {
+  const double sm = 0.5 * (s0 + s1);
+  const Result<StepPose> middle = step_pose(body, g, phase, sm);
+  if (!middle) return largest_turn(start, end) / (s1 - s0);
+  const auto a = clocked_angles(start), m = clocked_angles(middle.value()), b = clocked_angles(end);
+  double first_half = 0, second_half = 0, extrapolated = 0;
+  for (std::size_t j = 0; j < a.size(); ++j) {
+    const double first = std::abs(m[j] - a[j]), second = std::abs(b[j] - m[j]);
+    first_half = std::max(first_half, first);
+    second_half = std::max(second_half, second);
+    extrapolated = std::max({extrapolated, 3 * second - first, 3 * first - second});
+  }
+  constexpr double uneven = 1.1;  // the faster half turns this much more than the slower: halve
+  if (depth > 0 && std::max(first_half, second_half) > uneven * std::min(first_half, second_half) + 1e-6) {
+    return std::max(fastest_rate(body, g, phase, s0, start, sm, *middle, depth - 1),
+                    fastest_rate(body, g, phase, sm, *middle, s1, end, depth - 1));
+  }
+  return std::max({2 * first_half, 2 * second_half, extrapolated}) / (s1 - s0);
+}
+double piece_turn(const Body& body, const StepGeometry& g, Phase phase, int i, const StepPose& start,
+                  const StepPose& end) {
+  const double s0 = piece_edge(i - 1), s1 = piece_edge(i);
+  return fastest_rate(body, g, phase, s0, start, s1, end, 2) * (s1 - s0);
+}
+
 // How far a foot's sole (heel to ball, ball to toe tip with the toe joint) is above the terrain (negative:
 // into it), m.
 double sole_clearance(const Body& body, const Terrain& terrain, const FootState& foot) {
@@ -332,10 +387,8 @@ bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
                               sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
         return false;
       if (last) {
-        // As step.cpp's piece_turn: the piece is timed for its faster half.
-        const Result<StepPose> middle = step_pose(body, g, phase, 0.5 * (piece_edge(i - 1) + piece_edge(i)));
-        turns.push_back(middle ? 2 * std::max(largest_turn(*last, *middle), largest_turn(*middle, *pose))
-                               : largest_turn(*last, *pose));
+        // Timed for its fastest part (piece_turn above; step.cpp's paper timing uses the faster half).
+        turns.push_back(piece_turn(body, g, phase, i, *last, *pose));
       }
       last = *pose;
     }
@@ -363,7 +416,10 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
       if (sound(body, step, terrain)) return step;
     }
   }
-  return paper;
+  // The paper's step, timed as the human gait's steps are (piece_turn: its own faster-half timing lets a
+  // joint pass the limit).
+  StepGeometry fallback = paper;
+  return sound(body, fallback, nullptr) ? fallback : paper;
 }
 
 HumanJoin end_join(const StepGeometry& step) {

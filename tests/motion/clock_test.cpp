@@ -91,8 +91,8 @@ double largest_frame_turn(const Motion& m) {
 }
 
 // Stairs up: the swing knee folds far, so the clocks must slow the step; whatever max_joint_speed asks, no
-// joint turns faster than it allows between any two frames, at 30 and at 60 frames per second (the clocks
-// keep a margin for the uneven turning within a piece).
+// joint turns faster than it allows between any two frames, at 30 and at 60 frames per second (the human
+// gait's clocks time each piece by its fastest part).
 TEST(PhaseClock, NoJointTurnsFasterThanTheBodyAllowsOnStairs) {
   const Terrain terrain =
       Terrain::from_features(std::vector{F::flat(2), F::stairs(6, 0.17, 0.30), F::flat(2)}).value();
@@ -107,7 +107,7 @@ TEST(PhaseClock, NoJointTurnsFasterThanTheBodyAllowsOnStairs) {
       const Result<Motion> m = walk(terrain, body, holds, WalkOptions{fps});
       ASSERT_TRUE(m.ok()) << m.error().message;
       EXPECT_LE(largest_frame_turn(*m),
-                testing::WalkCheckLimits{}.speed_overshoot * body.limits.max_joint_speed / fps);
+                testing::WalkCheckLimits{}.speed_overshoot * body.limits.max_joint_speed / fps + 1e-12);
       const std::vector<std::string> failures = testing::check_walk(terrain, *m);
       EXPECT_TRUE(failures.empty()) << testing::join(failures);
     }

@@ -75,8 +75,10 @@ TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
       const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
       std::printf("[ measures ] %s %s: %s\n", to_string(gait), down ? "down" : "up",
                   testing::describe(m).c_str());
-      EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty())
-          << testing::join(testing::check_walk(w.terrain, w.motion));
+      testing::WalkCheckLimits limits;
+      if (gait == Gait::paper) limits.speed_overshoot = testing::paper_speed_overshoot;
+      EXPECT_TRUE(testing::check_walk(w.terrain, w.motion, limits).empty())
+          << testing::join(testing::check_walk(w.terrain, w.motion, limits));
       ASSERT_GE(m.landings, 4);
       EXPECT_EQ(m.heel_first, 0);
       if (gait == Gait::human && down) {

@@ -4,7 +4,7 @@
 //   than 1 mm; a foot in flat contact keeps heel, ball and toe where they were set down (0.5 mm), one on its toe
 //   keeps the toe tip, one on its heel (the heel rocker) the heel, one on its ball (the forefoot rocker) the
 //   ball and toe tip; no joint outside its range; no joint turning faster than the body's max_joint_speed
-//   (with the overshoot WalkCheckLimits says) between two frames (a rule that does not depend on the frame
+//   (the paper gait with the overshoot WalkCheckLimits says) between two frames (a rule that does not depend on the frame
 //   rate, joint_motion_failures below). The second such rule, no joint's angular acceleration above 150
 //   rad/s^2 (second differences at 120 Hz), is measured here (joint_motion_peaks) but checked only when asked
 //   (WalkCheckLimits::acceleration): the engine breaks it at every keyframe today (README, state of the
@@ -29,16 +29,17 @@ struct WalkCheckLimits {
   // rad/s^2, any joint, from second differences at acceleration_rate; not checked unless set (issue 11's
   // 150 rad/s^2 is human_acceleration_limit)
   std::optional<double> acceleration;
-  // The joint speed limit is the walk's own body's (Motion::body, limits.max_joint_speed), times this. Not 1:
-  // the engine's clocks time each of a phase's 32 pieces by the faster of its halves (step.cpp, piece_turn),
-  // but a knee that reaches straight at a keyframe (the paper's straight legs: the landing leg, the stance
-  // leg going down stairs) turns fastest in the last milliseconds before it, as a two-link leg's knee does
-  // at full reach: up to 14% over the limit between 60 or 120 fps frames (514 deg/s at 450, paper gait, 17 /
-  // 29 cm stairs down). Issue 11 item 4 asks for 1; what is left is in the README.
-  double speed_overshoot = 1.15;
+  // The joint speed limit is the walk's own body's (Motion::body, limits.max_joint_speed), times this: 1 for
+  // the human gait, whose clocks time each piece of a phase by its fastest part (human_gait.cpp, piece_turn).
+  // The paper gait keeps its output, and with it the paper's timing by the faster half of each piece, which
+  // lets a knee that reaches straight at a keyframe (the landing leg, the stance leg going down stairs) pass
+  // the limit in its last milliseconds: up to 14 % (514 deg/s at 450, 17 / 29 cm stairs down); walks of the
+  // paper gait are checked with paper_speed_overshoot.
+  double speed_overshoot = 1.0;
 };
 
 inline constexpr double human_acceleration_limit = 150.0;  // rad/s^2 (issue 11)
+inline constexpr double paper_speed_overshoot = 1.15;
 // The rate the acceleration rule samples a walk at, Hz.
 inline constexpr double acceleration_rate = 120.0;
 
@@ -116,6 +117,13 @@ inline JointMotionPeaks joint_motion_peaks(const Motion& m, double rate = accele
   return peaks;
 }
 
+// The last frame at or before t (the first frame for an earlier t); m has frames.
+inline const Frame& frame_at(const Motion& m, double t) {
+  const auto after = std::upper_bound(m.frames.begin(), m.frames.end(), t + 1e-9,
+                                      [](double x, const Frame& f) { return x < f.time; });
+  return after == m.frames.begin() ? m.frames.front() : *(after - 1);
+}
+
 // The joint-motion rules: each joint under the body's max_joint_speed (1e-9 rad/s of rounding allowed) and
 // under `limits.acceleration` when set; one failure per joint that breaks one, naming where its peak is.
 inline std::vector<std::string> joint_motion_failures(const Motion& m, const WalkCheckLimits& limits = {}) {
@@ -124,14 +132,18 @@ inline std::vector<std::string> joint_motion_failures(const Motion& m, const Wal
   for (std::size_t j = 0; j < joint_count; ++j) {
     char text[200];
     if (peaks.speed[j] > limits.speed_overshoot * m.body.limits.max_joint_speed + 1e-9) {
-      std::snprintf(text, sizeof text, "%s turns at %.1f deg/s at t = %.3f s (limit %.1f deg/s)",
-                    joint_names[j], peaks.speed[j] / degrees, peaks.speed_time[j],
-                    m.body.limits.max_joint_speed / degrees);
+      const Frame& at = frame_at(m, peaks.speed_time[j]);
+      std::snprintf(text, sizeof text, "%s turns at %.1f deg/s at t = %.3f s (step %d, %s; limit %.1f deg/s)",
+                    joint_names[j], peaks.speed[j] / degrees, peaks.speed_time[j], at.step,
+                    to_string(at.phase), m.body.limits.max_joint_speed / degrees);
       failures.emplace_back(text);
     }
     if (limits.acceleration && peaks.acceleration[j] > *limits.acceleration) {
-      std::snprintf(text, sizeof text, "%s accelerates at %.1f rad/s^2 at t = %.3f s (limit %.1f)",
-                    joint_names[j], peaks.acceleration[j], peaks.acceleration_time[j], *limits.acceleration);
+      const Frame& at = frame_at(m, peaks.acceleration_time[j]);
+      std::snprintf(text, sizeof text,
+                    "%s accelerates at %.1f rad/s^2 at t = %.3f s (step %d, %s; limit %.1f)", joint_names[j],
+                    peaks.acceleration[j], peaks.acceleration_time[j], at.step, to_string(at.phase),
+                    *limits.acceleration);
       failures.emplace_back(text);
     }
   }
