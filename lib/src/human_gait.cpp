@@ -419,7 +419,7 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
   // The paper's step, timed as the human gait's steps are (piece_turn: its own faster-half timing lets a
   // joint pass the limit).
   StepGeometry fallback = paper;
-  return sound(body, fallback, nullptr) ? fallback : paper;
+  return sound(body, fallback, nullptr) ? fallback : with_joint_turns(body, paper);
 }
 
 HumanJoin end_join(const StepGeometry& step) {

@@ -155,7 +155,8 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_
   if (finished_) return first;
   const bool human = gait_ == Gait::human;
   const HumanJoin joined = steps_ == 0 ? detail::human_keyframe1_join(terrain != nullptr) : join_;
-  const StepGeometry step = human ? with_human_gait(body, paper_step, joined, terrain) : paper_step;
+  const StepGeometry step =
+      human ? with_human_gait(body, paper_step, joined, terrain) : with_joint_turns(body, paper_step);
   const StepClocks clocks = step_clocks(body, step);
   StepCycle cycle{other(leading_), 0.0, clocks.land.duration() / clocks.total(), trunk_lean_,
                   trunk_lean_for(step.kind)};
@@ -279,7 +280,10 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
   MotionBuilder builder =
       MotionBuilder::create(body, holds.front(), options.fps, options.gait).value();  // fps checked
   for (std::size_t i = 1; i < holds.size(); ++i) {
-    Result<StepGeometry> step = synthesise_step(terrain, body, holds[i - 1], holds[i]);
+    // The human gait times its own poses (with_human_gait): the paper step's joint turns are not needed.
+    Result<StepGeometry> step = options.gait == Gait::human
+                                    ? check_step(terrain, body, holds[i - 1], holds[i])
+                                    : synthesise_step(terrain, body, holds[i - 1], holds[i]);
     if (!step) {
       Error e = step.error();
       e.step = static_cast<int>(i);

@@ -638,7 +638,10 @@ Result<CubicBezier> passing_curve(const Terrain& terrain, const Body& body, cons
 
 }  // namespace
 
-Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+namespace {
+// synthesise_step's checks, recording the joint turns where `turns` is true (check_step: not).
+Result<StepGeometry> built_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to,
+                                bool turns) {
   if (std::optional<Error> e = foothold_problem(terrain, body, from, to)) return *e;
   Result<StepGeometry> keyed = keyframes(terrain, body, from, to);
   if (!keyed) return keyed;
@@ -646,7 +649,7 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   // What the swing curves do not change is checked first, so a step that fails there costs no curve search:
   // double support whole, and the standing leg of the landing phase.
   if (std::optional<Error> e =
-          phase_violation(body, g, Phase::double_support, false, &g.double_support_turns))
+          phase_violation(body, g, Phase::double_support, false, turns ? &g.double_support_turns : nullptr))
     return *e;
   if (std::optional<Error> e = phase_violation(body, g, Phase::land, true)) return *e;
   Result<CubicBezier> land_curve = landing_curve(terrain, body, g);
@@ -656,9 +659,32 @@ Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, F
   if (!pass_curve) return pass_curve.error();
   g.pass_curve = *pass_curve;
   // Every phase at its piece edges: both legs reachable and within their joint ranges.
-  if (std::optional<Error> e = phase_violation(body, g, Phase::land, false, &g.land_turns)) return *e;
-  if (std::optional<Error> e = phase_violation(body, g, Phase::pass, false, &g.pass_turns)) return *e;
+  if (std::optional<Error> e = phase_violation(body, g, Phase::land, false, turns ? &g.land_turns : nullptr))
+    return *e;
+  if (std::optional<Error> e = phase_violation(body, g, Phase::pass, false, turns ? &g.pass_turns : nullptr))
+    return *e;
   return keyed;
+}
+}  // namespace
+
+Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+  return built_step(terrain, body, from, to, true);
+}
+
+Result<StepGeometry> check_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to) {
+  return built_step(terrain, body, from, to, false);
+}
+
+StepGeometry with_joint_turns(const Body& body, StepGeometry step) {
+  constexpr auto pieces = static_cast<std::size_t>(pieces_per_phase);
+  if (step.land_turns.size() == pieces && step.double_support_turns.size() == pieces &&
+      step.pass_turns.size() == pieces)
+    return step;
+  // The same poses synthesise_step times (a checked step has no violation, so each phase runs through).
+  (void)phase_violation(body, step, Phase::double_support, false, &step.double_support_turns);
+  (void)phase_violation(body, step, Phase::land, false, &step.land_turns);
+  (void)phase_violation(body, step, Phase::pass, false, &step.pass_turns);
+  return step;
 }
 
 }  // namespace stride

@@ -195,20 +195,37 @@ struct LevelResult {
   bool any_followable = false;       // the middle of some curve at this height is within the leg's reach
 };
 
-LevelResult try_height(const SwingProblem& problem, CurveCheck& check, double raise) {
-  LevelResult result;
+// The curves of one height, in the order tried: the paper's base (level 0) widening, then, where the endpoints
+// are not level, the higher endpoint's base (level 1) widening.
+template <typename Visit>
+void for_each_curve_at(const SwingProblem& problem, double raise, Visit visit) {
   for (double level : {0.0, 1.0}) {
     for (double widen : widen_steps) {
       const CubicBezier curve = problem.candidate(raise, widen, level);
       // The base makes no difference when the endpoints are level: the second family is tried only otherwise.
-      if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) return result;
-      check.start(curve);
-      if (check.middle_problem().empty()) result.any_followable = true;
-      if (check.accepts()) {
-        result.curve = curve;
-        return result;
-      }
+      if (level > 0 && std::abs(curve.p0.y - curve.p3.y) < 0.01) return;
+      if (!visit(curve)) return;
     }
+  }
+}
+
+LevelResult try_height(const SwingProblem& problem, CurveCheck& check, double raise) {
+  LevelResult result;
+  for_each_curve_at(problem, raise, [&](const CubicBezier& curve) {
+    check.start(curve);
+    if (!check.accepts()) return true;
+    result.curve = curve;
+    return false;
+  });
+  // Whether some middle is followable matters only when no curve was kept (whether to raise further): asked
+  // then, curve by curve until one is, instead of for every curve tried (most curves fail at their first
+  // sample, so the middle's leg solution was a third of the search).
+  if (!result.curve) {
+    for_each_curve_at(problem, raise, [&](const CubicBezier& curve) {
+      check.start(curve);
+      result.any_followable = check.middle_problem().empty();
+      return !result.any_followable;
+    });
   }
   return result;
 }

@@ -10,10 +10,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <random>
 #include <span>
 #include <vector>
 
 #include "contract_support.hpp"
+#include "course.hpp"
 #include "stride/stride.hpp"
 
 namespace {
@@ -77,3 +79,43 @@ TEST(StepContract, FootholdAtNonFiniteOrOutsideIsNothing) {
 }
 
 }  // namespace
+
+// check_step (step.hpp) is synthesise_step without the joint turns: the same verdict and error on every step
+// tried over seeded random courses (feasible and not), the same geometry, and with_joint_turns gives back
+// synthesise_step's turns exactly.
+TEST(CheckStep, AgreesWithSynthesiseStepAndTurnsAreAddedBackExactly) {
+  const Body body;
+  stride::testing::CourseGenerator generator(23);
+  std::mt19937 rng(5);
+  int feasible = 0, infeasible = 0;
+  for (int i = 0; i < 12; ++i) {
+    const stride::testing::Course course = generator.next(2);
+    const Terrain terrain = Terrain::from_features(course.features).value();
+    for (int j = 0; j < 25; ++j) {
+      const double a = course.from + 0.01 * static_cast<double>(rng() % 300);
+      const double b = a + 0.2 + 0.01 * static_cast<double>(rng() % 70);
+      const std::optional<Foothold> from = foothold_at(terrain, body, a), to = foothold_at(terrain, body, b);
+      if (!from || !to) continue;
+      const Result<StepGeometry> full = synthesise_step(terrain, body, *from, *to);
+      const Result<StepGeometry> checked = check_step(terrain, body, *from, *to);
+      ASSERT_EQ(full.ok(), checked.ok()) << course.description << " " << a << " -> " << b;
+      if (!full) {
+        EXPECT_EQ(full.error().message, checked.error().message);
+        ++infeasible;
+        continue;
+      }
+      ++feasible;
+      EXPECT_TRUE(checked->land_turns.empty() && checked->double_support_turns.empty() &&
+                  checked->pass_turns.empty());
+      EXPECT_EQ(checked->pelvis_kf3, full->pelvis_kf3);
+      EXPECT_EQ(checked->land_curve.p1, full->land_curve.p1);
+      EXPECT_EQ(checked->pass_curve.p2, full->pass_curve.p2);
+      const StepGeometry turned = with_joint_turns(body, *checked);
+      EXPECT_EQ(turned.land_turns, full->land_turns);
+      EXPECT_EQ(turned.double_support_turns, full->double_support_turns);
+      EXPECT_EQ(turned.pass_turns, full->pass_turns);
+    }
+  }
+  EXPECT_GT(feasible, 20);
+  EXPECT_GT(infeasible, 5);
+}

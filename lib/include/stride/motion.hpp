@@ -101,8 +101,8 @@ class MotionBuilder {
   // [1, 1000] (WalkOptions); the body is not checked here (walk() and LiveWalker::start validate it).
   static Result<MotionBuilder> create(const Body& body, Foothold start, double fps, Gait gait = Gait::human);
   // Appends a step; its frames are in motion().frames from the returned index on. The step and body are not
-  // checked (they come from synthesise_step and a validated body); after finish() it adds nothing and
-  // returns motion().frames.size().
+  // checked (they come from synthesise_step or check_step and a validated body; a step without its joint
+  // turns gets them here, with_joint_turns); after finish() it adds nothing and returns motion().frames.size().
   // In the human gait the step is made human first (with_human_gait, step.hpp), its soles checked against
   // `terrain` (the one the step was synthesised on) when given.
   std::size_t add_step(const Body& body, const StepGeometry& step, const Terrain* terrain = nullptr);

@@ -207,8 +207,9 @@ class StepCache {
   // is the same step wherever it is taken: its feasibility is known from its length once one such step has
   // been synthesised.
   bool feasible(std::int64_t from, std::int64_t to);
-  // The step's geometry, or nullptr when it is infeasible (or a foot is unsupported). The pointer stays valid
-  // as long as the cache and its body; without reuse only until the next call.
+  // The step's geometry (check_step's: no joint turns), or nullptr when it is infeasible (or a foot is
+  // unsupported). The pointer stays valid as long as the cache and its body; without reuse only until the next
+  // call.
   const StepGeometry* step(std::int64_t from, std::int64_t to);
   // The height changes between the surface the foot at `from` stands on and the one at `to`: 0 when they
   // are at one height, otherwise 1 plus the level surfaces between them at heights strictly between theirs

@@ -204,6 +204,13 @@ struct StepPose {
 // each piece's joint turns for the clocks. A non-finite foothold or a step that does not go forward is
 // infeasible too, with the reason.
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
+// synthesise_step's verdict and geometry without the joint turns (left empty): what the planner needs to know
+// whether a step is feasible, at about two thirds of the cost (the turns need a pose in the middle of every
+// piece). with_joint_turns adds them, the same as synthesise_step's, to a step that will be walked.
+Result<StepGeometry> check_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
+// The step with its joint turns recorded as synthesise_step records them (a step that has them is returned as
+// it is). Expects a step from check_step or synthesise_step with the same body.
+StepGeometry with_joint_turns(const Body& body, StepGeometry step);
 
 // The step made for the human gait (human_gait.cpp): the paper's step with the HumanOverlay at the largest share
 // (1, 1/2, 1/4, then 0) with which both legs stay within reach and their joint ranges, and no sole comes more

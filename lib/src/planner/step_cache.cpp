@@ -129,7 +129,8 @@ const StepGeometry* StepCache::step(std::int64_t from, std::int64_t to) {
     const std::optional<Foothold> a = foothold(from), b = foothold(to);
     if (!a || !b || to <= from) return std::nullopt;
     ++s.syntheses;
-    Result<StepGeometry> g = synthesise_step(*s.terrain, s.body, *a, *b);
+    // Feasibility only: a step that is walked gets its joint turns from the MotionBuilder.
+    Result<StepGeometry> g = check_step(*s.terrain, s.body, *a, *b);
     if (!g) return std::nullopt;
     return std::move(g).value();
   };
