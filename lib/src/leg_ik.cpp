@@ -7,10 +7,9 @@
 namespace stride {
 
 namespace {
-glm::dvec2 rotate(glm::dvec2 v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x - s * v.y, s * v.x + c * v.y};
-}
+// v turned by the angle whose cosine and sine are c and s.
+glm::dvec2 rotate(glm::dvec2 v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
+glm::dvec2 rotate(glm::dvec2 v, double angle) { return rotate(v, std::cos(angle), std::sin(angle)); }
 // Unit vector pointing down the limb at `angle` from the downward vertical, positive forward.
 glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}; }
 bool finite(glm::dvec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
@@ -21,6 +20,11 @@ glm::dvec2 heel_point(const Body& body, glm::dvec2 ankle, double pitch) {
 }
 glm::dvec2 toe_point(const Body& body, glm::dvec2 ankle, double pitch) {
   return ankle + rotate({body.geometry.toe_length, -body.geometry.ankle_height}, pitch);
+}
+SolePoints sole_points(const Body& body, glm::dvec2 ankle, double pitch) {
+  const double c = std::cos(pitch), s = std::sin(pitch);
+  return {ankle + rotate({-body.geometry.heel_length, -body.geometry.ankle_height}, c, s),
+          ankle + rotate({body.geometry.toe_length, -body.geometry.ankle_height}, c, s)};
 }
 glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double pitch) {
   return toe - rotate({body.geometry.toe_length, -body.geometry.ankle_height}, pitch);
@@ -57,9 +61,9 @@ LegPoints leg_points(const Body& body, glm::dvec2 hip, const LegAngles& a) {
   p.hip = hip;
   p.knee = hip + body.geometry.thigh * down_along(a.hip);
   p.ankle = p.knee + body.geometry.shank * down_along(a.hip - a.knee);
-  const double pitch = foot_pitch(a);
-  p.heel = heel_point(body, p.ankle, pitch);
-  p.toe = toe_point(body, p.ankle, pitch);
+  const SolePoints sole = sole_points(body, p.ankle, foot_pitch(a));
+  p.heel = sole.heel;
+  p.toe = sole.toe;
   return p;
 }
 

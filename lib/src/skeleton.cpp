@@ -1,6 +1,7 @@
 #include "stride/skeleton.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -28,10 +29,19 @@ struct FootTarget {
   glm::dvec3 ankle{0};
   double pitch = 0;
 };
+// Unit vector down a limb at `angle` from the downward vertical, positive forward (as leg_ik.cpp's).
+glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}; }
 FootTarget foot_target(const Body& body, const Frame& f, Foot foot) {
-  const LegPoints p = frame_leg(body, f, foot);
+  // The ankle as leg_points() finds it (the same sums in the same order), without the heel and toe it adds.
+  const LegAngles& a = f.leg(foot);
+  const glm::dvec2 knee = f.pelvis + body.geometry.thigh * down_along(a.hip);
+  const glm::dvec2 ankle = knee + body.geometry.shank * down_along(a.hip - a.knee);
   const double y = side(foot) * (0.5 * body.geometry.hip_width - f.ankle_inset);
-  return {{p.ankle.x, y, p.ankle.y}, foot_pitch(f.leg(foot))};
+  return {{ankle.x, y, ankle.y}, foot_pitch(a)};
+}
+using FootTargets = std::array<FootTarget, 2>;  // left, right
+FootTargets foot_targets(const Body& body, const Frame& f) {
+  return {foot_target(body, f, Foot::left), foot_target(body, f, Foot::right)};
 }
 
 // A rotation whose columns are the given axes (a right-handed orthonormal frame).
@@ -61,18 +71,22 @@ LegSolution solve_leg_3d(const Body& body, glm::dvec3 hip, glm::dvec3 ankle) {
 
 // The pelvis height that lets both hips reach their feet: lowered by the least amount that brings every hip
 // within its straight leg of its ankle.
-double drop_for(const Body& body, const Frame& f, const glm::dquat& orientation) {
+double drop_for(const Body& body, const Frame& f, const glm::dquat& orientation, const FootTargets& targets) {
   const glm::dvec3 centre{f.pelvis.x, f.pelvis_shift, f.pelvis.y};
   const double leg = body.leg_length();
   double drop = 0;
   for (Foot foot : {Foot::left, Foot::right}) {
-    const glm::dvec3 d = foot_target(body, f, foot).ankle - hip_of(body, centre, orientation, foot);
+    const glm::dvec3 d = targets[foot == Foot::left ? 0 : 1].ankle - hip_of(body, centre, orientation, foot);
     const double across = d.x * d.x + d.y * d.y;
     if (across >= leg * leg) continue;  // unreachable however low: the leg check of the engine reports it
     const double reachable_depth = std::sqrt(leg * leg - across);  // how far below the hip the ankle may be
     drop = std::max(drop, -d.z - reachable_depth);
   }
   return drop;
+}
+
+glm::dquat toe_rotation(const Frame& f, Foot foot) {
+  return about_lateral(-(foot == Foot::left ? f.left_toe : f.right_toe));
 }
 
 SkeletonPose sagittal_pose(const Frame& f) {
@@ -84,7 +98,7 @@ SkeletonPose sagittal_pose(const Frame& f) {
     r.hip = about_lateral(-a.hip);
     r.knee = about_lateral(a.knee);
     r.ankle = about_lateral(-a.ankle);
-    r.toe = about_lateral(-(foot == Foot::left ? f.left_toe : f.right_toe));
+    r.toe = toe_rotation(f, foot);
   }
   return pose;
 }
@@ -104,19 +118,23 @@ bool has_3d_values(const Frame& f) {
 }
 
 double pelvis_drop(const Body& body, const Frame& f) {
-  return has_3d_values(f) ? drop_for(body, f, pelvis_orientation(f)) : 0.0;
+  return has_3d_values(f) ? drop_for(body, f, pelvis_orientation(f), foot_targets(body, f)) : 0.0;
 }
 
 SkeletonPose skeleton_pose(const Body& body, const Frame& f) {
   if (!has_3d_values(f)) return sagittal_pose(f);
-  SkeletonPose pose = sagittal_pose(f);  // the toes
+  // Each foot's target once, for the pelvis's drop and the leg (this runs for every frame exported).
+  const FootTargets targets = foot_targets(body, f);
+  SkeletonPose pose;
+  pose.left.toe = toe_rotation(f, Foot::left);
+  pose.right.toe = toe_rotation(f, Foot::right);
   pose.pelvis_rotation = pelvis_orientation(f);
-  pose.pelvis = {f.pelvis.x, f.pelvis_shift, f.pelvis.y - drop_for(body, f, pose.pelvis_rotation)};
+  pose.pelvis = {f.pelvis.x, f.pelvis_shift, f.pelvis.y - drop_for(body, f, pose.pelvis_rotation, targets)};
   // The trunk leans forward by trunk_lean and keeps the thorax facing the walk and level: it turns back
   // against the pelvis's rotation and list.
   pose.trunk = glm::inverse(pose.pelvis_rotation) * about_lateral(f.trunk_lean);
   for (Foot foot : {Foot::left, Foot::right}) {
-    const FootTarget target = foot_target(body, f, foot);
+    const FootTarget& target = targets[foot == Foot::left ? 0 : 1];
     const LegSolution leg =
         solve_leg_3d(body, hip_of(body, pose.pelvis, pose.pelvis_rotation, foot), target.ankle);
     LegRotations& r = foot == Foot::left ? pose.left : pose.right;

@@ -35,7 +35,8 @@ double required_clearance(const Body& body, double s) {
 }
 
 double sole_clearance(const Terrain& terrain, const Body& body, glm::dvec2 ankle, double pitch) {
-  return terrain.lowest_clearance(heel_point(body, ankle, pitch), toe_point(body, ankle, pitch));
+  const SolePoints sole = sole_points(body, ankle, pitch);
+  return terrain.lowest_clearance(sole.heel, sole.toe);
 }
 
 namespace {
@@ -139,8 +140,9 @@ class CurveCheck {
       f.ankle = problem_.ankle_at(s, *curve_);
       SwingFoot foot = problem_.foot(s, f.ankle);
       f.problem = std::move(foot.problem);
-      f.heel = heel_point(body_, f.ankle, foot.pitch);
-      f.toe = toe_point(body_, f.ankle, foot.pitch);
+      const SolePoints sole = sole_points(body_, f.ankle, foot.pitch);
+      f.heel = sole.heel;
+      f.toe = sole.toe;
       f.known = true;
     }
     return f;

@@ -44,6 +44,11 @@ LegPoints leg_points(const Body& body, glm::dvec2 hip, const LegAngles& angles);
 // check nothing: a non-finite input gives a non-finite point.
 glm::dvec2 heel_point(const Body& body, glm::dvec2 ankle, double foot_pitch);
 glm::dvec2 toe_point(const Body& body, glm::dvec2 ankle, double foot_pitch);
+// Both at once, the same points as heel_point and toe_point give (the pitch's sine and cosine taken once).
+struct SolePoints {
+  glm::dvec2 heel, toe;
+};
+SolePoints sole_points(const Body& body, glm::dvec2 ankle, double foot_pitch);
 // The ankle position for a toe tip position and foot pitch (the foot rolling about its toe); no checks
 // either.
 glm::dvec2 ankle_from_toe(const Body& body, glm::dvec2 toe, double foot_pitch);
