@@ -373,12 +373,12 @@ constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets 
 // True when every phase's piece edges are reachable, within the joint ranges and (with a terrain) no sole
 // into it; fills the step's turns.
 bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
-  for (Phase phase : {Phase::land, Phase::double_support, Phase::pass}) {
-    std::vector<double>& turns = phase == Phase::land             ? g.land_turns
-                                 : phase == Phase::double_support ? g.double_support_turns
-                                                                  : g.pass_turns;
-    turns.clear();
-    std::optional<StepPose> last;
+  // Every phase's edges are checked before any piece is timed: on stairs most of the shares tried fail at an
+  // edge, and timing a piece (fastest_rate's poses inside it) costs several times its edge.
+  constexpr Phase phases[] = {Phase::land, Phase::double_support, Phase::pass};
+  std::vector<StepPose> edges;  // phase by phase, pieces_per_phase + 1 each
+  edges.reserve(3 * (pieces_per_phase + 1));
+  for (Phase phase : phases) {
     for (int i = 0; i <= pieces_per_phase; ++i) {
       const Result<StepPose> pose = step_pose(body, g, phase, piece_edge(i));
       if (!pose || !within_limits(body, pose->trailing_leg) || !within_limits(body, pose->leading_leg))
@@ -386,12 +386,19 @@ bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
       if (terrain && std::min(sole_clearance(body, *terrain, pose->trailing),
                               sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
         return false;
-      if (last) {
-        // Timed for its fastest part (piece_turn above; step.cpp's paper timing uses the faster half).
-        turns.push_back(piece_turn(body, g, phase, i, *last, *pose));
-      }
-      last = *pose;
+      edges.push_back(*pose);
     }
+  }
+  for (std::size_t p = 0; p < 3; ++p) {
+    const Phase phase = phases[p];
+    std::vector<double>& turns = phase == Phase::land             ? g.land_turns
+                                 : phase == Phase::double_support ? g.double_support_turns
+                                                                  : g.pass_turns;
+    turns.clear();
+    const StepPose* edge = &edges[p * (pieces_per_phase + 1)];
+    // Each piece timed for its fastest part (piece_turn above; step.cpp's paper timing uses the faster half).
+    for (int i = 1; i <= pieces_per_phase; ++i)
+      turns.push_back(piece_turn(body, g, phase, i, edge[i - 1], edge[i]));
   }
   return true;
 }
