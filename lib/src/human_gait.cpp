@@ -372,22 +372,34 @@ constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets 
 
 // True when every phase's piece edges are reachable, within the joint ranges and (with a terrain) no sole
 // into it; fills the step's turns.
-bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
+// `hint`: the edge (0 to 3 pieces_per_phase + 2, phase by phase) where the last share tried failed, checked
+// first: the shares of one step mostly fail at the same edge (a knee out of range late in the landing), so a
+// failing share costs one pose instead of all those before it. The verdict is the same in any order.
+bool sound(const Body& body, StepGeometry& g, const Terrain* terrain, int& hint) {
+  constexpr Phase phases[] = {Phase::land, Phase::double_support, Phase::pass};
+  constexpr int per_phase = pieces_per_phase + 1;
+  // The pose at edge e, or nothing where it breaks a rule: out of reach or range, or a sole into the terrain.
+  auto edge_pose = [&](int e) -> std::optional<StepPose> {
+    const Result<StepPose> pose = step_pose(body, g, phases[e / per_phase], piece_edge(e % per_phase));
+    if (!pose || !within_limits(body, pose->trailing_leg) || !within_limits(body, pose->leading_leg))
+      return std::nullopt;
+    if (terrain && std::min(sole_clearance(body, *terrain, pose->trailing),
+                            sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
+      return std::nullopt;
+    return *pose;
+  };
+  if (hint > 0 && !edge_pose(hint)) return false;
   // Every phase's edges are checked before any piece is timed: on stairs most of the shares tried fail at an
   // edge, and timing a piece (fastest_rate's poses inside it) costs several times its edge.
-  constexpr Phase phases[] = {Phase::land, Phase::double_support, Phase::pass};
-  std::vector<StepPose> edges;  // phase by phase, pieces_per_phase + 1 each
-  edges.reserve(3 * (pieces_per_phase + 1));
-  for (Phase phase : phases) {
-    for (int i = 0; i <= pieces_per_phase; ++i) {
-      const Result<StepPose> pose = step_pose(body, g, phase, piece_edge(i));
-      if (!pose || !within_limits(body, pose->trailing_leg) || !within_limits(body, pose->leading_leg))
-        return false;
-      if (terrain && std::min(sole_clearance(body, *terrain, pose->trailing),
-                              sole_clearance(body, *terrain, pose->leading)) < -sole_tolerance)
-        return false;
-      edges.push_back(*pose);
+  std::vector<StepPose> edges;  // phase by phase, per_phase each
+  edges.reserve(3 * per_phase);
+  for (int e = 0; e < 3 * per_phase; ++e) {
+    const std::optional<StepPose> pose = edge_pose(e);
+    if (!pose) {
+      hint = e;
+      return false;
     }
+    edges.push_back(*pose);
   }
   for (std::size_t p = 0; p < 3; ++p) {
     const Phase phase = phases[p];
@@ -395,7 +407,7 @@ bool sound(const Body& body, StepGeometry& g, const Terrain* terrain) {
                                  : phase == Phase::double_support ? g.double_support_turns
                                                                   : g.pass_turns;
     turns.clear();
-    const StepPose* edge = &edges[p * (pieces_per_phase + 1)];
+    const StepPose* edge = &edges[p * per_phase];
     // Each piece timed for its fastest part (piece_turn above; step.cpp's paper timing uses the faster half).
     for (int i = 1; i <= pieces_per_phase; ++i)
       turns.push_back(piece_turn(body, g, phase, i, edge[i - 1], edge[i]));
@@ -416,17 +428,18 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
     const double behind = step.to.x - body.geometry.heel_length;
     if (-terrain->lowest_clearance({behind, step.to.height}, {ahead, step.to.height}) > 1e-3) keyframe1 = {};
   }
+  int hint = 0;
   for (HumanJoin end : {keyframe1, HumanJoin{}}) {
     for (double share : shares) {
       step.human = overlay_for(paper, share, start, end);
       set_toe_off(body, step);
-      if (sound(body, step, terrain)) return step;
+      if (sound(body, step, terrain, hint)) return step;
     }
   }
   // The paper's step, timed as the human gait's steps are (piece_turn: its own faster-half timing lets a
   // joint pass the limit).
   StepGeometry fallback = paper;
-  return sound(body, fallback, nullptr) ? fallback : with_joint_turns(body, paper);
+  return sound(body, fallback, nullptr, hint) ? fallback : with_joint_turns(body, paper);
 }
 
 HumanJoin end_join(const StepGeometry& step) {
