@@ -278,8 +278,24 @@ HumanJoin human_keyframe1_join(bool with_terrain) {
 
 namespace {
 
+// The landing leg's knee keeps at least this bend at landing (the landing leg is never pulled straight).
+constexpr double landing_knee_least = 3 * degrees;
+
+// The highest pelvis offset at keyframe 2 with which the landing leg reaches its foot, landed `pitch` toe up
+// about the paper's heel (or toe down about its toe tip), with its knee bent landing_knee_least, m. The paper's
+// pelvis has the lower leg straight there; on a short step that leg is near vertical, so the heel rocker's
+// lift of the ankle leaves less room above it than on a long one.
+double highest_landing_offset(const Body& body, const StepGeometry& g, double pitch) {
+  const FootState landed = rock(body, FootState{g.leading_ankle, 0.0, Contact::flat}, pitch);
+  const double reach = reach_with_knee(body, landing_knee_least);
+  const double dx = g.pelvis_kf2.x - landed.ankle.x;
+  if (std::abs(dx) >= reach) return 0.0;
+  return landed.ankle.y + std::sqrt(reach * reach - dx * dx) - g.pelvis_kf2.y;
+}
+
 // The overlay at a share of the human amplitudes for the step's case, between the given joins.
-HumanOverlay overlay_for(const StepGeometry& g, double share, HumanJoin start, HumanJoin end) {
+HumanOverlay overlay_for(const Body& body, const StepGeometry& g, double share, HumanJoin start,
+                         HumanJoin end) {
   const PelvisOffsets& o = g.kind == StepCase::up     ? pelvis_offsets_up
                            : g.kind == StepCase::down ? pelvis_offsets_down
                                                       : pelvis_offsets_level;
@@ -290,11 +306,11 @@ HumanOverlay overlay_for(const StepGeometry& g, double share, HumanJoin start, H
   h.pelvis_end = end.pelvis;
   h.toe_down_start = start.toe_down;
   h.toe_down_end = end.toe_down;
-  h.pelvis_kf2 = share * o.kf2;
-  h.pelvis_kf3 = share * o.kf3;
   h.landing_pitch = share * (g.kind == StepCase::flat   ? landing_pitch_level
                              : g.kind == StepCase::down ? landing_pitch_down
                                                         : 0.0);
+  h.pelvis_kf2 = share * std::min(o.kf2, std::max(0.0, highest_landing_offset(body, g, h.landing_pitch)));
+  h.pelvis_kf3 = share * o.kf3;
   h.swing_lift = share * (g.kind == StepCase::flat ? swing_lift_level : swing_lift_stairs);
   return h;
 }
@@ -431,7 +447,7 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
   int hint = 0;
   for (HumanJoin end : {keyframe1, HumanJoin{}}) {
     for (double share : shares) {
-      step.human = overlay_for(paper, share, start, end);
+      step.human = overlay_for(body, paper, share, start, end);
       set_toe_off(body, step);
       if (sound(body, step, terrain, hint)) return step;
     }

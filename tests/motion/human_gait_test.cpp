@@ -90,32 +90,73 @@ TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
   }
 }
 
-// Level ground: the ranges for people (Winter 1991, Perry and Burnfield 2010, Moosabhoy and Gard 2006).
+// The ranges for people on level ground (Winter 1991, Perry and Burnfield 2010, Moosabhoy and Gard
+// 2006), each measured as gait_measures.hpp says, and the per-frame checks.
+void expect_human_on_level_ground(const Walked& w) {
+  const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+  SCOPED_TRACE(testing::describe(m));
+  ASSERT_GE(m.landings, 5);
+  EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
+  EXPECT_LE(m.stance_knee_peak.hi, 20 * degrees);
+  EXPECT_LE(m.mid_stance_knee.hi, m.stance_knee_peak.lo - 5 * degrees) << "extends toward mid-stance";
+  EXPECT_GE(m.swing_knee_peak.lo, 60 * degrees);
+  EXPECT_LE(m.swing_knee_peak.hi, 70 * degrees);
+  EXPECT_GE(m.pelvis_excursion, 0.02);
+  EXPECT_LE(m.pelvis_excursion, 0.05);
+  EXPECT_EQ(m.heel_first, m.landings);
+  EXPECT_GE(m.contact_pitch.lo, 5 * degrees);
+  EXPECT_LE(m.contact_pitch.hi, 10 * degrees);
+  EXPECT_GE(m.toe_clearance.lo, 0.010);
+  EXPECT_LE(m.toe_clearance.hi, 0.020);
+  EXPECT_LE(m.drag, 0.002);
+  EXPECT_EQ(m.toe_last, m.toe_offs) << "the foot leaves the ground toe tip last";
+  EXPECT_GT(m.heel_rise_samples, 10 * m.toe_offs) << "the heel rises about the ball";
+  EXPECT_EQ(m.toes_lifted_in_heel_rise, 0) << "with the toes flat";
+  EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty())
+      << testing::join(testing::check_walk(w.terrain, w.motion));
+}
+
+// Level ground at three speeds, 0.65 m steps.
 TEST(HumanGait, LevelGroundAtThreeSpeedsLooksHuman) {
   for (double speed : {1.0, 1.3, 1.6}) {
     SCOPED_TRACE(::testing::Message() << speed << " m/s");
     const Walked w = level_walk(Gait::human, speed);
+    std::printf("[ measures ] human %.1f m/s: %s\n", speed,
+                testing::describe(testing::measure_gait(w.samples, ground_of(w.terrain))).c_str());
+    expect_human_on_level_ground(w);
+  }
+}
+
+// Over the step lengths people take from 1.0 to 1.6 m/s (0.55-0.80 m; stepLength auto gives 0.59-0.72 m) each
+// step keeps the whole of the human amplitudes (the landing pelvis is held low enough for the landing leg to
+// reach on a short step, human_gait.cpp, highest_landing_offset; the trailing knee bends less where rolling
+// about the ball cannot reach on a long one); before, only steps near 0.65 m did (a quarter of them at 0.58
+// m, none at 0.55 or 0.85 m). Asserted: the knee peaks, heel first, the contact pitch, toe clearance, no drag,
+// the per-frame checks. Not yet (printed): the pelvis excursion grows past 5 cm above 0.65 m steps (5.4 cm at
+// 0.70, 7.8 at 0.80: the paper's double-support pelvis with a straight leg falls as the step lengthens), and
+// the toe-off counts (one toe-off of five not toe tip last at 0.70 m, one sample with the toes 1 mm up in
+// heel rise at 0.60 m).
+TEST(HumanGait, LevelGroundKeepsTheHumanAmplitudesFromShortToLongSteps) {
+  for (double step : {0.55, 0.60, 0.70, 0.80}) {
+    SCOPED_TRACE(::testing::Message() << step << " m steps");
+    const Walked w = level_walk(Gait::human, 1.25, 10, step);
     const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
-    std::printf("[ measures ] human %.1f m/s: %s\n", speed, testing::describe(m).c_str());
+    std::printf("[ measures ] human %.2f m steps: %s\n", step, testing::describe(m).c_str());
     SCOPED_TRACE(testing::describe(m));
     ASSERT_GE(m.landings, 5);
     EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
     EXPECT_LE(m.stance_knee_peak.hi, 20 * degrees);
-    EXPECT_LE(m.mid_stance_knee.hi, m.stance_knee_peak.lo - 5 * degrees) << "extends toward mid-stance";
     EXPECT_GE(m.swing_knee_peak.lo, 60 * degrees);
     EXPECT_LE(m.swing_knee_peak.hi, 70 * degrees);
-    EXPECT_GE(m.pelvis_excursion, 0.02);
-    EXPECT_LE(m.pelvis_excursion, 0.05);
     EXPECT_EQ(m.heel_first, m.landings);
     EXPECT_GE(m.contact_pitch.lo, 5 * degrees);
     EXPECT_LE(m.contact_pitch.hi, 10 * degrees);
     EXPECT_GE(m.toe_clearance.lo, 0.010);
     EXPECT_LE(m.toe_clearance.hi, 0.020);
     EXPECT_LE(m.drag, 0.002);
-    EXPECT_EQ(m.toe_last, m.toe_offs) << "the foot leaves the ground toe tip last";
-    EXPECT_GT(m.heel_rise_samples, 10 * m.toe_offs) << "the heel rises about the ball";
-    EXPECT_EQ(m.toes_lifted_in_heel_rise, 0) << "with the toes flat";
-    EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty());
+    EXPECT_GE(m.pelvis_excursion, 0.02);
+    EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty())
+        << testing::join(testing::check_walk(w.terrain, w.motion));
   }
 }
 

@@ -70,8 +70,8 @@ struct JointLimits {
 // Gait preferences.
 struct GaitPreferences {
   // Preferred distance between successive footholds on level ground, m; 0 (`auto` in files and on the command
-  // line): it follows the speed (preferred_step_length). Not yet the default: the human gait's amplitudes
-  // hold only near 0.65 m steps (README, state of the engine).
+  // line): it follows the speed (preferred_step_length). Not yet the default: the human gait's pelvis
+  // excursion passes people's 5 cm above 0.65 m steps (README, the motion engine).
   double step_length = 0.65;
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
