@@ -31,6 +31,8 @@
 //     toe clearance: the least height of the toe tip above the ground in a swing while its ankle is within
 //       0.1 m (along x) of the other foot's ankle (passing the stance foot);
 //     step time: the mean time between successive landings (either foot) over the steady part;
+//     stance share: a stance's time (its first sample to the first sample of the swing after it) over the
+//       foot's gait cycle (its first sample to the first sample of the foot's next stance);
 //     pelvis excursion and measured speed: over the steady part (from the third landing to the third last).
 //     Each per-step measure is reported as its least and largest value over the steps.
 #include <algorithm>
@@ -123,6 +125,7 @@ struct Range {
 
 struct GaitMeasures {
   Range stance_knee_peak, mid_stance_knee, swing_knee_peak, contact_pitch, toe_clearance;  // rad, m
+  Range stance_share;                // of the gait cycle, 0..1
   int landings = 0, heel_first = 0;  // counted landings, and those heel first
   int toe_offs = 0, toe_last = 0;    // counted toe-offs, and those that leave the toe tip last
   int heel_rise_samples = 0, toes_lifted_in_heel_rise = 0;  // forefoot rocker samples, those with toes up
@@ -160,11 +163,12 @@ inline std::string describe(const GaitMeasures& m) {
       text, sizeof text,
       "stance knee peak %.1f-%.1f deg, mid-stance knee %.1f-%.1f, swing knee peak %.1f-%.1f, contact "
       "pitch %.1f-%.1f deg, heel first %d/%d, toe clearance %.1f-%.1f mm, step time %.3f s, pelvis "
-      "excursion %.1f mm, speed %.3f m/s, drag %.1f mm",
+      "excursion %.1f mm, speed %.3f m/s, drag %.1f mm, stance %.0f-%.0f %% of the cycle",
       m.stance_knee_peak.lo * deg, m.stance_knee_peak.hi * deg, m.mid_stance_knee.lo * deg,
       m.mid_stance_knee.hi * deg, m.swing_knee_peak.lo * deg, m.swing_knee_peak.hi * deg,
       m.contact_pitch.lo * deg, m.contact_pitch.hi * deg, m.heel_first, m.landings, m.toe_clearance.lo * 1000,
-      m.toe_clearance.hi * 1000, m.step_time, m.pelvis_excursion * 1000, m.speed, m.drag * 1000);
+      m.toe_clearance.hi * 1000, m.step_time, m.pelvis_excursion * 1000, m.speed, m.drag * 1000,
+      m.stance_share.lo * 100, m.stance_share.hi * 100);
   return text;
 }
 
@@ -213,6 +217,10 @@ inline GaitMeasures measure_gait(const std::vector<PointsSample>& s,
         m.contact_pitch.add(foot_pitch_of(at));
         ++m.landings;
         if (at.heel.z - ground(at.heel.x) < 0.001 && at.ball.z - ground(at.ball.x) > 0.003) ++m.heel_first;
+        if (i + 2 < runs.size() && steady(runs[i + 2].first)) {
+          const double landed = s[r.first].time, lifted = s[runs[i + 1].first].time;
+          m.stance_share.add((lifted - landed) / (s[runs[i + 2].first].time - landed));
+        }
       } else if (s[r.last].time - s[r.first].time > 0.1) {
         Range knee, clearance;
         for (std::size_t k = r.first; k <= r.last; ++k) {

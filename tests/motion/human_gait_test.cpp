@@ -65,8 +65,12 @@ std::function<double(double)> ground_of(const Terrain& t) {
 }
 
 // 17 / 29 cm stairs, up and down, one tread per step: both gaits pass the per-frame checks; the human gait
-// lands on the forefoot going down (Riener 2002) and flat going up. (The stair timing and swing knee
-// ranges are not reached yet: README, gait section.)
+// lands on the forefoot going down (Riener 2002) and flat going up, takes 0.6-0.75 s a step both ways
+// (Riener 2002, Protopapadaki 2007: step time as gait_measures.hpp measures it, the mean time between
+// landings over the steady part) and stands 60-70 % of each foot's cycle going down (stance share: from a
+// landing to the foot's lift-off over the time to its next landing), the body lowered by a stance knee bent at
+// least 15 deg in loading (the paper gait's: 5 deg). Not reached yet (printed): the swing knee at most about
+// 100 deg (121 deg up, the paper's stair keyframes, which the human gait's stair steps up keep).
 TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
   for (Gait gait : {Gait::human, Gait::paper}) {
     for (bool down : {false, true}) {
@@ -81,8 +85,16 @@ TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
           << testing::join(testing::check_walk(w.terrain, w.motion, limits));
       ASSERT_GE(m.landings, 4);
       EXPECT_EQ(m.heel_first, 0);
+      if (gait == Gait::human) {
+        EXPECT_GE(m.step_time, 0.60);
+        EXPECT_LE(m.step_time, 0.75);
+      }
       if (gait == Gait::human && down) {
         EXPECT_LE(m.contact_pitch.hi, -5 * degrees) << "forefoot first";
+        ASSERT_FALSE(m.stance_share.empty());
+        EXPECT_GE(m.stance_share.lo, 0.60);
+        EXPECT_LE(m.stance_share.hi, 0.70);
+        EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees) << "the stance knee lowers the body";
       } else {
         EXPECT_NEAR(m.contact_pitch.hi, 0, 1 * degrees) << "flat";
       }
