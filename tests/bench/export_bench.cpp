@@ -88,6 +88,29 @@ BENCHMARK(BM_ExportX3d100StepsReduced)->Arg(30)->Arg(60)->Unit(benchmark::kMilli
 BENCHMARK(BM_ExportX3d100StepsFull)->Arg(30)->Arg(60)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ExportVrml100StepsReduced)->Arg(30)->Arg(60)->Unit(benchmark::kMillisecond);
 
+// The figure's cost, side by side in one process: the 30 fps walk as reduced X3D with the skin, the rigid
+// segments and the skeleton (the argument is x3d::Figure's value). The skin is written once whatever the
+// walk's length, so it adds a constant, not a cost per frame.
+void BM_ExportX3dFigure(benchmark::State& state) {
+  const LongWalk& w = hundred_steps(30);
+  x3d::ExportOptions options;
+  options.figure = static_cast<x3d::Figure>(state.range(0));
+  x3d::ExportStats stats;
+  for (auto _ : state) {
+    CountingBuffer counted;
+    std::ostream out(&counted);
+    auto status = x3d::write_scene(out, w.terrain, w.motion, x3d::Format::x3d, options, &stats);
+    if (!status) {
+      state.SkipWithError(status.error().message.c_str());
+      return;
+    }
+    benchmark::DoNotOptimize(counted.count);
+  }
+  state.SetLabel(x3d::to_string(options.figure));
+  state.counters["bytes"] = static_cast<double>(stats.bytes);
+}
+BENCHMARK(BM_ExportX3dFigure)->DenseRange(1, 3)->Unit(benchmark::kMillisecond);
+
 // The whole job, world file to X3D scene file, as `stride walk COURSE.xml -o COURSE.x3d` does it: read and
 // check the world, plan and synthesise the walk, build, reduce and write the scene (atomically, with its
 // fsync). The course is `stride stairs --up-down --flights 10` at its defaults: 20 flights of six 15 cm /

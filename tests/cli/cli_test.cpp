@@ -305,6 +305,40 @@ TEST(Walk, OverridesAndFormats) {
   EXPECT_GT(duration(slow.out), duration(fast.out) + 0.5);
 }
 
+// --figure: by default the formats that skin get a skin and the others the rigid segments; each choice the
+// format can show is written; a skin asked of VRML97 or the X3DOM page is bad usage and writes nothing.
+TEST(Walk, FigureIsTheBestTheFormatShowsAndTheOneAsked) {
+  const fs::path world = worlds_dir / "flat.xml";
+  const fs::path dir = fresh_dir("figure");
+  const auto has_skin = [&](const std::string& name) {
+    return read_all(dir / name).find("containerField=\"skinCoord\"") != std::string::npos;
+  };
+  const auto walk = [&](const std::string& name, const std::string& figure) {
+    return stride("walk " + quote(world.string()) + " -o " + quote((dir / name).string()) +
+                      (figure.empty() ? "" : " --figure " + figure),
+                  dir);
+  };
+  for (const std::string name : {"a.x3d", "b.xite.html", "c.wrl", "d.html"}) {
+    ASSERT_EQ(walk(name, "").code, 0) << name;
+  }
+  EXPECT_TRUE(has_skin("a.x3d"));
+  EXPECT_TRUE(has_skin("b.xite.html"));
+  EXPECT_FALSE(has_skin("c.wrl"));
+  EXPECT_FALSE(has_skin("d.html"));
+  EXPECT_NE(read_all(dir / "c.wrl").find("IndexedFaceSet"), std::string::npos) << "the segments' meshes";
+  ASSERT_EQ(walk("e.x3d", "segments").code, 0);
+  EXPECT_FALSE(has_skin("e.x3d"));
+  ASSERT_EQ(walk("f.x3d", "skeleton").code, 0);
+  EXPECT_EQ(read_all(dir / "f.x3d").find("IndexedFaceSet"), std::string::npos) << "bones are cylinders";
+  for (const std::string name : {"g.wrl", "h.html"}) {
+    const Outcome refused = walk(name, "skin");
+    EXPECT_EQ(refused.code, 2) << name;
+    EXPECT_NE(refused.err.find("cannot skin"), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(dir / name));
+  }
+  EXPECT_EQ(walk("i.x3d", "skinned").code, 2);
+}
+
 // --web-runtime: embed writes one page holding its player; local writes the player's folder beside the page;
 // with no npm packages where --web-dir says, local and embed fail with exit 4 naming the missing file and the
 // setup script, and write nothing. (Playing the pages offline: tests/x3d/browser_test.cpp.)

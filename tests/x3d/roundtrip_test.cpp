@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <sstream>
 
 #include "stride/planner.hpp"
@@ -110,12 +111,25 @@ struct ParsedScene {
     Quat rotation;
     const Interpolator* rotation_source = nullptr;
     const Interpolator* translation_source = nullptr;
+    std::vector<double> skin_index, skin_weight;  // skinCoordIndex, skinCoordWeight
   };
   struct Site {
     std::string name;
     int joint = -1;
     Vec translation;
   };
+  // The humanoid's skin: skinCoord's points, how many skinNormal vectors, the mesh's triangles and which
+  // Coordinate / Normal it uses, and the joints the humanoid lists (USE) in its joints field.
+  struct Skin {
+    std::vector<Vec> points;
+    std::string coord_def, normal_def, mesh_coord_use, mesh_normal_use;
+    std::size_t normals = 0;
+    std::vector<double> triangles;
+    std::vector<std::string> listed_joints;  // DEF names
+    Vec bbox_center, bbox_size{-1, -1, -1};  // the skin Shape's
+  };
+  Skin skin;
+  std::map<std::string, std::string> joint_def;  // joint name -> DEF
   double cycle = 0;
   std::vector<Joint> joints;
   std::vector<Site> sites;
@@ -142,7 +156,10 @@ void read_skeleton(xmlNodePtr node, int parent_joint, ParsedScene& s,
       j.translation = vec3(attribute(n, "translation"));
       const auto r = numbers(attribute(n, "rotation"));
       if (r.size() == 4) j.rotation = from_axis_angle(r[0], r[1], r[2], r[3]);
+      j.skin_index = numbers(attribute(n, "skinCoordIndex"));
+      j.skin_weight = numbers(attribute(n, "skinCoordWeight"));
       s.joints.push_back(j);
+      s.joint_def[j.name] = attribute(n, "DEF");
       here = static_cast<int>(s.joints.size()) - 1;
       joint_by_def[attribute(n, "DEF")] = here;
     } else if (is(n, "HAnimSite")) {
@@ -151,6 +168,42 @@ void read_skeleton(xmlNodePtr node, int parent_joint, ParsedScene& s,
     if (is(n, "HAnimJoint") || is(n, "HAnimSegment") || is(n, "HAnimHumanoid") || is(n, "Scene") ||
         is(n, "X3D")) {
       read_skeleton(n->children, here, s, joint_by_def);
+    }
+  }
+}
+
+// The skin fields of the HAnimHumanoid (its direct children by containerField).
+void read_skin(xmlNodePtr node, ParsedScene::Skin& skin) {
+  for (xmlNodePtr n = node; n; n = n->next) {
+    if (n->type != XML_ELEMENT_NODE) continue;
+    if (!is(n, "HAnimHumanoid")) {
+      read_skin(n->children, skin);
+      continue;
+    }
+    for (xmlNodePtr c = n->children; c; c = c->next) {
+      if (c->type != XML_ELEMENT_NODE) continue;
+      const std::string container = attribute(c, "containerField");
+      if (container == "skinCoord") {
+        skin.coord_def = attribute(c, "DEF");
+        const auto p = numbers(attribute(c, "point"));
+        for (std::size_t i = 0; i + 2 < p.size(); i += 3) skin.points.push_back({p[i], p[i + 1], p[i + 2]});
+      } else if (container == "skinNormal") {
+        skin.normal_def = attribute(c, "DEF");
+        skin.normals = numbers(attribute(c, "vector")).size() / 3;
+      } else if (container == "joints") {
+        skin.listed_joints.push_back(attribute(c, "USE"));
+      } else if (container == "skin") {
+        skin.bbox_center = vec3(attribute(c, "bboxCenter"));
+        skin.bbox_size = vec3(attribute(c, "bboxSize"), {-1, -1, -1});
+        for (xmlNodePtr g = c->children; g; g = g->next) {
+          if (g->type != XML_ELEMENT_NODE || !is(g, "IndexedTriangleSet")) continue;
+          skin.triangles = numbers(attribute(g, "index"));
+          for (xmlNodePtr f = g->children; f; f = f->next) {
+            if (f->type == XML_ELEMENT_NODE && is(f, "Coordinate")) skin.mesh_coord_use = attribute(f, "USE");
+            if (f->type == XML_ELEMENT_NODE && is(f, "Normal")) skin.mesh_normal_use = attribute(f, "USE");
+          }
+        }
+      }
     }
   }
 }
@@ -182,6 +235,7 @@ ParsedScene parse_scene(const std::string& text) {
     }
   };
   scan(xmlDocGetRootElement(doc));
+  read_skin(xmlDocGetRootElement(doc), s.skin);
   for (const auto& [from, from_field, to, to_field] : routes) {
     if (from_field != "value_changed" || !s.interpolators.count(from) || !joint_by_def.count(to)) continue;
     ParsedScene::Joint& j = s.joints[static_cast<std::size_t>(joint_by_def[to])];
@@ -220,9 +274,8 @@ struct Pose3 {
   Quat r;
   Vec t;
 };
-// World position of every site at a fraction.
-std::map<std::string, Vec> site_positions(const ParsedScene& s, double f,
-                                          std::map<std::string, Vec>* joints_at) {
+// Every joint's placement at a fraction (humanoid coordinates to the scene: p -> t + r p).
+std::vector<Pose3> joint_poses(const ParsedScene& s, double f) {
   std::vector<Pose3> world(s.joints.size());
   for (std::size_t i = 0; i < s.joints.size(); ++i) {
     const auto& j = s.joints[i];
@@ -244,13 +297,22 @@ std::map<std::string, Vec> site_positions(const ParsedScene& s, double f,
       const Pose3& p = world[static_cast<std::size_t>(j.parent)];
       world[i] = {mul(p.r, local.r), p.t + rotate(p.r, local.t)};
     }
-    if (joints_at) (*joints_at)[j.name] = world[i].t + rotate(world[i].r, j.center);
+  }
+  return world;
+}
+Vec place(const Pose3& pose, Vec p) { return pose.t + rotate(pose.r, p); }
+
+// World position of every site at a fraction.
+std::map<std::string, Vec> site_positions(const ParsedScene& s, double f,
+                                          std::map<std::string, Vec>* joints_at) {
+  const std::vector<Pose3> world = joint_poses(s, f);
+  if (joints_at) {
+    for (std::size_t i = 0; i < s.joints.size(); ++i)
+      (*joints_at)[s.joints[i].name] = place(world[i], s.joints[i].center);
   }
   std::map<std::string, Vec> out;
-  for (const auto& site : s.sites) {
-    const Pose3& p = world[static_cast<std::size_t>(site.joint)];
-    out[site.name] = p.t + rotate(p.r, site.translation);
-  }
+  for (const auto& site : s.sites)
+    out[site.name] = place(world[static_cast<std::size_t>(site.joint)], site.translation);
   return out;
 }
 
@@ -548,6 +610,129 @@ TEST(RoundTripWorlds, FeetMatchTheEngineOnEveryShippedWorldAndGeneratedStairsInB
   }
   std::printf("worst foot error %.3f mm, worst extra sinking %.3f mm, standing foot off by %.3f mm\n",
               worst_error * 1000, worst_sink * 1000, worst_stand * 1000);
+}
+
+}  // namespace
+}  // namespace stride::x3d
+
+namespace stride::x3d {
+namespace {
+
+// The skin, decoded from the file: where each skin point is at a fraction, moved as browsers move it (the
+// sum over the joints that list it of weight x the joint's placement of its bind-pose position).
+std::vector<Vec> skinned_points(const ParsedScene& s, double f) {
+  const std::vector<Pose3> poses = joint_poses(s, f);
+  std::vector<Vec> out(s.skin.points.size());
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    const auto& joint = s.joints[j];
+    for (std::size_t k = 0; k < joint.skin_index.size(); ++k) {
+      const auto p = static_cast<std::size_t>(joint.skin_index[k]);
+      const Vec moved = place(poses[j], s.skin.points[p]);
+      const double w = joint.skin_weight[k];
+      out[p] = out[p] + Vec{moved.x * w, moved.y * w, moved.z * w};
+    }
+  }
+  return out;
+}
+
+// The skin's counts agree: a normal per point, every index in range, each point's weights summing to 1,
+// the mesh drawn with the humanoid's skinCoord and skinNormal, every joint listed in the humanoid's joints.
+TEST(RoundTripSkin, TheSkinsCountsAndWeightsAgree) {
+  STRIDE_MAKE_WALK(w, "flat");
+  for (const std::string version : {"3.3", "4.0"}) {
+    SCOPED_TRACE(version);
+    ExportOptions options;
+    options.x3d_version = *x3d_version_from_string(version);
+    const ParsedScene s = parse_scene(export_x3d(w, options));
+    const std::size_t n = s.skin.points.size();
+    ASSERT_GT(n, 500u) << "no skin, or a sparse one";
+    EXPECT_EQ(s.skin.normals, n);
+    ASSERT_FALSE(s.skin.coord_def.empty());
+    EXPECT_EQ(s.skin.mesh_coord_use, s.skin.coord_def);
+    EXPECT_EQ(s.skin.mesh_normal_use, s.skin.normal_def);
+    ASSERT_EQ(s.skin.triangles.size() % 3, 0u);
+    EXPECT_GT(s.skin.triangles.size(), 3 * n);  // closed surfaces: about two triangles per point
+    for (double i : s.skin.triangles) {
+      ASSERT_GE(i, 0);
+      ASSERT_LT(i, static_cast<double>(n));
+    }
+    std::vector<double> weight_sum(n, 0);
+    for (const auto& joint : s.joints) {
+      ASSERT_EQ(joint.skin_index.size(), joint.skin_weight.size()) << joint.name;
+      for (std::size_t k = 0; k < joint.skin_index.size(); ++k) {
+        const double i = joint.skin_index[k];
+        ASSERT_TRUE(i >= 0 && i < static_cast<double>(n) && std::floor(i) == i)
+            << joint.name << " index " << i;
+        EXPECT_GT(joint.skin_weight[k], 0) << joint.name;
+        weight_sum[static_cast<std::size_t>(i)] += joint.skin_weight[k];
+      }
+    }
+    for (std::size_t p = 0; p < n; ++p) ASSERT_NEAR(weight_sum[p], 1.0, 1e-6) << "point " << p;
+    // The skin stays inside its Shape's bounding box all walk (X_ITE culls the shape by it).
+    for (std::size_t i = 0; i < w.motion.frames.size(); i += 5) {
+      for (const Vec& p : skinned_points(s, w.motion.frames[i].time / s.cycle)) {
+        const Vec d = p - s.skin.bbox_center;
+        ASSERT_TRUE(std::abs(d.x) <= s.skin.bbox_size.x / 2 && std::abs(d.y) <= s.skin.bbox_size.y / 2 &&
+                    std::abs(d.z) <= s.skin.bbox_size.z / 2)
+            << "frame " << i << ": a skin point outside the skin's bounding box";
+      }
+    }
+    std::set<std::string> listed(s.skin.listed_joints.begin(), s.skin.listed_joints.end());
+    EXPECT_EQ(listed.size(), s.joints.size());
+    for (const auto& joint : s.joints) EXPECT_TRUE(listed.count(s.joint_def.at(joint.name))) << joint.name;
+  }
+}
+
+// A skin point of the shin goes where the shin goes: over a walk whose knees bend far, every point between
+// knee and ankle (clear of the blends at both) stays within 3 mm of where the knee joint alone carries it.
+// Points are chosen by where they are in the bind pose, not by their weights.
+TEST(RoundTripSkin, AShinPointFollowsTheKnee) {
+  for (const std::string walk : {"flat", "stairs_up"}) {
+    STRIDE_MAKE_WALK(w, walk);
+    for (const std::string version : {"3.3", "4.0"}) {
+      SCOPED_TRACE(walk + " " + version);
+      ExportOptions options;
+      options.x3d_version = *x3d_version_from_string(version);
+      const ParsedScene s = parse_scene(export_x3d(w, options));
+      for (const std::string side : {"l_", "r_"}) {
+        const int knee = s.joint_index(side + "knee");
+        const int ankle = s.joint_index(side + (version == "4.0" ? "talocrural" : "ankle"));
+        ASSERT_GE(knee, 0);
+        ASSERT_GE(ankle, 0);
+        const Vec k = s.joints[static_cast<std::size_t>(knee)].center;
+        const Vec a = s.joints[static_cast<std::size_t>(ankle)].center;
+        std::vector<std::size_t> shin, thigh;
+        for (std::size_t p = 0; p < s.skin.points.size(); ++p) {
+          const Vec q = s.skin.points[p];
+          if (std::abs(q.x - k.x) > 0.09) continue;
+          if (q.y < k.y - 0.08 && q.y > a.y + 0.12) shin.push_back(p);
+          if (q.y > k.y + 0.12 && q.y < k.y + 0.3) thigh.push_back(p);
+        }
+        ASSERT_GT(shin.size(), 20u) << side;
+        double worst = 0, most_bent = 0, thigh_off = 0;
+        for (std::size_t i = 0; i < w.motion.frames.size(); i += 2) {
+          const double f = w.motion.frames[i].time / s.cycle;
+          const std::vector<Vec> skinned = skinned_points(s, f);
+          const std::vector<Pose3> poses = joint_poses(s, f);
+          const Pose3& knee_pose = poses[static_cast<std::size_t>(knee)];
+          const Pose3& thigh_pose =
+              poses[static_cast<std::size_t>(s.joints[static_cast<std::size_t>(knee)].parent)];
+          most_bent = std::max(most_bent, angle_between(knee_pose.r, thigh_pose.r));
+          for (std::size_t p : shin)
+            worst = std::max(worst, length(skinned[p] - place(knee_pose, s.skin.points[p])));
+          for (std::size_t p : thigh)
+            thigh_off = std::max(thigh_off, length(skinned[p] - place(knee_pose, s.skin.points[p])));
+        }
+        EXPECT_GT(most_bent * 180 / pi, 50) << side << ": the knee should bend far in this walk";
+        EXPECT_LT(worst, 0.003) << side;
+        // The thigh's points, which the knee does not move, are far from where it would carry them: the
+        // check above can fail.
+        EXPECT_GT(thigh_off, 0.05) << side;
+        std::printf("%s %s %sshin: %zu points, knee bent up to %.0f deg, worst %.3f mm\n", walk.c_str(),
+                    version.c_str(), side.c_str(), shin.size(), most_bent * 180 / pi, worst * 1000);
+      }
+    }
+  }
 }
 
 }  // namespace

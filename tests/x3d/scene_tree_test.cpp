@@ -13,10 +13,11 @@
 namespace stride::x3d::tree {
 namespace {
 
-Scene flat_scene(X3dVersion version) {
+Scene flat_scene(X3dVersion version, Figure figure = Figure::automatic) {
   const testing::Walk w = testing::flat_walk(2);
   SceneOptions options;
   options.x3d_version = version;
+  options.figure = figure;
   options.markers = true;
   return build_scene(w.terrain, w.motion, options).value();
 }
@@ -66,7 +67,8 @@ TEST(SceneTree, HumanoidListsEveryJointSegmentAndSiteByUse) {
 }
 
 TEST(SceneTree, X3domVariantHasNoHAnimNodeAndKeepsEveryName) {
-  const Document x3d = build_document(flat_scene(X3dVersion::v3_3));
+  // The X3DOM page's figure: the rigid segments (its core draws no skin).
+  const Document x3d = build_document(flat_scene(X3dVersion::v3_3, Figure::segments));
   const Document page = for_x3dom(x3d);
   for (const std::string& type : types(page)) EXPECT_EQ(type.rfind("HAnim", 0), std::string::npos) << type;
   // The USE lists go with the HAnimHumanoid; every DEF stays, so the ROUTEs still find their joints.

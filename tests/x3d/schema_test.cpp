@@ -119,10 +119,13 @@ void expect_hanim_lists(xmlDocPtr doc, std::size_t joints) {
   ASSERT_NE(humanoid, nullptr);
   std::map<std::string, std::set<std::string>> defined, listed;  // element name -> DEFs / USEs
   int skeleton_roots = 0;
+  std::map<std::string, int> skin_fields;
   for (xmlNodePtr n = humanoid->children; n; n = n->next) {
     if (n->type != XML_ELEMENT_NODE) continue;
     const std::string field = attribute(n, "containerField");
-    if (field == "skeleton") {
+    if (field == "skinCoord" || field == "skinNormal" || field == "skin") {
+      ++skin_fields[field];
+    } else if (field == "skeleton") {
       ++skeleton_roots;
       EXPECT_EQ(attribute(n, "name"), "humanoid_root");
       walk_tree(n, [&](xmlNodePtr d) {
@@ -141,6 +144,10 @@ void expect_hanim_lists(xmlDocPtr doc, std::size_t joints) {
     }
   }
   EXPECT_EQ(skeleton_roots, 1);
+  // A skin is all three fields once (the mesh, its coordinates and their normals), or none of them.
+  if (!skin_fields.empty()) {
+    EXPECT_EQ(skin_fields, (std::map<std::string, int>{{"skin", 1}, {"skinCoord", 1}, {"skinNormal", 1}}));
+  }
   for (const char* kind : {"HAnimJoint", "HAnimSegment", "HAnimSite"}) {
     EXPECT_EQ(defined[kind], listed[kind]) << kind;
     EXPECT_FALSE(defined[kind].empty()) << kind;

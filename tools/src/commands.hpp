@@ -48,6 +48,7 @@ void apply_overrides(const WorldOverrides& overrides, World& world);
 struct SceneOptions {
   std::string format;       // empty: from the output's extension
   std::string x3d_version;  // one of x3d::scene_option_fields' choices (add_scene_options sets the default)
+  std::string figure;       // auto | skin | segments | skeleton (add_scene_options sets the default)
   bool no_reduce = false;
   bool markers = false;
   bool pelvis_path = false;

@@ -161,6 +161,12 @@ void add_scene_options(CLI::App* command, SceneOptions& options) {
       ->check(CLI::IsMember(std::vector<std::string>(version.choices.begin(), version.choices.end())))
       ->capture_default_str()
       ->group("Scene");
+  const auto& figure = *find_field<x3d::SceneOptions>(x3d::scene_option_fields, "figure");
+  options.figure = choice_name(figure, figure.member.get(exporter));
+  command->add_option("--figure", options.figure, help_text(figure, ""))
+      ->check(CLI::IsMember(std::vector<std::string>(figure.choices.begin(), figure.choices.end())))
+      ->capture_default_str()
+      ->group("Scene");
   command
       ->add_flag(
           "--no-reduce", options.no_reduce,
@@ -281,6 +287,8 @@ int write_scene(const std::string& path, const LoadedWorld& loaded, const Motion
   // --x3d accepts only the row's choices.
   const auto& version = *find_field<x3d::SceneOptions>(x3d::scene_option_fields, "x3d_version");
   version.member.set(exporter, choice_value(version, options.x3d_version).value_or(0));
+  const auto& figure = *find_field<x3d::SceneOptions>(x3d::scene_option_fields, "figure");
+  figure.member.set(exporter, choice_value(figure, options.figure).value_or(0));
   exporter.reduce_keys = !options.no_reduce;
   exporter.markers = options.markers;
   exporter.pelvis_path = options.pelvis_path;

@@ -59,8 +59,17 @@ namespace {
 // The scene's whole text (the X3D and VRML97 writers make it in one string, with no copy between), and the
 // statistics of what it holds.
 stride::Result<std::string> scene_text(const stride::Terrain& terrain, const stride::Motion& motion,
-                                       Format format, const ExportOptions& options, ExportStats* stats) {
-  if (auto status = validate(options); !status) return status.error();
+                                       Format format, const ExportOptions& given, ExportStats* stats) {
+  if (auto status = validate(given); !status) return status.error();
+  // VRML97's H-Anim PROTOs and X3DOM's core draw no skin: those formats get the rigid segments.
+  const bool skins = format == Format::x3d || format == Format::xite_html;
+  if (given.figure == Figure::skin && !skins) {
+    return invalid(std::string("figure skin: the ") + (format == Format::vrml ? "VRML97" : "X3DOM") +
+                       " scene cannot skin; use segments",
+                   "figure");
+  }
+  ExportOptions options = given;
+  if (options.figure == Figure::automatic) options.figure = skins ? Figure::skin : Figure::segments;
   auto scene = build_scene(terrain, motion, options);
   if (!scene) return scene.error();
   std::string bytes;

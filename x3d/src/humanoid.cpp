@@ -35,11 +35,6 @@ constexpr std::array<Names, joint_count> joint_names = {{
     {"r_wrist", "r_radiocarpal"},
 }};
 
-const glm::dvec3 left_colour{0.20, 0.45, 0.85};   // blue
-const glm::dvec3 right_colour{0.85, 0.33, 0.18};  // orange-red
-const glm::dvec3 centre_colour{0.72, 0.72, 0.70};
-const glm::dvec3 skin_colour{0.93, 0.78, 0.64};
-
 // HAnim 2.0's vertebrae between vl5 and skullbase, from the bottom up.
 constexpr std::array<const char*, 23> vertebrae = {"vl4", "vl3", "vl2", "vl1", "vt12", "vt11", "vt10", "vt9",
                                                    "vt8", "vt7", "vt6", "vt5", "vt4",  "vt3",  "vt2",  "vt1",
@@ -84,26 +79,18 @@ const char* prefix(Side side) { return side == Side::left ? "l_" : "r_"; }
 // One leg: hip, knee, ankle and toe joints with their segments and the foot's sites.
 void add_leg(Builder& b, const Body& body, std::size_t pelvis, Side side) {
   const bool left = side == Side::left, v1 = b.h.names == NameSet::iso19774_v1;
-  const double hip_y = b.h.hip_height, s = hip_y / 0.912;
+  const double hip_y = b.h.hip_height;
   const double x = (left ? 0.5 : -0.5) * body.geometry.hip_width;
-  const glm::dvec3 colour = left ? left_colour : right_colour;
   const std::string p = prefix(side);
   auto id = [&](JointId l, JointId r) { return left ? l : r; };
   const double ball = ball_length(body), toe = body.geometry.toe_length, ah = body.geometry.ankle_height;
-  const double foot_width = 0.09 * s;
   const glm::dvec3 hip{x, hip_y, 0}, knee{x, hip_y - body.geometry.thigh, 0}, ankle{x, ah, 0},
       ball_point{x, 0, ball}, tip{x, 0, toe};
 
   const std::size_t hj = b.moving(id(JointId::l_hip, JointId::r_hip), pelvis, hip, side, p + "thigh");
-  b.segment(hj).shapes.push_back(cylinder_between(hip, knee, 0.065 * s, colour));
   const std::size_t kj = b.moving(id(JointId::l_knee, JointId::r_knee), hj, knee, side, p + "calf");
-  b.segment(kj).shapes.push_back(sphere_at(knee, 0.055 * s, colour));
-  b.segment(kj).shapes.push_back(cylinder_between(knee, ankle, 0.048 * s, colour));
   const std::size_t aj =
       b.moving(id(JointId::l_ankle, JointId::r_ankle), kj, ankle, side, p + (v1 ? "hindfoot" : "talus"));
-  b.segment(aj).shapes.push_back(sphere_at(ankle, 0.04 * s, colour));
-  b.segment(aj).shapes.push_back(box_between({x - foot_width / 2, 0, -body.geometry.heel_length},
-                                             {x + foot_width / 2, ah, ball}, colour));
   b.segment(aj).sites.push_back({heel_site(side), {x, 0, -body.geometry.heel_length}});
 
   const std::size_t before_toe =
@@ -112,8 +99,6 @@ void add_leg(Builder& b, const Body& body, std::size_t pelvis, Side side) {
                    ball_point, side);
   const std::size_t tj = b.moving(id(JointId::l_toe, JointId::r_toe), before_toe, ball_point, side,
                                   p + (v1 ? "forefoot" : "tarsal_proximal_phalanx_2"));
-  b.segment(tj).shapes.push_back(
-      box_between({x - foot_width / 2, 0, ball}, {x + foot_width / 2, 0.5 * ah, toe}, colour));
   std::size_t tip_joint = tj;
   if (!v1) {
     tip_joint = b.chain(tj, {p + "tarsal_proximal_interphalangeal_2"}, ball_point, tip, side);
@@ -129,7 +114,6 @@ void add_leg(Builder& b, const Body& body, std::size_t pelvis, Side side) {
 void add_arm(Builder& b, std::size_t parent, Side side) {
   const bool left = side == Side::left, v1 = b.h.names == NameSet::iso19774_v1;
   const double s = b.h.hip_height / 0.912, m = left ? 1.0 : -1.0;
-  const glm::dvec3 colour = left ? left_colour : right_colour;
   const std::string p = prefix(side);
   auto id = [&](JointId l, JointId r) { return left ? l : r; };
   const glm::dvec3 shoulder{m * 0.20 * s, 1.38 * s, 0}, elbow{m * 0.22 * s, 1.08 * s, 0},
@@ -140,14 +124,8 @@ void add_arm(Builder& b, std::size_t parent, Side side) {
   }
   const std::size_t sj =
       b.moving(id(JointId::l_shoulder, JointId::r_shoulder), parent, shoulder, side, p + "upperarm");
-  b.segment(sj).shapes.push_back(sphere_at(shoulder, 0.05 * s, colour));
-  b.segment(sj).shapes.push_back(cylinder_between(shoulder, elbow, 0.04 * s, colour));
   const std::size_t ej = b.moving(id(JointId::l_elbow, JointId::r_elbow), sj, elbow, side, p + "forearm");
-  b.segment(ej).shapes.push_back(cylinder_between(elbow, wrist, 0.033 * s, colour));
-  const std::size_t wj =
-      b.moving(id(JointId::l_wrist, JointId::r_wrist), ej, wrist, side, p + (v1 ? "hand" : "carpal"));
-  b.segment(wj).shapes.push_back(box_between({wrist.x - 0.015 * s, wrist.y - 0.16 * s, -0.04 * s},
-                                             {wrist.x + 0.015 * s, wrist.y, 0.04 * s}, skin_colour));
+  b.moving(id(JointId::l_wrist, JointId::r_wrist), ej, wrist, side, p + (v1 ? "hand" : "carpal"));
 }
 
 // World placement of a joint: p -> t + r p.
@@ -175,40 +153,39 @@ std::string toe_tip_site(Side side, NameSet names) {
 
 std::string heel_site(Side side) { return std::string(prefix(side)) + "calcaneus_posterior_pt"; }
 
-HumanoidModel build_humanoid(const Body& body, NameSet names) {
+HumanoidModel build_humanoid(const Body& body, NameSet names, Figure figure) {
   HumanoidModel h;
   h.names = names;
   const bool v1 = names == NameSet::iso19774_v1;
   const double hip_y = body.geometry.ankle_height + body.geometry.shank + body.geometry.thigh;
   h.hip_height = hip_y;
   const double s = hip_y / 0.912;  // scale of the H-Anim default figure
-  const double hw = body.geometry.hip_width / 2;
   Builder b{h};
 
   const std::size_t root = b.moving(JointId::humanoid_root, 0, {0, hip_y, 0}, Side::centre, {});
   h.joints[root].parent = -1;
   const std::size_t pelvis = b.moving(JointId::sacroiliac, root, {0, hip_y, 0}, Side::centre, "pelvis");
-  b.segment(pelvis).shapes.push_back(box_between({-hw - 0.06 * s, hip_y - 0.05 * s, -0.10 * s},
-                                                 {hw + 0.06 * s, hip_y + 0.11 * s, 0.10 * s}, centre_colour));
   add_leg(b, body, pelvis, Side::left);
   add_leg(b, body, pelvis, Side::right);
 
   // The trunk hangs from the sacroiliac joint, as H-Anim's hierarchy has it.
   const glm::dvec3 vl5{0, hip_y + 0.13 * s, 0}, skullbase{0, 1.58 * s, 0};
   const std::size_t spine = b.moving(JointId::vl5, pelvis, vl5, Side::centre, "l5");
-  b.segment(spine).shapes.push_back(
-      box_between({-0.16 * s, hip_y + 0.10 * s, -0.09 * s}, {0.16 * s, 1.43 * s, 0.09 * s}, centre_colour));
   std::size_t neck = spine, shoulders = spine;
   if (!v1) {
     const std::vector<std::string> chain(vertebrae.begin(), vertebrae.end());
     neck = b.chain(spine, chain, vl5, skullbase, Side::centre);
     shoulders = neck - 6;  // vc7: the seventh from the top
   }
-  const std::size_t head = b.moving(JointId::skullbase, neck, skullbase, Side::centre, "skull");
-  b.segment(head).shapes.push_back(cylinder_between({0, 1.42 * s, 0}, skullbase, 0.045 * s, skin_colour));
-  b.segment(head).shapes.push_back(sphere_at({0, 1.58 * s + 0.09 * s, 0.01 * s}, 0.11 * s, skin_colour));
+  b.moving(JointId::skullbase, neck, skullbase, Side::centre, "skull");
   add_arm(b, shoulders, Side::left);
   add_arm(b, shoulders, Side::right);
+  if (figure == Figure::skin) {
+    h.skin = skin_mesh(body, h);
+  } else {
+    for (SegmentShape& piece : figure == Figure::skeleton ? skeleton_shapes(h) : segment_shapes(body, h))
+      h.joints[h.slot[index(piece.joint)]].segment.shapes.push_back(std::move(piece.shape));
+  }
   return h;
 }
 

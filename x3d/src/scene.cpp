@@ -263,6 +263,9 @@ stride::Status validate(const SceneOptions& options) {
   if (options.x3d_version != X3dVersion::v3_3 && options.x3d_version != X3dVersion::v4_0) {
     return invalid("X3D version must be 3.3 or 4.0", "x3d_version");
   }
+  if (static_cast<std::size_t>(options.figure) >= std::size(figure_names)) {
+    return invalid("figure must be auto, skin, segments or skeleton", "figure");
+  }
   if (!in_range(options.joint_tolerance_deg, 0, 10)) {
     return invalid("joint tolerance must be in (0, 10] degrees", "joint_tolerance_deg");
   }
@@ -313,7 +316,8 @@ Result<Scene> build_scene(const Terrain& terrain, const Motion& motion, const Sc
   scene.x3d_version = options.x3d_version;
   scene.loop = options.loop;
   const NameSet names = options.x3d_version == X3dVersion::v4_0 ? NameSet::hanim_v2 : NameSet::iso19774_v1;
-  scene.humanoid = build_humanoid(motion.body, names);
+  scene.humanoid =
+      build_humanoid(motion.body, names, options.figure == Figure::automatic ? Figure::skin : options.figure);
   Timelines full = sample_timelines(scene.humanoid, motion.body, motion);
   scene.timelines =
       options.reduce_keys ? reduce_keys(full, scene.humanoid, reduction_bounds(options)) : std::move(full);

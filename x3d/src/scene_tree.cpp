@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace stride::x3d::tree {
@@ -68,11 +69,16 @@ Node geometry(const Shape& s) {
           Node("Cylinder").set("radius", Number{s.radius, 5}).set("height", Number{s.height, 5}));
     case Shape::Kind::sphere:
       return std::move(Node("Sphere").set("radius", Number{s.radius, 5}));
-    case Shape::Kind::faces:
-      return std::move(Node("IndexedFaceSet")
-                           .set("coordIndex", Int32s{{s.index.begin(), s.index.end()}})
-                           .set("solid", false)
-                           .add("coord", coordinate(s)));
+    case Shape::Kind::faces: {
+      Node faces("IndexedFaceSet");
+      faces.set("coordIndex", Int32s{{s.index.begin(), s.index.end()}});
+      if (!s.solid) faces.set("solid", false);
+      faces.add("coord", coordinate(s));
+      if (!s.colours.empty()) faces.add("color", std::move(Node("Color").set("color", Colours{s.colours})));
+      if (!s.normals.empty())
+        faces.add("normal", std::move(Node("Normal").set("vector", Vec3s{s.normals, 3})));
+      return faces;
+    }
     case Shape::Kind::lines: {
       Int32s index{{s.index.begin(), s.index.end()}};
       if (index.values.empty()) {  // one polyline through every point
@@ -131,24 +137,86 @@ Node segment_node(const SegmentModel& segment, glm::dvec3 centre) {
   return node;
 }
 
-Node joint_node(const HumanoidModel& h, std::size_t i) {
+// Each joint's skin points and weights (skinCoordIndex, skinCoordWeight), from the skin's per-point lists.
+struct JointSkin {
+  std::vector<std::int32_t> index;
+  std::vector<double> weight;
+};
+std::vector<JointSkin> joint_skins(const HumanoidModel& h) {
+  std::vector<JointSkin> skins(h.joints.size());
+  for (std::size_t p = 0; p < h.skin.influences.size(); ++p) {
+    for (const SkinInfluence& in : h.skin.influences[p]) {
+      skins[in.joint].index.push_back(static_cast<std::int32_t>(p));
+      skins[in.joint].weight.push_back(in.weight);
+    }
+  }
+  return skins;
+}
+
+Node joint_node(const HumanoidModel& h, const std::vector<JointSkin>& skins, std::size_t i) {
   const JointModel& j = h.joints[i];
   Node node("HAnimJoint", hanim_def(j.name));
   node.set("name", j.name).set("center", Vec3{j.center, 5});
+  if (!skins.empty() && !skins[i].index.empty()) {
+    node.set("skinCoordIndex", Int32s{skins[i].index}).set("skinCoordWeight", Numbers{skins[i].weight, 4});
+  }
   if (!j.segment.name.empty()) node.add("children", segment_node(j.segment, j.center));
   for (std::size_t c = 0; c < h.joints.size(); ++c) {
-    if (h.joints[c].parent == static_cast<int>(i)) node.add("children", joint_node(h, c));
+    if (h.joints[c].parent == static_cast<int>(i)) node.add("children", joint_node(h, skins, c));
   }
   return node;
 }
 
-// The skeleton, then every joint, segment and site again by USE (in skeleton order).
-Node humanoid_node(const HumanoidModel& h) {
+// The box the skin stays in over the walk: its bind pose's, moved by every root translation, with half a
+// metre to spare for the limbs' turns. X_ITE moves the skin on the GPU and culls a shape by its bounding
+// box, which without this stays where the bind pose is (the figure vanished once the walker left it).
+std::pair<glm::dvec3, glm::dvec3> skin_bounds(const SkinMesh& skin, const PositionTrack& root) {
+  glm::dvec3 low{1e300}, high{-1e300}, move_low{0}, move_high{0};
+  for (const glm::dvec3& p : skin.points) {
+    low = glm::min(low, p);
+    high = glm::max(high, p);
+  }
+  for (const glm::dvec3& t : root.value) {
+    move_low = glm::min(move_low, t);
+    move_high = glm::max(move_high, t);
+  }
+  return {low + move_low - glm::dvec3{0.5}, high + move_high + glm::dvec3{0.5}};
+}
+
+// The skin's coordinates and normals (DEF'd here, used by the mesh) and the mesh: one IndexedTriangleSet
+// with a colour per point.
+void add_skin(const SkinMesh& skin, const PositionTrack& root, Node& humanoid) {
+  humanoid.add("skinCoord",
+               std::move(Node("Coordinate", "hanim_skin_coord").set("point", Vec3s{skin.points, 4})));
+  humanoid.add("skinNormal",
+               std::move(Node("Normal", "hanim_skin_normal").set("vector", Vec3s{skin.normals, 3})));
+  Node mesh("IndexedTriangleSet");
+  mesh.set("index", Int32s{skin.triangles});
+  mesh.add("color", std::move(Node("Color").set("color", Colours{skin.colours})));
+  mesh.add("coord", Node::reference("Coordinate", "hanim_skin_coord"));
+  mesh.add("normal", Node::reference("Normal", "hanim_skin_normal"));
+  // A little shine so the body's curves read under the key light; the colours come from the points.
+  Node material("Material");
+  material.set("diffuseColor", Colour{glm::dvec3{0.8}})
+      .set("specularColor", Colour{glm::dvec3{0.12}})
+      .set("shininess", Number{0.12, 3});
+  const auto [low, high] = skin_bounds(skin, root);
+  Node shape("Shape");
+  shape.set("bboxCenter", Vec3{(low + high) / 2.0, 3}).set("bboxSize", Vec3{high - low, 3});
+  shape.add("appearance", std::move(Node("Appearance").add("material", std::move(material))));
+  shape.add("geometry", std::move(mesh));
+  humanoid.add("skin", std::move(shape));
+}
+
+// The skeleton, its skin (when it has one; `root` is the walk's root translation), then every joint,
+// segment and site again by USE (in skeleton order).
+Node humanoid_node(const HumanoidModel& h, const PositionTrack& root) {
   Node node("HAnimHumanoid", hanim_def(h.name));
   // HAnim 2.0 in X3D 4.0; X3D 3.3 carries ISO/IEC 19774:2006, humanoid version 1.0.
   node.set("name", h.name).set("version", std::string(h.names == NameSet::hanim_v2 ? "2.0" : "1.0"));
   node.set("info", Strings{{"authorName=stride", "humanoidVersion=1"}});
-  node.add("skeleton", joint_node(h, 0));
+  node.add("skeleton", joint_node(h, joint_skins(h), 0));
+  if (!h.skin.empty()) add_skin(h.skin, root, node);
   std::vector<Node> segments, sites;
   for (const JointModel& j : h.joints) {
     node.add("joints", Node::reference("HAnimJoint", hanim_def(j.name)));
@@ -260,6 +328,26 @@ void drop_field(Node& node, const std::string& name) {
   std::erase_if(node.fields, [&](const Field& f) { return f.name == name; });
 }
 
+template <class Change>
+void visit_mutable(Node& node, Change&& change) {
+  change(node);
+  for (NodeField& field : node.children) {
+    for (Node& child : field.nodes) visit_mutable(child, change);
+  }
+}
+
+// The skin out of a humanoid: its three fields and the joints' weights (for the formats that draw no skin;
+// write_scene gives them the rigid segments instead).
+void drop_skin(Node& humanoid) {
+  std::erase_if(humanoid.children, [](const NodeField& f) {
+    return f.name == "skin" || f.name == "skinCoord" || f.name == "skinNormal";
+  });
+  visit_mutable(humanoid, [](Node& n) {
+    drop_field(n, "skinCoordIndex");
+    drop_field(n, "skinCoordWeight");
+  });
+}
+
 }  // namespace
 
 Document build_document(const Scene& scene) {
@@ -276,7 +364,7 @@ Document build_document(const Scene& scene) {
   doc.meta.emplace_back("generator", "stride exporter");
   environment(scene, doc.nodes);
   shape_groups(scene, doc.nodes);
-  doc.nodes.push_back(humanoid_node(scene.humanoid));
+  doc.nodes.push_back(humanoid_node(scene.humanoid, scene.timelines.root));
   animation(scene, doc);
   return doc;
 }
@@ -292,6 +380,7 @@ Document for_vrml97(Document doc) {
     if (node.type == "WorldInfo") node.field("info")->value = Strings{{"Walk synthesised by stride"}};
     if (node.type == "Viewpoint") drop_field(node, "centerOfRotation");  // an X3D field, not VRML97's
     if (node.type != "HAnimHumanoid") continue;
+    drop_skin(node);
     node.field("version")->value = std::string("1.1");
     node.field("info")->value = Strings{{"authorName=stride"}};
     for (NodeField& field : node.children) {
@@ -305,6 +394,7 @@ Document for_vrml97(Document doc) {
 Document for_x3dom(Document doc) {
   for (Node& node : doc.nodes) {
     if (node.type != "HAnimHumanoid") continue;
+    drop_skin(node);
     // The humanoid becomes a Group holding the skeleton; its name, version, info and USE lists go.
     Node group("Group", node.def);
     for (NodeField& field : node.children) {

@@ -111,8 +111,10 @@ const char* default_container(const std::string& type) {
   if (type == "Material") return "material";
   if (type == "Appearance") return "appearance";
   if (type == "Coordinate") return "coord";
+  if (type == "Normal") return "normal";
+  if (type == "Color") return "color";
   if (type == "Box" || type == "Cylinder" || type == "Sphere" || type == "IndexedFaceSet" ||
-      type == "IndexedLineSet") {
+      type == "IndexedLineSet" || type == "IndexedTriangleSet") {
     return "geometry";
   }
   return "children";

@@ -19,6 +19,14 @@ inline constexpr Field<SceneOptions> scene_option_fields[] = {
      .kind = FieldKind::choice,
      .doc = "X3D version: 3.3 (ISO 19774 joint names, l_ankle) or 4.0 (HAnim 2.0 names)",
      .choices = x3d_version_names},
+    {.name = "figure",
+     .attribute = "figure",
+     .member = member<&SceneOptions::figure>,
+     .kind = FieldKind::choice,
+     .doc = "the humanoid's figure: auto (skin in X3D and the X_ITE page, segments in VRML97 and the "
+            "X3DOM page, whose H-Anim cannot skin), skin (one mesh the joints bend), segments (rigid "
+            "rounded pieces) or skeleton (bones and joints)",
+     .choices = figure_names},
     {.name = "reduce_keys",
      .attribute = "reduceKeys",
      .member = member<&SceneOptions::reduce_keys>,

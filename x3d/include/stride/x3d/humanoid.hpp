@@ -1,6 +1,6 @@
 #pragma once
-// The H-Anim humanoid: a skeleton whose joint centres follow the Body's dimensions, with segments of simple
-// geometry and feature-point sites on the soles. Plain data built once by build_humanoid(); foot_points() is
+// The H-Anim humanoid: a skeleton whose joint centres follow the Body's dimensions, its figure (a skin or
+// shapes in the segments, figure.hpp) and feature-point sites on the soles. Plain data built once by build_humanoid(); foot_points() is
 // forward kinematics over it (the key reducer and the tests use it).
 //
 // Scene frame (X3D, Y up, m): the humanoid faces +Z, its left side toward +X; it stands with its soles on y =
@@ -43,6 +43,7 @@
 #include <vector>
 
 #include "stride/body.hpp"
+#include "stride/x3d/figure.hpp"
 #include "stride/x3d/shape.hpp"
 
 namespace stride::x3d {
@@ -105,6 +106,7 @@ struct HumanoidModel {
   std::array<std::size_t, joint_count> slot{};  // where each moving joint is in `joints`
   double hip_height = 0;                        // hip joint centres above the soles in the default pose, m
   std::array<glm::dvec3, 2> toe_tip{};          // the toe-tip sites (left, right), humanoid coordinates, m
+  SkinMesh skin;  // the skin (figure skin), else empty and the segments carry the figure's shapes
   const JointModel& joint(JointId id) const { return joints[slot[index(id)]]; }
 };
 
@@ -115,8 +117,9 @@ std::string toe_tip_site(Side side, NameSet names);
 // The heel site's name (both sets): "l_calcaneus_posterior_pt" / "r_...".
 std::string heel_site(Side side);
 
-// Builds the humanoid for a valid Body.
-HumanoidModel build_humanoid(const Body& body, NameSet names);
+// Builds the humanoid for a valid Body, with its figure (figure.hpp): a skin, or shapes in the segments
+// (rounded segments or a skeleton; automatic is taken as segments, the figure every format shows).
+HumanoidModel build_humanoid(const Body& body, NameSet names, Figure figure = Figure::segments);
 
 // A pose of the humanoid: the root's translation and each moving joint's rotation relative to its parent
 // (about its centre), scene frame. Joints that never turn keep the identity.

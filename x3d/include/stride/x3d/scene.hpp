@@ -43,6 +43,9 @@ std::optional<X3dVersion> x3d_version_from_string(std::string_view text);
 // What build_scene() is asked to make. Units are in the names; validate() states the ranges.
 struct SceneOptions {
   X3dVersion x3d_version = X3dVersion::v3_3;
+  // The humanoid's figure (figure.hpp). automatic: write_scene picks the best the format shows (skin in
+  // X3D and the X_ITE page, segments in VRML97 and the X3DOM page); build_scene takes it as skin.
+  Figure figure = Figure::automatic;
   bool reduce_keys = true;            // drop keys the browser's interpolation reproduces within the bounds
   double joint_tolerance_deg = 0.25;  // per joint angle, degrees, in (0, 10]
   double foot_tolerance_m = 0.002;    // at the feet (ankle, heel and toe), m, in (0, 0.1]
@@ -61,7 +64,7 @@ struct SceneOptions {
 };
 // The bounds key reduction works to, in the units it takes (radians, metres).
 ReductionBounds reduction_bounds(const SceneOptions& options);
-// Rules: the version is one of the enum's; the tolerances and the terrain width finite and in the ranges
+// Rules: the version and the figure are one of their enum's; the tolerances and the terrain width finite and in the ranges
 // above; the title and file name without control characters (the file name without '/'); the url as said. The first broken rule as an invalid_argument Error naming the
 // field ("joint_tolerance_deg").
 stride::Status validate(const SceneOptions& options);

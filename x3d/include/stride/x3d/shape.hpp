@@ -7,7 +7,8 @@
 //   cylinder   `radius`, `height`, standing along y before `axis` / `angle` turn it
 //   sphere     `radius`
 //   faces      an IndexedFaceSet: `points` with `index` (counter-clockwise seen from outside, -1 ends a face),
-//              two-sided
+//              two-sided unless `solid`; `normals` and `colours` one per point, or none (the browser makes
+//              the normals; `colour` colours every face)
 //   lines      polylines through `points`, unlit (its colour is emissive): `index` as for faces, or empty for
 //              one polyline through every point
 #include <glm/vec3.hpp>
@@ -25,7 +26,10 @@ struct Shape {
   double radius = 0.5, height = 1;  // m
   std::vector<glm::dvec3> points;   // m
   std::vector<int> index;
-  glm::dvec3 colour{0.8};  // diffuse (emissive for lines), 0..1
+  std::vector<glm::dvec3> normals;  // faces: one per point, or empty
+  std::vector<glm::dvec3> colours;  // faces: one per point (then `colour` is not used), or empty
+  bool solid = false;               // faces: drawn from outside only (closed surfaces)
+  glm::dvec3 colour{0.8};           // diffuse (emissive for lines), 0..1
   double transparency = 0;
 };
 
