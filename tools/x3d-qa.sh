@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The Web3D Consortium's X3D quality rules (../shared/x3d-qa/x3d-qa, X3D Schematron) over stride's scenes: the
-# X3D 3.3 and 4.0 output of every shipped world (worlds/*.xml), plain and with --markers --pelvis-path --url,
+# X3D 3.3 and 4.0 output of every shipped world (worlds/*.xml), plain and with --markers --pelvis-path --url
+# (the skin), the default world with the rigid figures (--figure segments, skeleton),
 # and two generated staircases; plus planted files that must be caught. One run of the rules over all files
 # (it takes 1.5 minutes or more and up to 4 GiB, whatever the number of files).
 #
@@ -43,8 +44,14 @@ make_files() {  # make_files DIR STRIDE
   done
   "$stride" stairs -o "$dir/scenes/stairs-up-down.url.x3d" --up-down --flights 2 --url "$url" >/dev/null
   "$stride" stairs -o "$dir/scenes/stairs-up-down.4.url.x3d" --up-down --flights 2 --x3d 4.0 --url "$url" >/dev/null
+  # The rigid figures too (the files above carry the skin).
+  for figure in segments skeleton; do
+    "$stride" walk worlds/default.xml -q -o "$dir/scenes/default.$figure.url.x3d" --figure "$figure" --url "$url"
+    "$stride" walk worlds/default.xml -q -o "$dir/scenes/default.4.$figure.url.x3d" --figure "$figure" --x3d 4.0 \
+      --url "$url"
+  done
   # Planted errors, each with the text its finding must contain (in planted/expect.txt).
-  local base="$dir/scenes/default.url.x3d" base4="$dir/scenes/default.4.url.x3d"
+  local base="$dir/scenes/default.url.x3d" base4="$dir/scenes/default.4.segments.url.x3d"
   sed 's/<HAnimHumanoid \(.*\)version="1.0"/<HAnimHumanoid \1version="2.0"/' "$base" > "$dir/planted/hanim2-in-x3d33.x3d"
   sed 's/name="l_forefoot_tip"/name="l_hand_tip"/' "$base" > "$dir/planted/tip-in-wrong-segment.x3d"
   sed '/<HAnimSegment DEF="hanim_pelvis"/{n;s/translation="[^"]*"/translation="9 9 9"/}' "$base4" \
