@@ -102,25 +102,31 @@ TEST(HumanGait, StairsWalkSoundlyAndTheForefootLandsFirstGoingDown) {
   }
 }
 
-// The issue's ranges for people on level ground (Winter 1991, Perry and Burnfield 2010, Moosabhoy and Gard
-// 2006), each measured as gait_measures.hpp says, and the per-frame checks.
-void expect_human_on_level_ground(const Walked& w) {
-  const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
-  SCOPED_TRACE(testing::describe(m));
-  ASSERT_GE(m.landings, 5);
+// The issue's knee, landing and swing ranges for people on level ground (Winter 1991, Perry and Burnfield
+// 2010, Moosabhoy and Gard 2006), each measured as gait_measures.hpp says: what every level human step keeps,
+// whatever its length.
+void expect_human_knees_landing_and_swing(const testing::GaitMeasures& m) {
   EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
   EXPECT_LE(m.stance_knee_peak.hi, 20 * degrees);
-  EXPECT_LE(m.mid_stance_knee.hi, m.stance_knee_peak.lo - 5 * degrees) << "extends toward mid-stance";
   EXPECT_GE(m.swing_knee_peak.lo, 60 * degrees);
   EXPECT_LE(m.swing_knee_peak.hi, 70 * degrees);
-  EXPECT_GE(m.pelvis_excursion, 0.02);
-  EXPECT_LE(m.pelvis_excursion, 0.05);
   EXPECT_EQ(m.heel_first, m.landings);
   EXPECT_GE(m.contact_pitch.lo, 5 * degrees);
   EXPECT_LE(m.contact_pitch.hi, 10 * degrees);
   EXPECT_GE(m.toe_clearance.lo, 0.010);
   EXPECT_LE(m.toe_clearance.hi, 0.020);
   EXPECT_LE(m.drag, 0.002);
+}
+
+// All of the issue's level-ground ranges at the preferred step, and the per-frame checks.
+void expect_human_on_level_ground(const Walked& w) {
+  const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+  SCOPED_TRACE(testing::describe(m));
+  ASSERT_GE(m.landings, 5);
+  expect_human_knees_landing_and_swing(m);
+  EXPECT_LE(m.mid_stance_knee.hi, m.stance_knee_peak.lo - 5 * degrees) << "extends toward mid-stance";
+  EXPECT_GE(m.pelvis_excursion, 0.02);
+  EXPECT_LE(m.pelvis_excursion, 0.05);
   EXPECT_EQ(m.toe_last, m.toe_offs) << "the foot leaves the ground toe tip last";
   EXPECT_GT(m.heel_rise_samples, 10 * m.toe_offs) << "the heel rises about the ball";
   EXPECT_EQ(m.toes_lifted_in_heel_rise, 0) << "with the toes flat";
@@ -156,16 +162,7 @@ TEST(HumanGait, LevelGroundKeepsTheHumanAmplitudesFromShortToLongSteps) {
     std::printf("[ measures ] human %.2f m steps: %s\n", step, testing::describe(m).c_str());
     SCOPED_TRACE(testing::describe(m));
     ASSERT_GE(m.landings, 5);
-    EXPECT_GE(m.stance_knee_peak.lo, 15 * degrees);
-    EXPECT_LE(m.stance_knee_peak.hi, 20 * degrees);
-    EXPECT_GE(m.swing_knee_peak.lo, 60 * degrees);
-    EXPECT_LE(m.swing_knee_peak.hi, 70 * degrees);
-    EXPECT_EQ(m.heel_first, m.landings);
-    EXPECT_GE(m.contact_pitch.lo, 5 * degrees);
-    EXPECT_LE(m.contact_pitch.hi, 10 * degrees);
-    EXPECT_GE(m.toe_clearance.lo, 0.010);
-    EXPECT_LE(m.toe_clearance.hi, 0.020);
-    EXPECT_LE(m.drag, 0.002);
+    expect_human_knees_landing_and_swing(m);
     EXPECT_GE(m.pelvis_excursion, 0.02);
     EXPECT_TRUE(testing::check_walk(w.terrain, w.motion).empty())
         << testing::join(testing::check_walk(w.terrain, w.motion));
@@ -175,9 +172,9 @@ TEST(HumanGait, LevelGroundKeepsTheHumanAmplitudesFromShortToLongSteps) {
 // Speed (issue 11 item 3): with the step length following the speed (stepLength auto: body.hpp,
 // preferred_step_length), the walk's measured speed (gait_measures.hpp: the hip midpoint's x travel over the
 // steady part, from the third landing to the third last, divided by the time between them) within 3 % of the
-// speed asked. Checked for the paper gait; the human gait's line is printed only: at 1.3 m/s its swing turns
-// knee and ankle at the joint-speed limit (1.20 m/s), and at the 0.59 m and 0.80 m steps of 1.0 and 1.6 m/s
-// its amplitudes fall to a quarter and to none (README, state of the engine).
+// speed asked. Checked for the paper gait; the human gait's line is printed only: its swing knee folds at the
+// joint-speed limit after toe-off, so it walks 0.95 / 1.20 / 1.33 m/s for 1.0 / 1.3 / 1.6 (README, state of
+// the engine).
 TEST(HumanGait, MeasuredSpeedIsTheSpeedAsked) {
   for (Gait gait : {Gait::human, Gait::paper}) {
     for (double speed : {1.0, 1.3, 1.6}) {
