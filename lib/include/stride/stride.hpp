@@ -6,6 +6,7 @@
 #include "stride/leg_ik.hpp"
 #include "stride/motion.hpp"
 #include "stride/path.hpp"
+#include "stride/path_terrain.hpp"
 #include "stride/planner.hpp"
 #include "stride/result.hpp"
 #include "stride/skeleton.hpp"
