@@ -85,6 +85,13 @@ TEST(SceneTree, X3domVariantHasNoHAnimNodeAndKeepsEveryName) {
     found_root = true;
   }
   EXPECT_TRUE(found_root);
+  // Lit as the other players light it: X3DOM's gamma decoding of colours is off (its default washes the scene
+  // out; tools/render-browsers.sh shows the three players side by side).
+  ASSERT_FALSE(page.nodes.empty());
+  EXPECT_EQ(page.nodes.front().type, "Environment");
+  ASSERT_NE(page.nodes.front().field("gammaCorrectionDefault"), nullptr);
+  EXPECT_EQ(std::get<std::string>(page.nodes.front().field("gammaCorrectionDefault")->value), "none");
+  for (const Node& n : x3d.nodes) EXPECT_NE(n.type, "Environment") << "X3DOM's node only in the X3DOM page";
 }
 
 TEST(SceneTree, Vrml97VariantUsesTheHAnim11Protos) {

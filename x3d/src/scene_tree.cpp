@@ -408,6 +408,12 @@ Document for_x3dom(Document doc) {
     });
     node = std::move(group);
   }
+  // X3DOM decodes every colour as sRGB, lights in linear space and encodes the result again by default
+  // (gammaCorrectionDefault "linear"), which washes the scene out next to view3dscene and X_ITE, which light
+  // the encoded colours as X3D's Phong lighting model says. Its own Environment node turns that off.
+  Node environment("Environment");
+  environment.set("gammaCorrectionDefault", std::string("none"));
+  doc.nodes.insert(doc.nodes.begin(), std::move(environment));
   return doc;
 }
 
