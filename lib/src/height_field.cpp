@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/geometric.hpp>
 #include <numbers>
 #include <optional>
 #include <string>
 
+#include "message_number.hpp"
+
 namespace stride {
 
 namespace {
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
+std::string number(double v) { return message_number(v); }
 
 Error grid_error(const std::string& field, std::string message) {
   return Error::invalid_argument("height field: " + field, std::move(message));

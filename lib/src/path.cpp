@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
 
+#include "message_number.hpp"
 #include "stride/terrain.hpp"
 
 namespace stride {
@@ -18,11 +18,7 @@ namespace {
 glm::dvec2 direction(double heading) { return {std::cos(heading), std::sin(heading)}; }
 double cross(glm::dvec2 a, glm::dvec2 b) { return a.x * b.y - a.y * b.x; }
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", v);
-  return text;
-}
+std::string number(double v) { return message_number(v); }
 
 std::string point_field(std::size_t index) { return "path point " + std::to_string(index + 1); }
 

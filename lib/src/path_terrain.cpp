@@ -2,21 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <glm/geometric.hpp>
 #include <limits>
 #include <string>
 #include <vector>
 
+#include "message_number.hpp"
+
 namespace stride {
 
 namespace {
 
-std::string number(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", v);
-  return text;
-}
+std::string number(double v) { return message_number(v, 3); }  // lengths along the path, to the mm
 
 // Where the path turns: an arc, or a sharp corner (from == to) where two straight pieces meet at an angle.
 struct Turn {
