@@ -25,7 +25,10 @@ PathWalk walk_world(const std::string& name) {
   auto loaded = read_world_file((testing::source_dir() / "worlds" / (name + ".xml")).string());
   if (!loaded) throw std::runtime_error(loaded.error().message);
   const World& w = loaded->world();
-  auto motion = walk_route(loaded->terrain(), w.body, w.planner, w.route, w.inputs, w.walk);
+  // As `stride walk` plans it (walk_world, tools/src/common.cpp): steps held to the turning limit on arcs.
+  Route route = w.route;
+  if (loaded->path_terrain()) route.step_limits = turning_step_limits(loaded->path_terrain()->path());
+  auto motion = walk_route(loaded->terrain(), w.body, w.planner, route, w.inputs, w.walk);
   if (!motion) throw std::runtime_error(motion.error().message);
   return {std::move(loaded).value(), std::move(motion).value()};
 }

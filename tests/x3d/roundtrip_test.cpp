@@ -37,6 +37,14 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
+// The route `stride walk` plans a world on (walk_world, tools/src/common.cpp): on a path, with the turning
+// limits of its arcs (turning_step_limits).
+Route planned_route(const LoadedWorld& loaded) {
+  Route route = loaded.world().route;
+  if (loaded.path_terrain()) route.step_limits = turning_step_limits(loaded.path_terrain()->path());
+  return route;
+}
+
 struct Vec {
   double x = 0, y = 0, z = 0;
 };
@@ -607,7 +615,8 @@ TEST(RoundTripWorlds, FeetMatchTheEngineOnEveryShippedWorldAndGeneratedStairsInB
       WalkOptions walk = wf.walk;
       walk.gait = gait;
       walk.fps = fps;
-      auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, walk);
+      auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, planned_route(*world.loaded),
+                               wf.inputs, walk);
       ASSERT_TRUE(motion) << motion.error().message;
       const testing::Walk w{world.name, world.loaded->terrain(), std::move(*motion),
                             world.loaded->path_terrain()};
@@ -800,7 +809,8 @@ TEST(RoundTripPaths, WalksAlongEveryShippedPathHoldTheirChecksInTheFile) {
     SCOPED_TRACE(world.name);
     ++paths;
     const World& wf = world.loaded->world();
-    auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, wf.walk);
+    auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, planned_route(*world.loaded),
+                             wf.inputs, wf.walk);
     ASSERT_TRUE(motion) << motion.error().message;
     // The goal is the path's last point: the planner's last foothold reaches it.
     EXPECT_GE(motion->footsteps.back().hold.x, wf.route.to - wf.planner.resolution / 2);
@@ -982,7 +992,8 @@ void walk_random_paths(int count, const std::function<void(const RandomPathWalk&
     ASSERT_TRUE(loaded->path_terrain());
     EXPECT_NEAR(loaded->path_terrain()->path().length(), drawn.length, 1e-6);
     const World& wf = loaded->world();
-    auto motion = walk_route(loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, wf.walk);
+    auto motion =
+        walk_route(loaded->terrain(), wf.body, wf.planner, planned_route(*loaded), wf.inputs, wf.walk);
     ASSERT_TRUE(motion) << motion.error().message;
     EXPECT_GE(motion->footsteps.back().hold.x, wf.route.to - wf.planner.resolution / 2);
     const testing::Walk w{"random-path", loaded->terrain(), std::move(*motion), loaded->path_terrain()};
@@ -1000,11 +1011,13 @@ void walk_random_paths(int count, const std::function<void(const RandomPathWalk&
   }
 }
 
-// 200 random paths (18 s in the release build on two cores at load 3; excluded from tools/sanitize.sh).
-// Asserted as on the shipped worlds (expect_path_checks) but for the two rules the walks do not hold yet, which
-// the disabled test below holds to the issue's numbers: the near-surface move is measured and printed, not
-// asserted; and a foot's heading is held to what plane_walk.hpp promises, the path's turn over two of the
-// walk's longest steps, 2 L / r (plus 0.5 degrees for the file's keys), not to max_turn_per_step.
+// 200 random paths (18 s in the release build on two cores at load 3; excluded from tools/sanitize.sh), walked
+// as `stride walk` walks them (planned_route: steps on the arcs held to the turning limit). Asserted as on the
+// shipped worlds (expect_path_checks) but for the rule the walks do not hold yet, which the disabled test below
+// holds to the issue's number: the near-surface move is measured and printed, not asserted. A foot's heading
+// turns by at most max_turn_per_step from one foothold to its next (issue 14 item 7), and by at most what
+// plane_walk.hpp promises, the path's turn over two of the walk's longest steps, 2 L / r (plus 0.5 degrees
+// for the file's keys).
 TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
   PathWalkChecks worst;
   double worst_heading_over_bound = -1e9, worst_move_over_straight = 0;
@@ -1020,6 +1033,7 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
     EXPECT_LE(c.goal_miss, 0.05) << "the walk ends away from the path's last point";
     const double heading_bound = 2 * walk.longest_step / walk.radius + 0.5 * degrees;
     EXPECT_LE(c.heading_turn, heading_bound) << "a foot turned more than the path between its footholds";
+    EXPECT_LE(c.heading_turn, max_turn_per_step) << "a foot turned more than the turning limit";
     worst.deepest = std::max(worst.deepest, c.deepest);
     worst.slide = std::max(worst.slide, c.slide);
     worst.near_surface_move = std::max(worst.near_surface_move, c.near_surface_move);
@@ -1050,13 +1064,11 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
 //   lift-off and landing by stairs and blocks), and the laying onto the path, which adds up to 1.17 mm (path
 //   7: 0.08 mm walked straight, 0.75 mm in the file; corner.xml 1.57 mm on level ground), probably the swing
 //   foot's map turning its heading with sigma while its toe is still within 1 mm of the ground;
-// - no foot turning more than max_turn_per_step from one foothold to its next: path 165 fails (40.4 degrees at
-//   radius 1.87 m, min_corner_radius of the 0.65 m preferred step rounded up to 1 cm): the planner makes a
-//   step of about 0.66 m there, longer than the step min_corner_radius assumes.
-TEST(RoundTripPaths, DISABLED_TwoHundredSeededRandomPathsHoldTheIssuesNearSurfaceAndTurningRules) {
+// (The turning limit, which path 165 broke with 40.4 degrees at radius 1.87 m by a 0.66 m step, is held since
+// the planner takes the turning_step_limits: asserted in the test above.)
+TEST(RoundTripPaths, DISABLED_TwoHundredSeededRandomPathsHoldTheIssuesNearSurfaceRule) {
   walk_random_paths(200, [&](const RandomPathWalk& walk) {
     EXPECT_LE(walk.file.near_surface_move, 0.002) << "a sole point within 1 mm of the terrain moved 2 mm";
-    EXPECT_LE(walk.file.heading_turn, max_turn_per_step) << "a foot turned more than the limit";
   });
 }
 
@@ -1268,7 +1280,8 @@ TEST(RoundTripSmoothness, HumanJointAccelerationsInTheFileStayWithinWhatTheGaitR
     if (world.name.starts_with("generated")) continue;  // the 17/29 stairs above instead
     ASSERT_TRUE(world.loaded) << world.name;
     const World& wf = world.loaded->world();
-    auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, wf.route, wf.inputs, wf.walk);
+    auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, planned_route(*world.loaded),
+                             wf.inputs, wf.walk);
     ASSERT_TRUE(motion) << world.name << ": " << motion.error().message;
     walks.push_back({world.name, world.loaded->terrain(), std::move(*motion)});
   }

@@ -214,9 +214,11 @@ std::optional<LoadedWorld> open_world(const std::string& path, int& exit_code) {
 
 std::optional<TimedWalk> walk_world(const LoadedWorld& loaded, int& exit_code) {
   const World& world = loaded.world();
+  // On a path the steps are held to the turning limit where it turns (turning_step_limits).
+  Route route = world.route;
+  if (loaded.path_terrain()) route.step_limits = turning_step_limits(loaded.path_terrain()->path());
   const auto start = std::chrono::steady_clock::now();
-  auto motion =
-      walk_route(loaded.terrain(), world.body, world.planner, world.route, world.inputs, world.walk);
+  auto motion = walk_route(loaded.terrain(), world.body, world.planner, route, world.inputs, world.walk);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!motion) {
     const Error& e = motion.error();

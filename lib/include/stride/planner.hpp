@@ -46,6 +46,12 @@
 //     placed within a grid cell where it fits, see Candidates). Where on the tread it stands follows from
 //     the candidate order (closest to the preferred length): going up mostly nearer the next riser than the
 //     nose, not always (README, Footstep planner, has the measurement); there is no placement rule yet.
+//   Step limits (Route::step_limits; both searches).  A candidate step with any part inside a limit's (from,
+//     to) longer than its `longest` (by more than 1e-9 m) is not taken, as if it were infeasible: the limits
+//     shorten the steps where a path turns (turning_step_limits). The paper planner's target and order are
+//     unchanged (so it takes the candidate nearest the target that the limits allow); the optimal planner's
+//     estimate stays a lower bound (shorter steps only cost more), so it still finds a way wherever the
+//     candidates within the limits hold one and names the furthest foothold it reached otherwise.
 //   Goal tolerance.  The goal is reached by the first foothold with x >= goal - resolution / 2 (the goal
 //     rounded to the grid, or anywhere beyond it when no foot can stand there). A route whose start already
 //     reaches the goal has no steps.
@@ -80,10 +86,12 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "stride/body.hpp"
 #include "stride/motion.hpp"
+#include "stride/path.hpp"
 #include "stride/result.hpp"
 #include "stride/step.hpp"
 #include "stride/terrain.hpp"
@@ -126,13 +134,38 @@ struct PlannerSettings {
   bool operator==(const PlannerSettings&) const = default;
 };
 
+// The longest step allowed on part of a route: a step with any part inside (from, to) (route x, m; on a path
+// its arc length) is at most `longest` m long. Made by turning_step_limits for the arcs of a path.
+struct StepLengthLimit {
+  double from = 0, to = 0;  // route x, m
+  double longest = 0;       // m
+  bool operator==(const StepLengthLimit&) const = default;
+};
+
 // Where the walk starts (both feet standing, ankle x) and where it should end (ankle x of the last foothold
-// at or beyond `to`, within the planner's tolerance), engine frame, m.
+// at or beyond `to`, within the planner's tolerance), engine frame, m; and where steps must be shorter than the
+// candidates allow (none: nowhere). Both searches take only steps within every limit they touch.
 struct Route {
+  Route() = default;
+  Route(double from_x, double to_x, std::vector<StepLengthLimit> limits = {})
+      : from(from_x), to(to_x), step_limits(std::move(limits)) {}
   double from = 0;
   double to = 0;
+  std::vector<StepLengthLimit> step_limits;  // in order of x, not overlapping
   bool operator==(const Route&) const = default;
 };
+
+// The step limits that keep a walk along `path` within the turning limit (plane_walk.hpp, max_turn_per_step):
+// a foot's heading turns from one foothold to its next by the path's heading change over those two steps, so
+// each step may turn it by at most half the limit: on an arc of radius r a step touching it is at most r *
+// max_turn_per_step / 2 long (0.65 m at min_corner_radius(0.65)). A step that touches several arcs is held to
+// the shortest of their limits, so its turn stays within half the limit whatever part of it lies on each. One
+// limit per arc of the path, over the arc's arc lengths; none for straight pieces (or a sharp corner, whose
+// heading jump no step length can bound).
+std::vector<StepLengthLimit> turning_step_limits(const GroundPath& path);
+
+// Whether a step from route x `from_x` to `to_x` keeps every limit it touches (limits as in Route).
+bool within_step_limits(const std::vector<StepLengthLimit>& limits, double from_x, double to_x);
 
 // A user's command while walking: from the first step that starts at or after `at` (s), the named values
 // change.
@@ -157,7 +190,9 @@ struct Plan {
 // Rules: settings: the ranges of planner_fields and cost_weight_fields (stride/fields.hpp: search one of
 // Search's values, lookahead 0..6, stair_stride 1 or 2, resolution in [0.005, 0.2] m, every weight finite
 // and >= 0, node_budget >= 1, time_budget in (0, 3600] s); the first broken one, naming the field
-// ("resolution", "weights.climb"). route: both ends finite and within max_terrain_extent ("route.from").
+// ("resolution", "weights.climb"). route: both ends finite and within max_terrain_extent ("route.from");
+// each step limit's ends finite with from <= to, its longest finite and > 0, each limit after the one before
+// it (from >= the previous to) ("route.step_limits").
 // A broken rule is ErrorKind::invalid_argument.
 Status validate(const PlannerSettings& settings);
 Status validate(const Route& route);

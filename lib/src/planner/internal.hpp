@@ -51,9 +51,11 @@ class PaperSearch {
  public:
   // The first step of the first feasible plan of `lookahead` steps (or fewer, reaching the goal) from grid
   // point `from` (reached from `previous`, -1 at the start), or an Error (no_plan) when there is none or the
-  // budget ran out. Strict first, then among all candidates (planner.hpp: Stairs and gradual steps).
-  Result<std::int64_t> next(StepCache& cache, const PlannerSettings& settings, int lookahead,
-                            std::int64_t from, std::int64_t previous, double goal, Budget& budget);
+  // budget ran out. Strict first, then among all candidates (planner.hpp: Stairs and gradual steps). Only
+  // steps within `limits` are taken (planner.hpp: Step limits).
+  Result<std::int64_t> next(StepCache& cache, const PlannerSettings& settings,
+                            const std::vector<StepLengthLimit>& limits, int lookahead, std::int64_t from,
+                            std::int64_t previous, double goal, Budget& budget);
   void forget() {
     dead_.clear();
     alive_.clear();
@@ -72,6 +74,7 @@ class PaperSearch {
   bool search(std::int64_t k, std::int64_t previous_level, int remaining, bool strict, std::int64_t* first);
   StepCache* cache_ = nullptr;
   const PlannerSettings* settings_ = nullptr;
+  const std::vector<StepLengthLimit>* limits_ = nullptr;
   Budget* budget_ = nullptr;
   double goal_ = 0;
   LengthRange lengths_;
@@ -80,11 +83,11 @@ class PaperSearch {
 };
 
 // The least-cost sequence of grid points from `from` to the goal (including `from`), or an Error (no_plan)
-// naming the furthest reachable foothold.
+// naming the furthest reachable foothold. Only steps within `limits` are taken (planner.hpp: Step limits).
 // `previous`: the grid point before `from` (-1: none).
 Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSettings& settings,
-                                               std::int64_t from, std::int64_t previous, double goal,
-                                               Budget& budget);
+                                               const std::vector<StepLengthLimit>& limits, std::int64_t from,
+                                               std::int64_t previous, double goal, Budget& budget);
 
 // The planner behind plan_route and LiveWalker: stands at a grid point, chooses the next.
 class RoutePlanner {
@@ -113,6 +116,7 @@ class RoutePlanner {
   Body body_;
   PlannerSettings settings_;
   double goal_;
+  std::vector<StepLengthLimit> step_limits_;
   std::unique_ptr<StepCache> own_cache_;
   StepCache* cache_;
   std::int64_t current_ = 0;

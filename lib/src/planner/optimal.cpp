@@ -66,8 +66,8 @@ Error no_way(const Budget& budget, double goal, double x_far) {
 }  // namespace
 
 Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSettings& settings,
-                                               std::int64_t from, std::int64_t previous, double goal,
-                                               Budget& budget) {
+                                               const std::vector<StepLengthLimit>& limits, std::int64_t from,
+                                               std::int64_t previous, double goal, Budget& budget) {
   const Body& body = cache.body();
   const double res = cache.resolution();
   const LengthRange lengths = candidate_lengths(body, res);
@@ -121,7 +121,7 @@ Result<std::vector<std::int64_t>> optimal_path(StepCache& cache, const PlannerSe
       if (c > last) break;
       if (closed[slot(c)]) continue;
       const std::optional<Foothold> there = cache.foothold(c);
-      if (!there) continue;
+      if (!there || !within_step_limits(limits, here->x, there->x)) continue;
       const double g = e.g + step_cost(settings.weights, body, *here, *there) +
                        transition_cost(settings.weights, settings.stair_stride, cache.risers(e.node, c),
                                        there->x - here->x, led_here) +

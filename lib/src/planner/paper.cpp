@@ -49,6 +49,7 @@ void PaperSearch::order_candidates(std::vector<Candidate>& out, std::int64_t k, 
   for (std::int64_t l : lengths) {
     const std::int64_t c = k + l;
     if (!cache_->foothold(c)) continue;
+    if (!within_step_limits(*limits_, cache_->foothold(k)->x, cache_->foothold(c)->x)) continue;
     const int risers = cache_->risers(k, c);
     const int off_stride = risers > 0 ? std::abs(risers - settings_->stair_stride) : 0;
     const bool abrupt = risers == 0 && breaks_length_rule(k, previous_level, c);
@@ -100,11 +101,13 @@ bool PaperSearch::search(std::int64_t k, std::int64_t previous_level, int remain
   return false;
 }
 
-Result<std::int64_t> PaperSearch::next(StepCache& cache, const PlannerSettings& settings, int lookahead,
+Result<std::int64_t> PaperSearch::next(StepCache& cache, const PlannerSettings& settings,
+                                       const std::vector<StepLengthLimit>& limits, int lookahead,
                                        std::int64_t from, std::int64_t previous, double goal,
                                        Budget& budget) {
   cache_ = &cache;
   settings_ = &settings;
+  limits_ = &limits;
   budget_ = &budget;
   goal_ = goal;
   lengths_ = candidate_lengths(cache.body(), cache.resolution());

@@ -16,13 +16,19 @@ RoutePlanner::RoutePlanner(const Terrain& terrain, const Body& body, const Plann
       body_(body),
       settings_(settings),
       goal_(route.to),
+      step_limits_(route.step_limits),
       own_cache_(std::make_unique<StepCache>(terrain, body, route.from, settings.resolution,
                                              settings.reuse_feasibility)),
       cache_(own_cache_.get()) {}
 
 RoutePlanner::RoutePlanner(const Terrain& terrain, const Body& body, const PlannerSettings& settings,
                            const Route& route, StepCache& shared)
-    : terrain_(&terrain), body_(body), settings_(settings), goal_(route.to), cache_(&shared) {
+    : terrain_(&terrain),
+      body_(body),
+      settings_(settings),
+      goal_(route.to),
+      step_limits_(route.step_limits),
+      cache_(&shared) {
   cache_->rebind(body);
 }
 
@@ -52,14 +58,14 @@ Result<std::int64_t> RoutePlanner::next(PlanStats& stats) {
     stats.feasibility_checks += cache_->syntheses() - checks_before;
   };
   if (settings_.search == Search::paper) {
-    Result<std::int64_t> k =
-        paper_.next(*cache_, settings_, lookahead_for_current(), current_, previous_, goal_, budget);
+    Result<std::int64_t> k = paper_.next(*cache_, settings_, step_limits_, lookahead_for_current(), current_,
+                                         previous_, goal_, budget);
     account();
     return k;
   }
   if (path_.empty() || path_position_ >= path_.size() || path_[path_position_] != current_) {
     Result<std::vector<std::int64_t>> path =
-        optimal_path(*cache_, settings_, current_, previous_, goal_, budget);
+        optimal_path(*cache_, settings_, step_limits_, current_, previous_, goal_, budget);
     account();
     if (!path) return path.error();
     path_ = std::move(path).value();

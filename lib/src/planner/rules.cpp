@@ -2,10 +2,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
+#include <vector>
 
 #include "internal.hpp"
 #include "stride/fields.hpp"
+#include "stride/plane_walk.hpp"
 #include "stride/planner.hpp"
 
 namespace stride {
@@ -45,7 +48,40 @@ Status validate(const Route& route) {
       return invalid("route ends must be finite and within the terrain limits", name);
     }
   }
+  double previous_to = -std::numeric_limits<double>::infinity();
+  for (const StepLengthLimit& limit : route.step_limits) {
+    const bool ends_ok = std::isfinite(limit.from) && std::isfinite(limit.to) && limit.from <= limit.to;
+    if (!ends_ok || !std::isfinite(limit.longest) || !(limit.longest > 0) || limit.from < previous_to) {
+      return invalid(
+          "route step limits must have finite ends in order (from <= to, each after the one before) and a "
+          "longest step that is finite and > 0",
+          "route.step_limits");
+    }
+    previous_to = limit.to;
+  }
   return Ok{};
+}
+
+std::vector<StepLengthLimit> turning_step_limits(const GroundPath& path) {
+  std::vector<StepLengthLimit> limits;
+  for (const PathPiece& piece : path.pieces()) {
+    if (piece.curvature == 0) continue;
+    const double radius = 1 / std::abs(piece.curvature);
+    limits.push_back({piece.s0, piece.s0 + piece.length, radius * max_turn_per_step / 2});
+  }
+  return limits;
+}
+
+bool within_step_limits(const std::vector<StepLengthLimit>& limits, double from_x, double to_x) {
+  const double length = to_x - from_x;
+  // The first limit ending after from_x (the limits are in order and do not overlap), then those that start
+  // before to_x: the ones the step touches.
+  auto it = std::upper_bound(limits.begin(), limits.end(), from_x,
+                             [](double x, const StepLengthLimit& l) { return x < l.to; });
+  for (; it != limits.end() && it->from < to_x; ++it) {
+    if (length > it->longest + 1e-9) return false;
+  }
+  return true;
 }
 
 StepRange step_range(const Body& body) {
