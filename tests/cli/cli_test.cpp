@@ -15,9 +15,11 @@
 #include <iostream>
 #include <regex>
 #include <sstream>
+#include <vector>
 
 #include "../x3d/xml_support.hpp"
 #include "cli_support.hpp"
+#include "stride/plane_walk.hpp"
 #include "stride/world/world.hpp"
 
 namespace {
@@ -279,6 +281,48 @@ INSTANTIATE_TEST_SUITE_P(Worlds, ShippedWorld,
                            }
                            return name;
                          });
+
+// All footholds' x in `stride plan --json` output, in order.
+std::vector<double> foothold_xs(const std::string& json) {
+  static const std::regex x_field("\"x\": (-?[0-9.eE+-]+)");
+  std::vector<double> xs;
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), x_field); it != std::sregex_iterator(); ++it)
+    xs.push_back(std::stod((*it)[1]));
+  return xs;
+}
+
+// `stride plan` on the shipped path worlds, both searches: every step with a part on an arc of the path is at
+// most r max_turn_per_step / 2 long (issue 14's turning limit: a foot's heading turns at most 40 degrees from
+// one foothold to its next). Without the limits the optimal search steps 0.72 m on corner.xml's arc of radius
+// 2 m and 0.74 m on the staircases' (longest allowed 0.698 m); the paper search keeps within them anyway.
+TEST(Plan, PathWorldsKeepTheirStepsOnArcsWithinTheTurningLimit) {
+  const fs::path dir = fresh_dir("turning");
+  for (const std::string name : {"corner", "l-staircase", "u-staircase"}) {
+    const fs::path world = worlds_dir / (name + ".xml");
+    auto loaded = stride::read_world_file(world.string());
+    ASSERT_TRUE(loaded.ok()) << name;
+    ASSERT_TRUE(loaded->path_terrain()) << name;
+    const stride::GroundPath& path = loaded->path_terrain()->path();
+    for (const std::string search : {"paper", "optimal"}) {
+      SCOPED_TRACE(name + " " + search);
+      Outcome run = stride("plan --json --search " + search + " " + quote(world.string()), dir);
+      ASSERT_EQ(run.code, 0) << run.err;
+      const std::vector<double> xs = foothold_xs(run.out);
+      ASSERT_GE(xs.size(), 6u);
+      int on_arcs = 0;
+      for (std::size_t i = 1; i < xs.size(); ++i) {
+        for (const stride::PathPiece& piece : path.pieces()) {
+          if (piece.curvature == 0 || xs[i] <= piece.s0 || xs[i - 1] >= piece.s0 + piece.length) continue;
+          ++on_arcs;
+          EXPECT_LE(xs[i] - xs[i - 1], stride::max_turn_per_step / 2 / std::abs(piece.curvature) + 1e-9)
+              << "the step from " << xs[i - 1] << " to " << xs[i] << " m on an arc of radius "
+              << 1 / std::abs(piece.curvature) << " m";
+        }
+      }
+      EXPECT_GE(on_arcs, 2) << "steps on the arcs";
+    }
+  }
+}
 
 TEST(Walk, OverridesAndFormats) {
   const fs::path world = worlds_dir / "flat.xml";
