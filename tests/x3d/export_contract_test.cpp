@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -179,6 +180,28 @@ TEST(ExportContract, FormatNumberMatchesPrintf) {
   }
   for (double v : {0.5, 1.5, 2.5, -0.5, 0.125, 1e12, -3e15, 2147.4836475, 0.0})
     for (int d = 0; d <= 9; ++d) EXPECT_EQ(x3d::format_number(v, d), printf_text(v, d)) << v << " at " << d;
+  // Where the text's length changes: at and beside every power of ten (a digit more or less, "0.0001" with
+  // its leading zeros, 9.9999996 rounding up to "10"), from 1e-10 to past the fast path's 2^31 at each number
+  // of decimals, both signs; and every integer magnitude's digit count at 0 to 9 decimals.
+  for (int e = -10; e <= 10; ++e) {
+    const double power = std::pow(10.0, e);
+    for (int d = 0; d <= 9; ++d) {
+      const double half_unit = 0.5 * std::pow(10.0, -d);
+      for (double v : {power, std::nextafter(power, 0.0), std::nextafter(power, 1e300), power - half_unit,
+                       power - 0.6 * half_unit, power - 0.4 * half_unit, power + half_unit, 9 * power,
+                       9.5 * power, 2147483647 * std::pow(10.0, -d), 2147483648 * std::pow(10.0, -d)}) {
+        ASSERT_EQ(x3d::format_number(v, d), printf_text(v, d)) << v << " at " << d << " decimals";
+        ASSERT_EQ(x3d::format_number(-v, d), printf_text(-v, d)) << -v << " at " << d << " decimals";
+      }
+    }
+  }
+  std::uniform_int_distribution<std::int64_t> digits_of(0, 2147483647);
+  for (int i = 0; i < 100000; ++i) {
+    const int d = i % 10;
+    const std::int64_t magnitude = digits_of(random) >> (i % 31);  // every digit count about as often
+    const double value = static_cast<double>(magnitude) * std::pow(10.0, -d) * (i % 2 ? -1 : 1);
+    ASSERT_EQ(x3d::format_number(value, d), printf_text(value, d)) << value << " at " << d << " decimals";
+  }
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -69,32 +70,75 @@ char* put_integer_backwards(char* end, std::uint32_t magnitude) {
   return end;
 }
 
-// The longest text put_fixed writes: a sign, ten digits, a point and a leading zero; it needs room for
-// fixed_room bytes (it copies its text from a buffer in one piece of that size).
-constexpr std::size_t longest_fixed = 13, fixed_room = 16;
-static_assert(longest_fixed <= fixed_room);
+// Decimal digits of `magnitude` (1 for 0), with no loop: the bit length times log10(2) (1233 / 4096) is the
+// digit count or one less, and one comparison tells which.
+int digit_count(std::uint32_t magnitude) {
+  const int bits = 32 - std::countl_zero(magnitude | 1u);
+  const int guess = (bits * 1233) >> 12;
+  return guess + (magnitude >= powers_of_ten[static_cast<std::size_t>(guess)] ? 1 : 0);
+}
 
-// Writes magnitude / 10^places with `places` decimals (`magnitude` > 0, places <= 9, no trailing zero in the
-// decimals) at `at`, with a minus sign when `negative`; returns the end.
-char* put_fixed(char* at, bool negative, std::uint32_t magnitude, int places) {
-  char text[2 * fixed_room]{};  // digits written backwards to text + fixed_room, then copied
-  char* p = text + fixed_room;
-  int left = places;
-  for (; left >= 2; left -= 2) {
-    p -= 2;
-    std::memcpy(p, digit_pairs + 2 * (magnitude % 100), 2);
-    magnitude /= 100;
+// Writes the `Count` (<= 9) lowest decimal digits of `x` at `at`, two at a time, each pair taken from `x` by
+// its own division (by a constant: a multiplication), so that they are worked out side by side rather than
+// one after the other as dividing by 100 again and again does.
+template <int Count>
+void put_low_digits(char* at, std::uint32_t x) {
+  if constexpr (Count >= 2) {
+    constexpr std::uint32_t below = powers_of_ten[Count - 2];
+    std::memcpy(at, digit_pairs + 2 * ((x / below) % 100), 2);
+    put_low_digits<Count - 2>(at + 2, x);
+  } else if constexpr (Count == 1) {
+    *at = static_cast<char>('0' + x % 10);
   }
-  if (left == 1) {
-    *--p = static_cast<char>('0' + magnitude % 10);
-    magnitude /= 10;
+}
+
+// The most put_decimals writes at `at` (its text and the trailing zeros it writes over later): a sign and ten
+// digits, or a sign, "0." and eight decimals.
+constexpr std::size_t fixed_room = 16;
+
+// Writes format_number's text of `value` at `at` with `Decimals` decimals (0 to 8), room for fixed_room
+// bytes, and returns the end; nullptr when printf must write it. The value times 10^Decimals in a double is
+// within half an ulp (under 2.4e-7 below 2^31) of the exact product, so away from a tie (a fraction of .5 +-
+// 1e-6) it rounds to the integer printf's exact decimal rounding gives. Ties, large numbers and NaN take
+// printf.
+template <int Decimals>
+char* put_decimals(char* at, double value) {
+  static_assert(Decimals >= 0 && Decimals <= 8);
+  constexpr std::uint32_t unit = powers_of_ten[Decimals];
+  const double scaled = value * unit;  // 10^Decimals is exact in a double
+  if (!(std::abs(scaled) < 2147483648.0)) return nullptr;
+  const double size = std::abs(scaled);
+  const auto whole = static_cast<std::uint32_t>(size);  // truncated, exactly
+  const double fraction = size - whole;                 // exact
+  if (std::abs(fraction - 0.5) < 1e-6) return nullptr;
+  const std::uint32_t magnitude = whole + (fraction > 0.5 ? 1u : 0u);  // rounded to the nearest
+  if (magnitude == 0) {
+    *at = '0';
+    return at + 1;
   }
-  if (places > 0) *--p = '.';
-  p = put_integer_backwards(p, magnitude);
-  if (negative) *--p = '-';
-  // p + fixed_room stays inside `text`: p >= text + fixed_room - longest_fixed.
-  std::memcpy(at, p, fixed_room);
-  return at + (text + fixed_room - p);
+  // The sign with no branch: in a list of rotations it is as often one as the other, and a mispredicted
+  // branch cost about as much as the rest of the number.
+  *at = '-';
+  char* p = at + (scaled < 0 ? 1 : 0);
+  const std::uint32_t integer = magnitude / unit, decimals = magnitude - integer * unit;
+  if (integer < 10) {  // nearly always (rotations, keys, most positions)
+    *p++ = static_cast<char>('0' + integer);
+  } else {
+    p += digit_count(integer);
+    put_integer_backwards(p, integer);
+  }
+  if constexpr (Decimals > 0) {
+    if (decimals == 0) return p;
+    // The trailing zeros counted on their own, not from the digits: the text's end is where the next number
+    // starts, and a loop the processor predicts (most numbers end in a digit other than 0) lets it go on at
+    // once. The zeros are written, then written over by what follows.
+    int significant = Decimals;
+    for (std::uint32_t rest = decimals; rest % 10 == 0; rest /= 10) --significant;
+    *p++ = '.';
+    put_low_digits<Decimals>(p, decimals);
+    return p + significant;
+  }
+  return p;
 }
 
 // The digits of `value` the slow way (exact decimal rounding of the binary value), trailing zeros dropped.
@@ -110,30 +154,30 @@ std::string_view number_printf(char (&text)[400], double value, int decimals) {
 }
 
 // Writes format_number's text of `value` at `at` (room for fixed_room bytes) when the fast path can, and
-// returns the end; nullptr when printf must write it.
+// returns the end; nullptr when printf must write it (9 decimals or more, and put_decimals' cases).
 char* put_number_fast(char* at, double value, int decimals) {
-  static constexpr std::array<double, 10> scale = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9};
-  // The value times 10^decimals in a double is within half an ulp (under 2.4e-7 below 2^31) of the exact
-  // product, so away from a tie (a fraction of .5 +- 1e-6) it rounds to the integer printf's exact decimal
-  // rounding gives. Ties, large numbers, NaN and many decimals take printf.
-  if (decimals < 0 || decimals > 9) return nullptr;
-  const double scaled = value * scale[static_cast<std::size_t>(decimals)];
-  if (!(std::abs(scaled) < 2147483648.0)) return nullptr;
-  const double size = std::abs(scaled);
-  const auto whole = static_cast<std::uint32_t>(size);  // truncated, exactly
-  const double fraction = size - whole;                 // exact
-  if (std::abs(fraction - 0.5) < 1e-6) return nullptr;
-  auto magnitude = whole + (fraction > 0.5 ? 1u : 0u);  // rounded to the nearest
-  if (magnitude == 0) {
-    *at = '0';
-    return at + 1;
+  switch (decimals) {
+    case 0:
+      return put_decimals<0>(at, value);
+    case 1:
+      return put_decimals<1>(at, value);
+    case 2:
+      return put_decimals<2>(at, value);
+    case 3:
+      return put_decimals<3>(at, value);
+    case 4:
+      return put_decimals<4>(at, value);
+    case 5:
+      return put_decimals<5>(at, value);
+    case 6:
+      return put_decimals<6>(at, value);
+    case 7:
+      return put_decimals<7>(at, value);
+    case 8:
+      return put_decimals<8>(at, value);
+    default:
+      return nullptr;
   }
-  int places = decimals;
-  while (places > 0 && magnitude % 10 == 0) {  // trailing zeros of the decimals dropped
-    magnitude /= 10;
-    --places;
-  }
-  return put_fixed(at, scaled < 0, magnitude, places);
 }
 
 void put_number(TextSink& out, double value, int decimals) {
