@@ -110,10 +110,12 @@ void push_key(Timelines& t, double fraction, const glm::dvec3& root, const Human
   t.root.value.push_back(root);
   for (RotationTrack& track : t.rotations) {
     track.key.push_back(fraction);
-    glm::dquat q = pose.rotation[index(track.joint)];
-    // The same hemisphere as the previous key, so the values read as the turn the joint makes.
-    if (!track.value.empty() && glm::dot(track.value.back(), q) < 0) q = -q;
-    track.value.push_back(q);
+    const glm::dquat& q = pose.rotation[index(track.joint)];
+    // The same hemisphere as the previous key, so the values read as the turn the joint makes. Multiplied
+    // by the sign (exactly -q or q) rather than negated in place: the negation went through memory in
+    // halves and the copy into the track read it back whole, a stall (no store forwarding) a key.
+    const double sign = !track.value.empty() && glm::dot(track.value.back(), q) < 0 ? -1.0 : 1.0;
+    track.value.push_back(q * sign);
   }
 }
 
