@@ -106,13 +106,28 @@ Node shape_node(const Shape& s) {
 
 std::string hanim_def(const std::string& name) { return "hanim_" + name; }
 
-// A unit quaternion as an SFRotation (axis, angle in [0, pi]); the identity as a turn of 0 about +X.
-Rotation axis_angle(glm::dquat q) {
-  if (q.w < 0) q = -q;
-  const glm::dvec3 v{q.x, q.y, q.z};
-  const double s = glm::length(v);
-  if (s < 1e-12) return {{1, 0, 0}, 0};
-  return {v / s, 2 * std::atan2(s, q.w)};
+// Unit quaternions as SFRotations (axis, angle in [0, pi]); the identity as a turn of 0 about +X. Each is
+// written in its place in the list, and a quaternion with w < 0 is multiplied by -1 (exactly its negation)
+// rather than negated in a copy: returning a Rotation and copying it into the list, or negating a copy in
+// place, read back through memory what had just been stored in halves, a stall (no store forwarding) a key.
+Rotations axis_angles(const std::vector<glm::dquat>& quaternions) {
+  Rotations out;
+  out.values.resize(quaternions.size());
+  for (std::size_t i = 0; i < quaternions.size(); ++i) {
+    const glm::dquat& q = quaternions[i];
+    const double sign = q.w < 0 ? -1.0 : 1.0;
+    const glm::dvec3 v = glm::dvec3{q.x, q.y, q.z} * sign;
+    const double s = glm::length(v);
+    Rotation& r = out.values[i];
+    if (s < 1e-12) {
+      r.axis = {1, 0, 0};
+      r.angle = 0;
+    } else {
+      r.axis = v / s;
+      r.angle = 2 * std::atan2(s, q.w * sign);
+    }
+  }
+  return out;
 }
 
 // The segment's shapes in one Transform at its joint's centre (each shape placed relative to it), then its
@@ -300,8 +315,7 @@ void animation(const Scene& scene, Document& doc) {
   }
   // Round a path's corners it also turns to look at the walker.
   if (!scene.follow_orientation.key.empty()) {
-    Rotations values;
-    for (const glm::dquat& q : scene.follow_orientation.value) values.values.push_back(axis_angle(q));
+    Rotations values = axis_angles(scene.follow_orientation.value);
     doc.nodes.push_back(std::move(Node("OrientationInterpolator", "follow_orientation")
                                       .set("key", Numbers{scene.follow_orientation.key, 8})
                                       .set("keyValue", std::move(values))));
@@ -315,8 +329,7 @@ void animation(const Scene& scene, Document& doc) {
   doc.routes.push_back({"humanoid_root_translation", "value_changed", "hanim_humanoid_root", "translation"});
   for (const RotationTrack& track : t.rotations) {
     const std::string& joint = scene.humanoid.joint(track.joint).name;
-    Rotations values;
-    for (const glm::dquat& q : track.value) values.values.push_back(axis_angle(q));
+    Rotations values = axis_angles(track.value);
     doc.nodes.push_back(std::move(Node("OrientationInterpolator", joint + "_rotation")
                                       .set("key", Numbers{track.key, 8})
                                       .set("keyValue", std::move(values))));
