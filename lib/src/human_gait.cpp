@@ -123,25 +123,27 @@ FootState rock_within_range(const Body& body, glm::dvec2 pelvis, const FootState
   return rock(body, foot, ok);
 }
 
-// The least heel rise (pitch closest to 0, not below -max_heel_rise) with which a foot rolling about the sole
-// point `toe` (`v` from the ankle to it with the foot flat) brings its ankle within `reach` of the pelvis;
-// nothing when even the highest heel does not.
+// The least heel rise (pitch closest to `flat`, the foot flat on its surface: 0 on level ground, the slope on
+// a slope; not below flat - max_heel_rise) with which a foot rolling about the sole point `toe` (`v` from the
+// ankle to it with the foot level) brings its ankle within `reach` of the pelvis; nothing when even the
+// highest heel does not.
 std::optional<double> heel_rise_to_reach(const Body& body, glm::dvec2 toe, glm::dvec2 v, glm::dvec2 pelvis,
-                                         double reach) {
+                                         double reach, double flat) {
   auto reaches = [&](double pitch) {
     return glm::length(pelvis - (toe - rotate(v, pitch))) <= reach + reach_tolerance;
   };
-  if (reaches(0.0)) return 0.0;
-  if (!reaches(-body.limits.max_heel_rise)) return std::nullopt;
+  if (reaches(flat)) return flat;
+  const double highest_heel = flat - body.limits.max_heel_rise;
+  if (!reaches(highest_heel)) return std::nullopt;
   const glm::dvec2 d = toe - pelvis;
   const double rho = glm::length(v), distance = glm::length(d);
   const double phi0 = std::atan2(v.y, v.x), psi = std::atan2(d.y, d.x);
   const double k =
       std::clamp((distance * distance + rho * rho - reach * reach) / (2 * rho * distance), -1.0, 1.0);
-  double best = -body.limits.max_heel_rise;
+  double best = highest_heel;
   for (double sign : {1.0, -1.0}) {
     const double p = std::remainder(psi + sign * std::acos(k) - phi0, 2 * pi);
-    if (p <= 0 && p > best && reaches(p)) best = p;
+    if (p <= flat && p > best && reaches(p)) best = p;
   }
   return best;
 }
@@ -159,27 +161,30 @@ Status forefoot_rocker(const Body& body, const StepGeometry& g, StepPose& pose, 
   // At share 0 the paper's roll about the toe tip stays: that step only carries the last step's keyframe-1
   // join out (a long step or a stair up, where the ball's roll cannot reach or passes the ankle's range).
   if (pose.trailing.contact == Contact::none || g.human.share <= 0) return Ok{};
+  // On a slope the ball stands where the foot pitched to the slope puts it, and the toes lie on the slope.
+  const double flat = g.from.pitch;
   const glm::dvec2 v{ball_length(body), -body.geometry.ankle_height};
-  const glm::dvec2 ball = g.trailing_ankle + v;
-  std::optional<double> needed =
-      heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, knee_min));
+  const glm::dvec2 ball = g.trailing_ankle + rotate(v, flat);
+  auto needed_with = [&](double knee) {
+    return heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, knee), flat);
+  };
+  std::optional<double> needed = needed_with(knee_min);
   if (!needed) {
     // Rolling about the ball reaches less far than the paper's roll about the toe tip: on a long step the
     // knee then bends less than knee_min, as much as still reaches (bisection: less bend reaches further).
     double reaches = 0, too_bent = knee_min;
-    if (!heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, 0.0)))
-      return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
+    if (!needed_with(0.0)) return Error::unreachable("trailing leg cannot reach the human gait's pelvis");
     for (int i = 0; i < 30; ++i) {
       const double mid = 0.5 * (reaches + too_bent);
-      (heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, mid)) ? reaches : too_bent) = mid;
+      (needed_with(mid) ? reaches : too_bent) = mid;
     }
-    needed = heel_rise_to_reach(body, ball, v, pose.pelvis, reach_with_knee(body, reaches));
+    needed = needed_with(reaches);
   }
   const double pitch = std::min(pose.trailing.pitch, *needed);
   pose.trailing.pitch = pitch;
   pose.trailing.ankle = ball - rotate(v, pitch);
-  pose.trailing.toe = -pitch;
-  pose.trailing.contact = pitch < 0 ? Contact::ball : Contact::flat;
+  pose.trailing.toe = -(pitch - flat);
+  pose.trailing.contact = pitch < flat ? Contact::ball : Contact::flat;
   return Ok{};
 }
 
@@ -313,7 +318,7 @@ constexpr double landing_knee_least = 3 * degrees;
 // pelvis has the lower leg straight there; on a short step that leg is near vertical, so the heel rocker's
 // lift of the ankle leaves less room above it than on a long one.
 double highest_landing_offset(const Body& body, const StepGeometry& g, double pitch) {
-  const FootState landed = rock(body, FootState{g.leading_ankle, 0.0, Contact::flat}, pitch);
+  const FootState landed = rock(body, FootState{g.leading_ankle, g.to.pitch, Contact::flat}, pitch);
   const double reach = reach_with_knee(body, landing_knee_least);
   const double dx = g.pelvis_kf2.x - landed.ankle.x;
   if (std::abs(dx) >= reach) return 0.0;
@@ -333,9 +338,13 @@ HumanOverlay overlay_for(const Body& body, const StepGeometry& g, double share, 
   h.pelvis_end = end.pelvis;
   h.toe_down_start = start.toe_down;
   h.toe_down_end = end.toe_down;
-  h.landing_pitch = share * (g.kind == StepCase::flat   ? landing_pitch_level
-                             : g.kind == StepCase::down ? landing_pitch_down
-                                                        : 0.0);
+  // On a slope (the landing foothold pitched) the foot lands heel first as on level ground, pitched toe up
+  // from the slope (people on ramps up to 15-20 deg: Lay, Hass and Gregor 2006), not forefoot first as down
+  // stairs: the stair rules are for a foot landing beyond a nose.
+  const bool on_slope = g.to.pitch != 0;
+  h.landing_pitch = share * (g.kind == StepCase::flat || on_slope ? landing_pitch_level
+                             : g.kind == StepCase::down           ? landing_pitch_down
+                                                                  : 0.0);
   h.pelvis_kf2 = share * std::min(o.kf2, std::max(0.0, highest_landing_offset(body, g, h.landing_pitch)));
   h.pelvis_kf3 = share * o.kf3;
   h.swing_lift = share * (g.kind == StepCase::flat ? swing_lift_level : swing_lift_stairs);
@@ -469,7 +478,11 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
   if (terrain) {
     const double ahead = step.to.x + body.geometry.toe_length + level_ground_ahead;
     const double behind = step.to.x - body.geometry.heel_length;
-    if (-terrain->lowest_clearance({behind, step.to.height}, {ahead, step.to.height}) > 1e-3) keyframe1 = {};
+    // On a slope: nothing above the stance foot's surface line.
+    const double slope = std::tan(step.to.pitch);
+    const glm::dvec2 from{behind, step.to.height + slope * (behind - step.to.x)},
+        to{ahead, step.to.height + slope * (ahead - step.to.x)};
+    if (-terrain->lowest_clearance(from, to) > 1e-3) keyframe1 = {};
   }
   int hint = 0;
   for (HumanJoin end : {keyframe1, HumanJoin{}}) {

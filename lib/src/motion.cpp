@@ -57,25 +57,28 @@ void add_determinants(Frame& f, const Body& body, const StepCycle& c, double sca
 constexpr double start_time = 0.4;  // s to lift the first swing foot from standing to keyframe 1
 constexpr double stop_time = 0.4;   // s to set the last swing foot down beside the other
 
-// One leg standing flat at `ankle`, the other `lift` (0..1) of the way from its place beside it up to
-// `raised` (its keyframe-1 place): the start and stop phases. The human gait's keyframe-1 join (step.hpp) is
+// One leg standing flat at `ankle` (on a surface of slope `pitch`, the foot pitched to it), the other `lift`
+// (0..1) of the way from its place beside it up to `raised` (its keyframe-1 place, held parallel to the
+// slope as the ankle allows): the start and stop phases. The human gait's keyframe-1 join (step.hpp) is
 // ramped in (or out) with the lift: the pelvis lowered by `lift` of its offset, the standing knee bent for it,
 // and the raised foot pitched toe-down by `lift` of the join's.
-Frame standing_frame(const Body& body, glm::dvec2 ankle, glm::dvec2 raised_at_kf1, Foot raised_foot,
-                     double lift, Phase phase, HumanJoin join = {}) {
+Frame standing_frame(const Body& body, glm::dvec2 ankle, double pitch, glm::dvec2 raised_at_kf1,
+                     Foot raised_foot, double lift, Phase phase, HumanJoin join = {}) {
   const double pelvis_offset = lift * join.pelvis;
   Frame f;
   f.phase = phase;
   f.pelvis = ankle + glm::dvec2{0, body.leg_length() + pelvis_offset};
+  // The standing leg straight and upright, its ankle taking the slope.
+  (raised_foot == Foot::left ? f.right : f.left) = LegAngles{0.0, 0.0, pitch};
   if (pelvis_offset != 0) {
     // A lowered pelvis over the flat foot is always within reach.
-    (raised_foot == Foot::left ? f.right : f.left) = solve_leg(body, f.pelvis, ankle, 0.0).value();
+    (raised_foot == Foot::left ? f.right : f.left) = solve_leg(body, f.pelvis, ankle, pitch).value();
   }
   const glm::dvec2 raised = ankle + lift * (raised_at_kf1 - ankle);
   // The raised leg is always reachable (closer than the straight leg), so the solution is used as it is.
   const LegAngles raised_leg =
       solve_leg(body, f.pelvis, raised,
-                flat_as_the_ankle_allows(body, f.pelvis, raised) - lift * join.toe_down)
+                pitched_as_the_ankle_allows(body, f.pelvis, raised, pitch) - lift * join.toe_down)
           .value();
   (raised_foot == Foot::left ? f.left : f.right) = raised_leg;
   (raised_foot == Foot::left ? f.left_contact : f.right_contact) =
@@ -163,7 +166,8 @@ std::size_t MotionBuilder::add_step(const Body& body, const StepGeometry& paper_
   if (steps_ == 0) {
     const glm::dvec2 ankle = step.trailing_ankle, raised = step.raised_beside_trailing;
     const std::function<Frame(double)> lifting = [&](double s) {
-      Frame f = standing_frame(body, ankle, raised, leading_, s * s, Phase::start, end_join_of_start(step));
+      Frame f = standing_frame(body, ankle, step.from.pitch, raised, leading_, s * s, Phase::start,
+                               end_join_of_start(step));
       if (human) add_determinants(f, body, cycle, s * s);
       return f;
     };
@@ -230,12 +234,13 @@ std::size_t MotionBuilder::finish() {
   if (finished_) return first;
   finished_ = true;
   const Body& body = motion_.body;
-  const glm::dvec2 ankle{last_.x, last_.height + body.geometry.ankle_height};
+  const glm::dvec2 ankle = standing_ankle(body, last_);
   const glm::dvec2 raised = steps_ > 0 ? last_raised_ : ankle;
   const Foot lowering = leading_;
   const bool human = gait_ == Gait::human && steps_ > 0;
   const std::function<Frame(double)> lowering_foot = [&](double s) {
-    Frame f = standing_frame(body, ankle, raised, lowering, (1 - s) * (1 - s), Phase::stop, join_);
+    Frame f =
+        standing_frame(body, ankle, last_.pitch, raised, lowering, (1 - s) * (1 - s), Phase::stop, join_);
     if (human) add_determinants(f, body, last_cycle_end_, (1 - s) * (1 - s));
     return f;
   };
@@ -243,7 +248,7 @@ std::size_t MotionBuilder::finish() {
   motion_.footsteps.push_back({lowering, last_, time_, 0.0, StepCase::flat});
   // The walk ends standing: a last frame at the duration itself when k / fps did not land on it.
   if (motion_.frames.empty() || motion_.frames.back().time < time_ - 1e-9) {
-    Frame f = standing_frame(body, ankle, raised, lowering, 0.0, Phase::stop);
+    Frame f = standing_frame(body, ankle, last_.pitch, raised, lowering, 0.0, Phase::stop);
     if (human) add_determinants(f, body, last_cycle_end_, 0.0);
     f.time = time_;
     f.step = steps_ + 1;
@@ -272,7 +277,9 @@ Result<Motion> walk(const Terrain& terrain, const Body& body, std::span<const do
     const std::optional<Foothold> hold = foothold_at(terrain, body, x);
     if (!hold) {
       std::snprintf(text, sizeof text,
-                    "foothold %zu at x = %.3f m is not on a level surface wide enough for the foot", i, x);
+                    "foothold %zu at x = %.3f m is not on a straight surface (level or sloped) wide enough "
+                    "for the foot",
+                    i, x);
       return Error::infeasible(text).in_field("footholds").at_x(x).at_step(static_cast<int>(i));
     }
     holds.push_back(*hold);

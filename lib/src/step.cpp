@@ -87,9 +87,10 @@ glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}
 
 Error infeasible(const std::string& what, double x) { return Error::infeasible(what).at_x(x); }
 
-// The trailing foot rolls about its toe tip: its ankle for a pitch.
+// The trailing foot rolls about its toe tip: its ankle for a pitch (absolute; from.pitch is the foot flat on
+// its surface, lower pitches raise the heel).
 glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
-  return ankle_from_toe(body, toe_point(body, g.trailing_ankle, 0.0), pitch);
+  return ankle_from_toe(body, toe_point(body, g.trailing_ankle, g.from.pitch), pitch);
 }
 
 // At toe-off the trailing knee is already bent this much (it starts to fold before the toe leaves the ground,
@@ -111,13 +112,14 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
   auto too_far = [&](double pitch) {
     return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
   };
-  if (!too_far(0.0)) return 0.0;
-  if (too_far(-body.limits.max_heel_rise)) {
+  const double flat = g.from.pitch, highest_heel = flat - body.limits.max_heel_rise;
+  if (!too_far(flat)) return flat;
+  if (too_far(highest_heel)) {
     return infeasible("the trailing leg cannot reach the pelvis even with the heel raised", g.from.x);
   }
   // ankle(p) = toe - rho (cos(p + phi0), sin(p + phi0)); |ankle(p) - pelvis| = reach gives
   // cos(p + phi0 - psi) = k with psi the direction from the pelvis to the toe.
-  const glm::dvec2 toe = toe_point(body, g.trailing_ankle, 0.0), d = toe - pelvis;
+  const glm::dvec2 toe = toe_point(body, g.trailing_ankle, flat), d = toe - pelvis;
   const double rho = std::hypot(body.geometry.toe_length, body.geometry.ankle_height),
                distance = glm::length(d);
   const double phi0 = std::atan2(-body.geometry.ankle_height, body.geometry.toe_length),
@@ -125,10 +127,10 @@ Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dv
   const double k = std::clamp(
       (distance * distance + rho * rho - reach_limit * reach_limit) / (2 * rho * distance), -1.0, 1.0);
   constexpr double pi = 3.14159265358979323846;
-  double best = -body.limits.max_heel_rise;  // reaches, as checked above
+  double best = highest_heel;  // reaches, as checked above
   for (double sign : {1.0, -1.0}) {
     const double p = std::remainder(psi + sign * std::acos(k) - phi0, 2 * pi);
-    if (p <= 0 && p > best) best = p;
+    if (p <= flat && p > best) best = p;
   }
   return best;
 }
@@ -144,13 +146,14 @@ double heel_rise_for_ankle(const Body& body, const StepGeometry& g, glm::dvec2 p
     const Result<LegAngles> leg = solve_leg(body, pelvis, rolled_ankle(body, g, pitch), pitch);
     return leg && leg->ankle > share * body.limits.ankle.max;
   };
-  if (!too_bent(0.0)) return 0.0;
+  const double flat = g.from.pitch, highest_heel = flat - body.limits.max_heel_rise;
+  if (!too_bent(flat)) return flat;
   constexpr double scan_step = 2 * degrees;
-  double bent = 0.0, ok = 0.0;
+  double bent = flat, ok = flat;
   do {
     bent = ok;
-    ok = std::max(ok - scan_step, -body.limits.max_heel_rise);
-  } while (too_bent(ok) && ok > -body.limits.max_heel_rise);
+    ok = std::max(ok - scan_step, highest_heel);
+  } while (too_bent(ok) && ok > highest_heel);
   if (too_bent(ok)) return ok;
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (ok + bent);
@@ -165,7 +168,9 @@ constexpr double ankle_share_at_kf2 = 0.95, ankle_share_at_kf3 = 0.8;
 
 // Phase 1: the standing trailing heel rises evenly toward its KF2 pitch, which is 0 unless the ankle would
 // pass 95% of its dorsiflexion at KF2 (a long step, or going down, where the pelvis sinks far ahead of it).
-double land_trailing_pitch(const StepGeometry& g, double s) { return g.trailing_pitch_kf2 * s; }
+double land_trailing_pitch(const StepGeometry& g, double s) {
+  return g.from.pitch + (g.trailing_pitch_kf2 - g.from.pitch) * s;
+}
 
 // Phase 1 pelvis: on the arc around the trailing ankle (radius and angle interpolated, an exact arc when both
 // keyframes are at the same distance), or on the line between the keyframes when going down.
@@ -186,8 +191,8 @@ LegAngles pass_leading_angles(const StepGeometry& g, double s) {
 }
 glm::dvec2 pass_pelvis(const Body& body, const StepGeometry& g, double s) {
   const LegAngles a = pass_leading_angles(g, s);
-  const double shank = -a.ankle;        // foot flat: pitch 0 = shank + ankle
-  const double thigh = shank + a.knee;  // thigh = shank + knee
+  const double shank = g.to.pitch - a.ankle;  // foot flat on its surface: pitch = shank + ankle
+  const double thigh = shank + a.knee;        // thigh = shank + knee
   return g.leading_ankle - body.geometry.shank * down_along(shank) - body.geometry.thigh * down_along(thigh);
 }
 
@@ -206,11 +211,17 @@ double pass_pitch_for(const Body& body, const StepGeometry& g, double s, const L
   return (flat.hip - flat.knee) + between + toe_up;
 }
 
-// A raised foot held flat unless that would take the ankle out of its range; then tilted just enough to keep
-// the ankle at the range's edge (from the leg solved with the foot flat).
-double flat_as_the_ankle_allows_for(const Body& body, const LegAngles& flat) {
+// A raised foot held at `pitch` (0: level; on a slope the slope's) unless that would take the ankle out of its
+// range; then tilted just enough to keep the ankle at the range's edge (from the leg solved with the foot
+// flat).
+double pitched_as_the_ankle_allows_for(const Body& body, const LegAngles& flat, double pitch) {
   const double shank = flat.hip - flat.knee;
-  return shank + std::clamp(-shank, body.limits.ankle.min, body.limits.ankle.max);
+  return shank + std::clamp(pitch - shank, body.limits.ankle.min, body.limits.ankle.max);
+}
+// The pitch the landing swing holds its foot at (as the ankle allows) at progress s: the trailing foot's slope
+// at keyframe 1 turning evenly into the landing foot's slope (both 0 on level ground).
+double landing_swing_pitch(const StepGeometry& g, double s) {
+  return g.from.pitch + (g.to.pitch - g.from.pitch) * s;
 }
 
 // The swinging foot at a sample of a swing search: the leg is solved once with the foot flat, `pitch_for`
@@ -285,7 +296,8 @@ std::string landing_swing_problem(const Body& body, const StepGeometry& g, doubl
   const Result<LegAngles> flat = solve_leg(body, pelvis, ankle, 0.0);
   if (!flat) return flat.error().message;
   LegAngles leg = *flat;
-  leg.ankle = (s < 1 ? flat_as_the_ankle_allows_for(body, *flat) : 0.0) - (leg.hip - leg.knee);
+  leg.ankle = (s < 1 ? pitched_as_the_ankle_allows_for(body, *flat, landing_swing_pitch(g, s)) : g.to.pitch) -
+              (leg.hip - leg.knee);
   if (auto v = limit_violation(body, leg); !v.empty()) return "leading leg " + v;
   return {};
 }
@@ -438,9 +450,17 @@ StepClocks step_clocks(const Body& body, const StepGeometry& step) {
 }
 
 double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle) {
+  return pitched_as_the_ankle_allows(body, hip, ankle, 0.0);
+}
+
+double pitched_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, double pitch) {
   const Result<LegAngles> leg = solve_leg(body, hip, ankle, 0.0);
-  if (!leg) return 0.0;  // out of reach: the caller's leg check reports it
-  return flat_as_the_ankle_allows_for(body, *leg);
+  if (!leg) return pitch;  // out of reach: the caller's leg check reports it
+  return pitched_as_the_ankle_allows_for(body, *leg, pitch);
+}
+
+glm::dvec2 standing_ankle(const Body& body, Foothold hold) {
+  return {hold.x, hold.height + body.geometry.ankle_height / std::cos(hold.pitch)};
 }
 
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance) {
@@ -450,18 +470,28 @@ double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance)
   // nose, the swing foot passes above the nose it comes from instead of having to drop right behind it.
   const double ahead = stance.x + body.geometry.toe_length + 0.5 * body.foot_length();
   const double behind = stance.x - body.geometry.heel_length - 0.5 * body.foot_length();
-  const double highest = -terrain.lowest_clearance({behind, 0.0}, {ahead, 0.0});
+  // On a slope heights count from the stance foot's surface line, which the raised foot is parallel to.
+  const double slope = std::tan(stance.pitch);
+  const double line_behind = stance.height + slope * (behind - stance.x),
+               line_ahead = stance.height + slope * (ahead - stance.x);
   // Over terrain higher than the stance surface (a riser, a block) the sole passes by the lift height plus
   // the swing clearance: the swing curve leaves keyframe 1 sagging a little before it rises.
-  const double above = std::max(0.0, highest - stance.height);
+  const double above = std::max(0.0, -terrain.lowest_clearance({behind, line_behind}, {ahead, line_ahead}));
   return body.gait.lift_height + above + (above > level_tolerance ? body.gait.clearance : 0.0);
 }
 
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x) {
-  const std::optional<double> h = terrain.support_height(x - body.geometry.heel_length,
-                                                         x + body.geometry.toe_length, body.gait.edge_margin);
-  if (!h) return std::nullopt;
-  return Foothold{x, *h};
+  // The run under the ankle gives the pitch; a foot pitched to it covers [x + a sin p - heel cos p, x + a sin p
+  // + toe cos p] (a the ankle height), which must lie on that same run.
+  const std::optional<SupportLine> under = terrain.support_surface_at(x);
+  if (!under) return std::nullopt;
+  const double pitch = under->level() ? 0.0 : under->pitch();
+  const double c = std::cos(pitch), shift = body.geometry.ankle_height * std::sin(pitch);
+  const std::optional<SupportLine> line =
+      terrain.support_line(x + shift - c * body.geometry.heel_length,
+                           x + shift + c * body.geometry.toe_length, body.gait.edge_margin);
+  if (!line || line->x0 != under->x0) return std::nullopt;
+  return Foothold{x, line->height_at(x), pitch};
 }
 
 Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase, double s) {
@@ -474,12 +504,14 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
     case Phase::land: {
       p.pelvis = land_pelvis(g, s);
       const double heel = land_trailing_pitch(g, s);
-      p.trailing = {rolled_ankle(body, g, heel), heel, heel < 0 ? Contact::toe : Contact::flat};
+      p.trailing = {rolled_ankle(body, g, heel), heel, heel < g.from.pitch ? Contact::toe : Contact::flat};
       const glm::dvec2 ankle = land_ankle(g, p.pelvis, s);
       if (Result<LegAngles> flat = solve_leg(body, p.pelvis, ankle, 0.0)) swing_flat = *flat;
       // The swinging foot is held flat, ready to land, unless that would take the ankle out of its range
       // (flat_as_the_ankle_allows; out of reach: 0, and the leg's solution below reports it).
-      const double pitch = s < 1 && swing_flat ? flat_as_the_ankle_allows_for(body, *swing_flat) : 0.0;
+      const double pitch = s < 1 && swing_flat
+                               ? pitched_as_the_ankle_allows_for(body, *swing_flat, landing_swing_pitch(g, s))
+                               : g.to.pitch;
       p.leading = {ankle, pitch, s < 1 ? Contact::none : Contact::flat};
       break;
     }
@@ -494,8 +526,8 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
       // as the heel rises, so such a search can jump between answers from one frame to the next; the
       // keyframes hold the ankle's rule, and the checks its range.)
       const double pitch = std::min(*needed, lerp(g.trailing_pitch_kf2, g.trailing_pitch_kf3, s * s));
-      p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < 0 ? Contact::toe : Contact::flat};
-      p.leading = {g.leading_ankle, 0.0, Contact::flat};
+      p.trailing = {rolled_ankle(body, g, pitch), pitch, pitch < g.from.pitch ? Contact::toe : Contact::flat};
+      p.leading = {g.leading_ankle, g.to.pitch, Contact::flat};
       break;
     }
     case Phase::pass: {
@@ -506,7 +538,7 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& g, Phase phase,
       const double pitch =
           swing_flat ? pass_pitch_for(body, g, s, *swing_flat) : lerp(g.trailing_pitch_kf3, 0.0, s);
       p.trailing = {ankle, pitch, s > 0 ? Contact::none : Contact::toe};
-      p.leading = {g.leading_ankle, 0.0, Contact::flat};
+      p.leading = {g.leading_ankle, g.to.pitch, Contact::flat};
       break;
     }
     case Phase::start:
@@ -548,10 +580,11 @@ std::optional<Error> foothold_problem(const Terrain& terrain, const Body& body, 
   if (dx <= 0) return infeasible("a step must go forward", to.x);
   for (const Foothold* f : {&from, &to}) {
     const std::optional<Foothold> standing = foothold_at(terrain, body, f->x);
-    if (!standing || std::abs(standing->height - f->height) > 1e-9) {
+    if (!standing || std::abs(standing->height - f->height) > 1e-9 ||
+        std::abs(standing->pitch - f->pitch) > 1e-9) {
       char text[256];
-      std::snprintf(text, sizeof text, "the foot at x = %.3f m is not fully supported on one level surface",
-                    f->x);
+      std::snprintf(text, sizeof text,
+                    "the foot at x = %.3f m is not fully supported on one straight surface", f->x);
       return infeasible(text, f->x);
     }
   }
@@ -568,8 +601,8 @@ Result<StepGeometry> keyframes_1_and_2(const Terrain& terrain, const Body& body,
   g.to = to;
   g.kind = classify_step(from, to);
   g.double_support_share = double_support_share(g.kind);
-  g.trailing_ankle = {from.x, from.height + body.geometry.ankle_height};
-  g.leading_ankle = {to.x, to.height + body.geometry.ankle_height};
+  g.trailing_ankle = standing_ankle(body, from);
+  g.leading_ankle = standing_ankle(body, to);
   g.raised_beside_trailing = g.trailing_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, from)};
   g.raised_beside_leading = g.leading_ankle + glm::dvec2{0, keyframe1_lift(terrain, body, to)};
   g.pelvis_kf1 = g.trailing_ankle + glm::dvec2{0, leg};
@@ -599,7 +632,7 @@ Status place_keyframe_3(const Body& body, StepGeometry& g) {
   const glm::dvec2 on_leading_arc{x3,
                                   g.leading_ankle.y + std::sqrt(leg * leg - behind_leading * behind_leading)};
   if (g.kind == StepCase::up) {
-    g.trailing_pitch_kf3 = -body.limits.max_heel_rise;
+    g.trailing_pitch_kf3 = g.from.pitch - body.limits.max_heel_rise;
     const glm::dvec2 heel_up = rolled_ankle(body, g, g.trailing_pitch_kf3);
     const double ahead = x3 - heel_up.x, reach = reach_with_knee(body, knee_at_toe_off);
     if (std::abs(ahead) >= reach)
@@ -623,17 +656,17 @@ Status place_keyframe_3(const Body& body, StepGeometry& g) {
 
 // The legs' angles at KF3 and at the next KF1, which phase 3 interpolates between.
 Status keyframe_3_angles(const Body& body, StepGeometry& g) {
-  const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, 0.0);
+  const Result<LegAngles> leading_kf3 = solve_leg(body, g.pelvis_kf3, g.leading_ankle, g.to.pitch);
   if (!leading_kf3) return infeasible("keyframe 3: leading leg " + leading_kf3.error().message, g.to.x);
   g.leading_kf3 = *leading_kf3;
-  g.leading_next_kf1 = LegAngles{};  // straight and upright over a flat foot
+  g.leading_next_kf1 = LegAngles{0.0, 0.0, g.to.pitch};  // straight and upright over the foot on its slope
   const Result<LegAngles> trailing_kf3 =
       solve_leg(body, g.pelvis_kf3, rolled_ankle(body, g, g.trailing_pitch_kf3), g.trailing_pitch_kf3);
   if (!trailing_kf3) return infeasible("keyframe 3: trailing leg " + trailing_kf3.error().message, g.from.x);
   g.trailing_ankle_kf3 = trailing_kf3->ankle;
   const Result<LegAngles> trailing_next_kf1 =
       solve_leg(body, g.pelvis_next_kf1, g.raised_beside_leading,
-                flat_as_the_ankle_allows(body, g.pelvis_next_kf1, g.raised_beside_leading));
+                pitched_as_the_ankle_allows(body, g.pelvis_next_kf1, g.raised_beside_leading, g.to.pitch));
   if (!trailing_next_kf1) {
     return infeasible("keyframe 1: raised leg " + trailing_next_kf1.error().message, g.to.x);
   }
@@ -675,9 +708,9 @@ class SampledPelvis {
 // The x ranges of the surfaces a swinging foot leaves from and lands on (where the clearance may ramp down
 // to touching).
 void set_surfaces(const Terrain& terrain, const StepGeometry& g, SwingProblem& problem) {
-  const std::vector<TerrainSegment> surfaces = terrain.level_surfaces();
+  const std::vector<SupportLine> surfaces = terrain.support_surfaces();
   auto surface_around = [&](double x) {
-    for (const TerrainSegment& s : surfaces) {
+    for (const SupportLine& s : surfaces) {
       if (s.x0 <= x && x <= s.x1) return std::pair{s.x0, s.x1};
     }
     return std::pair{x, x};
@@ -706,8 +739,9 @@ Result<CubicBezier> landing_curve(const Terrain& terrain, const Body& body, cons
     return g.kind == StepCase::down ? curve.at(s) : pelvis_at(s) + curve.at(s);  // as land_ankle
   };
   land.foot = [&](double s, glm::dvec2 ankle) {
-    return swing_foot(body, pelvis_at(s), ankle,
-                      [&](const LegAngles& flat) { return flat_as_the_ankle_allows_for(body, flat); });
+    return swing_foot(body, pelvis_at(s), ankle, [&](const LegAngles& flat) {
+      return pitched_as_the_ankle_allows_for(body, flat, landing_swing_pitch(g, s));
+    });
   };
   return named(find_swing_curve(terrain, body, land), "landing swing");
 }

@@ -232,6 +232,40 @@ Result<Terrain> Terrain::from_points(std::span<const glm::dvec2> points) {
   return Terrain(std::move(layer.segments));
 }
 
+double SupportLine::pitch() const { return std::atan2(z1 - z0, x1 - x0); }
+
+namespace {
+// Whether segment s continues the straight run `run` (it starts where the run ends, on its line). Level runs
+// join only at exactly the same height (as level_surfaces always did); sloped ones within a nanometre per
+// metre of slope and a nanometre of height, so a section through one plane of a height field, cut at its grid
+// lines with rounding, stays one run.
+bool continues(const SupportLine& run, const TerrainSegment& s) {
+  if (run.x1 != s.x0) return false;
+  if (run.level() || s.level()) return run.level() && s.level() && run.z1 == s.z0;
+  constexpr double tolerance = 1e-9;
+  const double run_slope = (run.z1 - run.z0) / (run.x1 - run.x0), slope = (s.z1 - s.z0) / (s.x1 - s.x0);
+  return std::abs(run.z1 - s.z0) <= tolerance && std::abs(run_slope - slope) <= tolerance;
+}
+
+// Terrain::support_surfaces: the solid segments of some length joined into straight runs.
+std::vector<SupportLine> straight_runs(const std::vector<TerrainSegment>& segments) {
+  std::vector<SupportLine> runs;
+  for (const TerrainSegment& s : segments) {
+    if (!s.solid || !(s.x1 > s.x0)) continue;
+    if (!runs.empty() && continues(runs.back(), s)) {
+      runs.back().x1 = s.x1;
+      runs.back().z1 = s.z1;
+    } else {
+      runs.push_back({s.x0, s.x1, s.z0, s.z1});
+    }
+  }
+  return runs;
+}
+}  // namespace
+
+Terrain::Terrain(std::vector<TerrainSegment> segments)
+    : segments_(std::move(segments)), runs_(straight_runs(segments_)) {}
+
 std::size_t Terrain::segment_index(double x) const {
   auto it = std::lower_bound(segments_.begin(), segments_.end(), x,
                              [](const TerrainSegment& s, double value) { return s.x1 < value; });
@@ -327,6 +361,39 @@ std::optional<double> Terrain::support_height(double heel_x, double toe_x, doubl
   }
   if (covered < to) return std::nullopt;
   return z;
+}
+
+}  // namespace stride
+
+namespace stride {
+
+std::vector<SupportLine> Terrain::support_surfaces() const { return runs_; }
+
+std::optional<SupportLine> Terrain::support_surface_at(double x) const {
+  if (!std::isfinite(x)) return std::nullopt;
+  // The first run ending at or after x; at a shared end the one starting there (a foot's x is inside its run).
+  auto it = std::lower_bound(runs_.begin(), runs_.end(), x,
+                             [](const SupportLine& r, double value) { return r.x1 < value; });
+  if (it != runs_.end() && it->x1 == x && it + 1 != runs_.end() && (it + 1)->x0 == x) ++it;
+  if (it == runs_.end() || it->x0 > x) return std::nullopt;
+  // At a vertical jump the higher side is the surface (height_at); a run whose end sits below it holds nothing.
+  if (std::abs(it->height_at(x) - height_at(x)) > 1e-9) return std::nullopt;
+  return *it;
+}
+
+std::optional<SupportLine> Terrain::support_line(double heel_x, double toe_x, double edge_margin) const {
+  if (!std::isfinite(heel_x) || !std::isfinite(toe_x) || !std::isfinite(edge_margin) || toe_x < heel_x) {
+    return std::nullopt;
+  }
+  // support_height's tolerance: a foot that fits a run exactly is not refused by rounding.
+  constexpr double tolerance = 1e-6;
+  const double from = heel_x - edge_margin + tolerance, to = toe_x + edge_margin - tolerance;
+  if (from < start_x() || to > end_x()) return std::nullopt;
+  auto it = std::lower_bound(runs_.begin(), runs_.end(), from,
+                             [](const SupportLine& r, double value) { return r.x1 < value; });
+  if (it != runs_.end() && it->x1 == from && it + 1 != runs_.end()) ++it;
+  if (it == runs_.end() || it->x0 > from || it->x1 < to) return std::nullopt;
+  return *it;
 }
 
 }  // namespace stride

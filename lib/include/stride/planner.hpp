@@ -1,10 +1,10 @@
 #pragma once
 // Footstep planner (paper §3.2, §5.3): where each foot lands so that the walk reaches its goal.
 //
-// A candidate step is feasible exactly when synthesise_step() accepts it (both feet fully on one level
-// surface, keyframes reachable and within joint limits, a swing curve that clears the terrain). A step
-// depends only on its two footholds, the body and the terrain, so its feasibility is computed once per (from,
-// to) pair and kept (StepCache).
+// A candidate step is feasible exactly when synthesise_step() accepts it (both feet fully on one straight
+// surface, level or sloped, keyframes reachable and within joint limits, a swing curve that clears the
+// terrain). A step depends only on its two footholds, the body and the terrain, so its feasibility is computed
+// once per (from, to) pair and kept (StepCache).
 //
 //   Search::paper    the paper's planner: candidates for the next step in order of closeness to the target
 //                    step length, n steps ahead depth first, backing up to step i-1 when step i has no
@@ -21,7 +21,7 @@
 //     resolution (k >= 0, integer). The lengths tried run from step_range(body).min to step_range(body).max
 //     (see StepRange), every spacing in between: k * resolution for k = ceil(min / resolution - 1e-9) ..
 //     floor(max / resolution + 1e-9). A grid point's foot stands at its x when the whole foot fits there on
-//     one level surface (foothold_at); otherwise at the nearest x of its cell [x - resolution / 2, x +
+//     one straight surface, level or sloped (foothold_at: pitched to a slope); otherwise at the nearest x of its cell [x - resolution / 2, x +
 //     resolution / 2) where it fits (so a tread that holds the foot at one x only, 0.25 m for the default
 //     body, is used wherever the grid falls); with none, the grid point is dropped before any step is
 //     synthesised. The start (k = 0) stands at route.from or nowhere. Step lengths, the gradual-step rule,

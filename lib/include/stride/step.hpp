@@ -45,6 +45,27 @@
 //
 // Cases: up when the leading sole is more than 1 cm above the trailing one, down when more than 1 cm below,
 // flat otherwise.
+//
+// Slopes (the paper has none; these rules are ours). A foothold on a sloped straight run carries its slope as
+// `pitch` (foothold_at), and "flat" above means flat on that surface: the foot pitched to the slope, its sole
+// on the surface line, its ankle ankle_height / cos(pitch) above the surface (standing_ankle). So:
+//   - KF1: the standing leg straight and upright as on level ground, its ankle taking the slope (dorsiflexed
+//     uphill, plantarflexed downhill); the raised swing foot beside it is held parallel to the slope it
+//     leaves (as the ankle allows), lifted keyframe1_lift above the stance foot's surface line (on an even
+//     slope the body's lift height; terrain above that line, as a riser above a tread, adds the clearance).
+//   - The cases stay the paper's uphill and downhill ones by height change (a step on a 5 degree slope or
+//     steeper changes height by more than 1 cm), so KF2's straight leg is the lower foot's, KF3 uphill raises
+//     the trailing heel first, and the downhill pelvis runs straight in phase 1, as the paper has them.
+//   - Heel rise, toe-off and the heel's roll about the toe are measured from the foot flat on its slope (the
+//     heel rises up to max_heel_rise from the surface, not from level).
+//   - The landing swing turns the foot's pitch evenly from the slope it left to the slope it lands on (as the
+//     ankle allows), so it lands flat on the new surface; the passing swing ends parallel to the stance
+//     slope. Phase 3's standing leg ends straight and upright over its pitched foot.
+//   - The human gait (human_gait.cpp) lands heel first on a slope, pitched toe up from the slope, and rolls
+//     its trailing heel about the ball of a foot pitched to the slope, its toes flat on the slope.
+//   - Nothing else changes, so a slope the ankle cannot take (uphill the landing foot under a forward-leaning
+//     shank dorsiflexes the slope plus the lean: beyond 30 degrees on ramps above about 16 degrees for the
+//     default body) is refused by the joint-range checks like any other step, naming the joint.
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
@@ -76,11 +97,18 @@ enum class Contact { none, flat, toe, heel, ball };
 const char* to_string(StepCase c);
 const char* to_string(Phase p);
 
-// Where a foot stands: ankle x and the height of the surface under the sole, engine frame, m.
+// Where a foot stands: ankle x and the height of the surface under the sole at that x, engine frame, m, and
+// the slope of that surface (foothold_at: the straight run the whole sole lies on), rad, positive toe up (0 on
+// level ground). The foot stands pitched to the slope, its sole on the surface (standing_ankle).
 struct Foothold {
   double x = 0;
   double height = 0;
+  double pitch = 0;
 };
+
+// The ankle of a foot standing at the foothold, its sole on the surface line: ankle_height above the sole
+// along the foot, so ankle_height / cos(pitch) above the surface at its x (on level ground ankle_height).
+glm::dvec2 standing_ankle(const Body& body, Foothold hold);
 
 // The height difference that makes a step up or down, m.
 inline constexpr double level_tolerance = 0.01;
@@ -203,7 +231,7 @@ struct StepPose {
 };
 
 // Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a
-// foot is not fully supported on a level surface, a keyframe is out of reach or breaks a joint limit, or no
+// foot is not fully supported on one straight surface (level or sloped, with its pitch), a keyframe is out of reach or breaks a joint limit, or no
 // swing curve clears the terrain within the leg's reach. Checks every phase at its pieces_per_phase + 1 piece
 // edges, so a feasible step stays within the joint limits between them to within the sampling, and records
 // each piece's joint turns for the clocks. A non-finite foothold or a step that does not go forward is
@@ -238,6 +266,9 @@ Result<StepPose> step_pose(const Body& body, const StepGeometry& step, Phase pha
 // raised foot is "flat" (keyframe 1, the landing swing, the start and stop), so all of them agree. An ankle
 // out of the leg's reach (or a non-finite point) gives 0.
 double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle);
+// The same about another pitch (rad): `pitch` when the ankle can hold it, otherwise the nearest pitch within the
+// ankle's range. On a slope the raised foot is held parallel to the slope it left or will land on.
+double pitched_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ankle, double pitch);
 
 // How high the swing sole is above the stance foot's surface at keyframe 1 (beside the stance foot): the
 // body's lift_height above the higher of that surface and the terrain from half a foot length behind the heel
@@ -245,8 +276,9 @@ double flat_as_the_ankle_allows(const Body& body, glm::dvec2 hip, glm::dvec2 ank
 // stance surface, m.
 double keyframe1_lift(const Terrain& terrain, const Body& body, Foothold stance);
 
-// The foothold where a foot with its ankle at x would stand (heel and toe on one level surface with the
-// body's edge margin), or nothing (also for a non-finite x or one beyond the terrain).
+// The foothold where a foot with its ankle at x would stand: the whole sole, pitched to the straight run under
+// the ankle, on that one run (level or sloped; Terrain::support_line) with the body's edge margin, or nothing
+// (also for a non-finite x or one beyond the terrain). Its pitch is that run's slope (0 when level).
 std::optional<Foothold> foothold_at(const Terrain& terrain, const Body& body, double x);
 
 }  // namespace stride

@@ -93,6 +93,18 @@ struct TerrainSegment {
   bool level() const { return z0 == z1; }
 };
 
+// A straight solid run of the profile (one segment, or adjacent segments on one line), level or sloped: the
+// line a sole lies on when it stands there. Engine frame, m.
+struct SupportLine {
+  double x0 = 0, x1 = 0;  // the run's ends, x0 < x1
+  double z0 = 0, z1 = 0;  // its heights at x0 and x1
+  bool level() const { return z0 == z1; }
+  // The line's height at x (also beyond the run's ends: the line goes on), m.
+  double height_at(double x) const { return level() ? z0 : z0 + (x - x0) / (x1 - x0) * (z1 - z0); }
+  // The slope as an angle, rad: positive when the line rises along x (a foot on it is pitched toe up).
+  double pitch() const;
+};
+
 // Limits that keep every query linear and every input bounded (a hostile file cannot make us allocate without
 // end).
 inline constexpr std::size_t max_terrain_features = 100000;
@@ -127,6 +139,16 @@ class Terrain {
   // finite, toe_x < heel_x, or the sole reaches beyond the terrain's ends).
   std::optional<double> support_height(double heel_x, double toe_x, double edge_margin) const;
 
+  // If the sole from heel_x to toe_x (heel_x <= toe_x, the x range the sole covers), widened by edge_margin on
+  // each side, rests wholly on one straight solid run (support_surfaces), level or sloped, returns that run;
+  // otherwise nothing (also when an argument is not finite, toe_x < heel_x, or the sole reaches beyond the
+  // terrain's ends). A level run is the same surface support_height gives.
+  std::optional<SupportLine> support_line(double heel_x, double toe_x, double edge_margin) const;
+
+  // The straight solid run that holds x (x0 <= x <= x1; at a shared end the one starting there), or nothing
+  // where x is over a gap, at a vertical jump's foot or beyond the terrain.
+  std::optional<SupportLine> support_surface_at(double x) const;
+
   // Vertical distance from point p (x, z) down to the terrain, m: negative when p is below the surface. NaN
   // when a coordinate of p is not finite.
   double clearance(glm::dvec2 p) const;
@@ -140,10 +162,17 @@ class Terrain {
   // the places a foot can stand. For planners and tools.
   std::vector<TerrainSegment> level_surfaces() const;
 
+  // The straight solid runs in order along x, level and sloped: adjacent solid segments merged into one where
+  // they continue one line (level ones at exactly the same height, as level_surfaces; sloped ones within
+  // 1e-9 in slope and height, so a height field's section cut by its grid lines is one run per plane). The
+  // places a foot can stand on a slope too.
+  std::vector<SupportLine> support_surfaces() const;
+
  private:
-  explicit Terrain(std::vector<TerrainSegment> segments) : segments_(std::move(segments)) {}
+  explicit Terrain(std::vector<TerrainSegment> segments);
   std::size_t segment_index(double x) const;  // first segment whose x1 >= x (clamped)
   std::vector<TerrainSegment> segments_;
+  std::vector<SupportLine> runs_;  // support_surfaces(), made once
 };
 
 }  // namespace stride

@@ -72,6 +72,7 @@ struct StepCache::State {
   std::optional<StepGeometry> scratch;                 // without reuse: the last step asked for
 
   std::vector<LevelSurface> surfaces = level_surfaces(*terrain);  // in order of x
+  std::vector<SupportLine> runs = terrain->support_surfaces();    // level and sloped, in order of x
 
   double x(std::int64_t k) const { return origin + static_cast<double>(k) * resolution; }
 };
@@ -91,22 +92,30 @@ std::size_t StepCache::syntheses() const { return state_->syntheses; }
 std::size_t StepCache::known_steps() const { return state_->steps.size(); }
 
 namespace {
-// Where a foot of grid point k stands (planner.hpp: Candidates): at its x where the whole foot fits there,
-// otherwise (but for the start, k = 0) at the nearest x of its cell [x - res/2, x + res/2) where the whole foot
-// fits on one level surface, nothing when there is none.
-std::optional<Foothold> placed(const Terrain& terrain, const Body& body,
-                               const std::vector<LevelSurface>& surfaces, double x, double resolution,
-                               bool start) {
-  if (std::optional<Foothold> here = foothold_at(terrain, body, x); here || start) return here;
-  const double half = 0.5 * resolution;
+// The ankle x range on a straight run where the whole foot, pitched to it, fits with its edge margins.
+std::pair<double, double> foot_places(const Body& body, const SupportLine& run) {
   const double behind = body.geometry.heel_length + body.gait.edge_margin,
                ahead = body.geometry.toe_length + body.gait.edge_margin;
+  if (run.level()) return {run.x0 + behind, run.x1 - ahead};
+  // Pitched by p the sole covers [x + a sin p - heel cos p, x + a sin p + toe cos p] (foothold_at).
+  const double p = run.pitch(), c = std::cos(p), shift = body.geometry.ankle_height * std::sin(p);
+  return {run.x0 - shift + c * body.geometry.heel_length + body.gait.edge_margin,
+          run.x1 - shift - c * body.geometry.toe_length - body.gait.edge_margin};
+}
+
+// Where a foot of grid point k stands (planner.hpp: Candidates): at its x where the whole foot fits there,
+// otherwise (but for the start, k = 0) at the nearest x of its cell [x - res/2, x + res/2) where the whole foot
+// fits on one straight surface (level or sloped), nothing when there is none.
+std::optional<Foothold> placed(const Terrain& terrain, const Body& body, const std::vector<SupportLine>& runs,
+                               double x, double resolution, bool start) {
+  if (std::optional<Foothold> here = foothold_at(terrain, body, x); here || start) return here;
+  const double half = 0.5 * resolution;
   std::optional<Foothold> best;
-  // The surfaces whose foot places [x0 + behind, x1 - ahead] may meet the cell.
-  auto it = std::upper_bound(surfaces.begin(), surfaces.end(), x - half,
-                             [](double v, const LevelSurface& s) { return v < s.x1; });
-  for (; it != surfaces.end() && it->x0 + behind < x + half; ++it) {
-    const double lo = it->x0 + behind, hi = it->x1 - ahead;
+  // The runs whose foot places [lo, hi] may meet the cell.
+  auto it = std::upper_bound(runs.begin(), runs.end(), x - half,
+                             [](double v, const SupportLine& s) { return v < s.x1; });
+  for (; it != runs.end() && it->x0 < x + half; ++it) {
+    const auto [lo, hi] = foot_places(body, *it);
     if (lo > hi) continue;
     const double at = std::clamp(x, lo, hi);
     if (at < x - half || at >= x + half) continue;
@@ -119,7 +128,7 @@ std::optional<Foothold> placed(const Terrain& terrain, const Body& body,
 
 std::optional<Foothold> StepCache::foothold(std::int64_t k) {
   State& s = *state_;
-  auto place = [&] { return placed(*s.terrain, s.body, s.surfaces, s.x(k), s.resolution, k == 0); };
+  auto place = [&] { return placed(*s.terrain, s.body, s.runs, s.x(k), s.resolution, k == 0); };
   if (!s.reuse) return place();
   auto [it, inserted] = s.holds.try_emplace(k);
   if (inserted) it->second = place();
@@ -201,6 +210,7 @@ void StepCache::rebind(const Body& body) {
   }
   if (body.geometry.heel_length != s.body.geometry.heel_length ||
       body.geometry.toe_length != s.body.geometry.toe_length ||
+      body.geometry.ankle_height != s.body.geometry.ankle_height ||  // where a foot fits on a slope
       body.gait.edge_margin != s.body.gait.edge_margin) {
     s.holds.clear();
   }
