@@ -71,11 +71,13 @@ char* put_integer_backwards(char* end, std::uint32_t magnitude) {
 }
 
 // Decimal digits of `magnitude` (1 for 0), with no loop: the bit length times log10(2) (1233 / 4096) is the
-// digit count or one less, and one comparison tells which.
+// digit count or one less, and one comparison tells which. magnitude | 1 has the same digit count (the
+// powers of ten above 1 are even) and makes 0 count as 1.
 int digit_count(std::uint32_t magnitude) {
-  const int bits = 32 - std::countl_zero(magnitude | 1u);
+  const std::uint32_t odd = magnitude | 1u;
+  const int bits = 32 - std::countl_zero(odd);
   const int guess = (bits * 1233) >> 12;
-  return guess + (magnitude >= powers_of_ten[static_cast<std::size_t>(guess)] ? 1 : 0);
+  return guess + (odd >= powers_of_ten[static_cast<std::size_t>(guess)] ? 1 : 0);
 }
 
 // Writes the `Count` (<= 9) lowest decimal digits of `x` at `at`, two at a time, each pair taken from `x` by
@@ -197,15 +199,6 @@ void put_integer(TextSink& out, std::int32_t value) {
   out.put(std::string_view(start, static_cast<std::size_t>(text + sizeof text - start)));
 }
 
-// Writes `count` items, each written by `item(i)`, joined by `separator`.
-template <typename Item>
-void put_joined(TextSink& out, std::size_t count, std::string_view separator, Item item) {
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i) out.put(separator);
-    item(i);
-  }
-}
-
 void put_vec(TextSink& out, glm::dvec3 v, int decimals) {
   put_number(out, v.x, decimals);
   out.put(" ");
@@ -218,6 +211,65 @@ void put_rotation(TextSink& out, const tree::Rotation& r) {
   put_vec(out, r.axis, 6);
   out.put(" ");
   put_number(out, r.angle, 6);
+}
+
+// The fast paths of put_number, put_integer, put_vec and put_rotation: the text written at `at` (room for
+// fixed_room bytes a number and one between) and its end, or nullptr when a number needs printf.
+char* put_integer_at(char* at, std::int32_t value) {
+  const auto magnitude = static_cast<std::uint32_t>(value < 0 ? -static_cast<std::int64_t>(value) : value);
+  *at = '-';
+  char* const end = at + (value < 0 ? 1 : 0) + digit_count(magnitude);
+  put_integer_backwards(end, magnitude);
+  return end;
+}
+char* put_vec_at(char* at, const glm::dvec3& v, int decimals) {
+  char* p = put_number_fast(at, v.x, decimals);
+  if (!p) return nullptr;
+  *p++ = ' ';
+  p = put_number_fast(p, v.y, decimals);
+  if (!p) return nullptr;
+  *p++ = ' ';
+  return put_number_fast(p, v.z, decimals);
+}
+char* put_rotation_at(char* at, const tree::Rotation& r) {
+  char* p = put_vec_at(at, r.axis, 6);
+  if (!p) return nullptr;
+  *p++ = ' ';
+  return put_number_fast(p, r.angle, 6);
+}
+
+// Writes `count` items joined by ", " (`comma`) or " ": `fast(at, i)` writes item i at `at` and returns its
+// end (nullptr when it cannot), `slow(i)` writes it to the sink. Room is made for a batch of items at a
+// time (`item_room` bytes an item at most, and its separator) and the items go through one pointer, so the
+// end of the text stays in a register from number to number instead of going through the sink's fields.
+template <typename Fast, typename Slow>
+void put_list(TextSink& out, std::size_t count, bool comma, std::size_t item_room, Fast fast, Slow slow) {
+  constexpr std::size_t batch = 64;
+  for (std::size_t i = 0; i < count;) {
+    const std::size_t last = std::min(count, i + batch);
+    char* p = out.room((last - i) * (item_room + 2));
+    bool needs_printf = false;
+    for (; i < last; ++i) {
+      char* item = p;
+      if (i > 0) {
+        *item = ',';
+        item += comma ? 1 : 0;
+        *item++ = ' ';
+      }
+      char* end = fast(item, i);
+      if (!end) {
+        needs_printf = true;
+        break;
+      }
+      p = end;
+    }
+    out.wrote(p);
+    if (needs_printf) {  // this item the slow way (anything it wrote past p is written over)
+      if (i > 0) out.put(comma ? ", " : " ");
+      slow(i);
+      ++i;
+    }
+  }
 }
 
 // Bytes a value's text likely takes: numbers of up to 8 characters and their separators.
@@ -241,19 +293,34 @@ struct NumberText {
   void operator()(const tree::Rotation& r) const { put_rotation(out, r); }
   void operator()(const tree::Colour& c) const { put_vec(out, c.rgb, 3); }
   void operator()(const tree::Numbers& n) const {
-    put_joined(out, n.values.size(), " ", [&](std::size_t i) { put_number(out, n.values[i], n.decimals); });
+    put_list(
+        out, n.values.size(), false, fixed_room,
+        [&](char* at, std::size_t i) { return put_number_fast(at, n.values[i], n.decimals); },
+        [&](std::size_t i) { put_number(out, n.values[i], n.decimals); });
   }
   void operator()(const tree::Int32s& n) const {
-    put_joined(out, n.values.size(), " ", [&](std::size_t i) { put_integer(out, n.values[i]); });
+    put_list(
+        out, n.values.size(), false, fixed_room,
+        [&](char* at, std::size_t i) { return put_integer_at(at, n.values[i]); },
+        [&](std::size_t i) { put_integer(out, n.values[i]); });
   }
   void operator()(const tree::Vec3s& v) const {
-    put_joined(out, v.values.size(), ", ", [&](std::size_t i) { put_vec(out, v.values[i], v.decimals); });
+    put_list(
+        out, v.values.size(), true, 3 * (fixed_room + 1),
+        [&](char* at, std::size_t i) { return put_vec_at(at, v.values[i], v.decimals); },
+        [&](std::size_t i) { put_vec(out, v.values[i], v.decimals); });
   }
   void operator()(const tree::Rotations& r) const {
-    put_joined(out, r.values.size(), ", ", [&](std::size_t i) { put_rotation(out, r.values[i]); });
+    put_list(
+        out, r.values.size(), true, 4 * (fixed_room + 1),
+        [&](char* at, std::size_t i) { return put_rotation_at(at, r.values[i]); },
+        [&](std::size_t i) { put_rotation(out, r.values[i]); });
   }
   void operator()(const tree::Colours& c) const {
-    put_joined(out, c.values.size(), ", ", [&](std::size_t i) { put_vec(out, c.values[i], 3); });
+    put_list(
+        out, c.values.size(), true, 3 * (fixed_room + 1),
+        [&](char* at, std::size_t i) { return put_vec_at(at, c.values[i], 3); },
+        [&](std::size_t i) { put_vec(out, c.values[i], 3); });
   }
 };
 
