@@ -22,6 +22,8 @@ const char* to_string(TerrainFeature::Kind kind) {
       return "gap";
     case TerrainFeature::Kind::profile:
       return "profile";
+    case TerrainFeature::Kind::ramp:
+      return "ramp";
   }
   return "?";
 }
@@ -34,6 +36,7 @@ using Stairs = TerrainFeature::Stairs;
 using Block = TerrainFeature::Block;
 using Gap = TerrainFeature::Gap;
 using Profile = TerrainFeature::Profile;
+using Ramp = TerrainFeature::Ramp;
 
 bool finite_in_range(double v) { return std::isfinite(v) && std::abs(v) <= max_terrain_extent; }
 
@@ -98,6 +101,18 @@ MaybeProblem problem(const Profile& f) {
   return std::nullopt;
 }
 
+MaybeProblem problem(const Ramp& f) {
+  if (auto bad = positive(f.length, "length")) return bad;
+  if (auto bad = nonzero_rise(f.rise)) return bad;
+  if (std::abs(f.rise) > max_ramp_slope * f.length) {
+    char text[160];
+    std::snprintf(text, sizeof text, "is steeper than any foot can stand on (%.1f degrees; at most 45)",
+                  std::atan(std::abs(f.rise) / f.length) * 180 / 3.14159265358979323846);
+    return Problem{"rise", text};
+  }
+  return std::nullopt;
+}
+
 // How many segments a valid feature adds (at most), counted before any is made.
 std::size_t segment_count(const Flat&) { return 1; }
 std::size_t segment_count(const Gap&) { return 1; }
@@ -105,6 +120,7 @@ std::size_t segment_count(const Step&) { return 0; }
 std::size_t segment_count(const Stairs& f) { return static_cast<std::size_t>(f.count); }
 std::size_t segment_count(const Block&) { return 1; }
 std::size_t segment_count(const Profile& f) { return f.points.size(); }
+std::size_t segment_count(const Ramp&) { return 1; }
 
 // The profile being laid: where the next feature starts and the segments so far.
 struct Layer {
@@ -138,6 +154,11 @@ void lay(const Stairs& f, Layer& layer) {
   }
 }
 void lay(const Block& f, Layer& layer) { layer.level(f.length, layer.z + f.height); }
+void lay(const Ramp& f, Layer& layer) {
+  layer.segments.push_back({layer.x, layer.x + f.length, layer.z, layer.z + f.rise, true, layer.feature});
+  layer.x += f.length;
+  layer.z += f.rise;
+}
 void lay(const Profile& f, Layer& layer) {
   std::vector<glm::dvec2> absolute;
   absolute.reserve(f.points.size() + 1);

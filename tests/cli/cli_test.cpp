@@ -521,7 +521,7 @@ struct BadWorld {
 const BadWorld bad_worlds[] = {
     {"01-not-well-formed.xml", 4, "terain"},
     {"02-unclosed-attribute.xml", 4, "attribute"},  // libxml2 notices the open quote where the next '<' is
-    {"03-unknown-element.xml", 4, "ramp"},
+    {"03-unknown-element.xml", 4, "slide"},
     {"04-unknown-attribute.xml", 3, "colour"},
     {"05-negative-length.xml", 4, "length"},
     {"06-nan.xml", 4, "NaN"},

@@ -266,6 +266,8 @@ const HostileWorld hostile_worlds[] = {
     {"93-path-input-goal-off-path.xml", 2, 12, "goal"},
     {"94-path-corner-too-tight.xml", 2, 8, "corners need a radius of at least"},
     {"95-path-two-paths.xml", 2, 12, "path"},
+    {"96-ramp-too-steep.xml", 2, 5, "steeper than any foot can stand on"},
+    {"97-ramp-nan-rise.xml", 2, 6, "rise"},
 };
 
 void PrintTo(const HostileWorld& w, std::ostream* os) { *os << w.file; }

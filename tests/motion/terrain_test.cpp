@@ -167,8 +167,9 @@ TEST(TerrainContract, EachConstructorMakesItsKindNamedInErrors) {
       {TerrainFeature::stairs(0, 0.1, 0.3), TerrainFeature::Kind::stairs},
       {TerrainFeature::block(0.1, -1), TerrainFeature::Kind::block},
       {TerrainFeature::gap(0), TerrainFeature::Kind::gap},
-      {TerrainFeature::profile({{0, 0}}), TerrainFeature::Kind::profile}};
-  static_assert(std::variant_size_v<TerrainFeature::Shape> == 6);
+      {TerrainFeature::profile({{0, 0}}), TerrainFeature::Kind::profile},
+      {TerrainFeature::ramp(1, 1.01), TerrainFeature::Kind::ramp}};
+  static_assert(std::variant_size_v<TerrainFeature::Shape> == 7);
   for (const auto& [feature, kind] : made) {
     EXPECT_EQ(feature.kind(), kind);
     const TerrainFeature features[] = {TerrainFeature::flat(1.0), feature, TerrainFeature::flat(1.0)};
@@ -179,6 +180,36 @@ TEST(TerrainContract, EachConstructorMakesItsKindNamedInErrors) {
     const std::string named = std::string("terrain feature 2 (") + to_string(kind) + ")";
     EXPECT_NE(t.error().message.find(named), std::string::npos) << t.error().message;
   }
+}
+
+// A ramp is one straight sloped segment from where it starts, refused (naming the field) where it has no
+// length, no rise, a non-finite value or a slope steeper than 45 degrees, which no foot stands on.
+TEST(TerrainContract, ARampIsOneSlopedSegmentAndATooSteepOneIsRefused) {
+  const TerrainFeature ramp[] = {TerrainFeature::flat(1), TerrainFeature::ramp(2, 0.3),
+                                 TerrainFeature::flat(1)};
+  const Terrain t = Terrain::from_features(ramp).value();
+  ASSERT_EQ(t.segments().size(), 3u);
+  EXPECT_EQ(t.segments()[1].x0, 1.0);
+  EXPECT_EQ(t.segments()[1].x1, 3.0);
+  EXPECT_NEAR(t.segments()[1].z1, 0.3, 1e-15);
+  EXPECT_NEAR(t.height_at(2.0), 0.15, 1e-12);
+  EXPECT_NEAR(t.height_at(3.5), 0.3, 1e-12);
+  const std::pair<TerrainFeature, const char*> bad[] = {
+      {TerrainFeature::ramp(0, 0.1), "length"},    {TerrainFeature::ramp(-1, 0.1), "length"},
+      {TerrainFeature::ramp(1, 0), "rise"},        {TerrainFeature::ramp(1, 1.2), "steeper"},
+      {TerrainFeature::ramp(1, -1.2), "steeper"},  {TerrainFeature::ramp(NAN, 0.1), "length"},
+      {TerrainFeature::ramp(1, INFINITY), "rise"}, {TerrainFeature::ramp(1e300, 1e300), "length"}};
+  for (const auto& [feature, word] : bad) {
+    const TerrainFeature features[] = {TerrainFeature::flat(1), feature};
+    auto refused = Terrain::from_features(features);
+    ASSERT_FALSE(refused.ok()) << word;
+    EXPECT_NE(refused.error().message.find("terrain feature 2 (ramp)"), std::string::npos)
+        << refused.error().message;
+    EXPECT_NE(refused.error().message.find(word), std::string::npos) << refused.error().message;
+  }
+  // 45 degrees exactly is the steepest made.
+  const TerrainFeature steepest[] = {TerrainFeature::ramp(1, 1)};
+  EXPECT_TRUE(Terrain::from_features(steepest).ok());
 }
 
 TEST(TerrainContract, NonFiniteOrHugeStartIsRefused) {

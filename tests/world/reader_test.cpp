@@ -203,6 +203,27 @@ TEST(WorldWriter, WritesOnlyWhatDiffersFromDefaults) {
   EXPECT_EQ(back->world().name, world.name);
 }
 
+// A ramp reads as its feature, lays one sloped segment, and is written back as it was read.
+TEST(WorldReader, ARampReadsLaysOneSlopeAndIsWrittenBack) {
+  auto w = read_world_string(
+      R"(<world><terrain><flat length="2"/><ramp length="3" rise="-0.4"/><flat length="1"/></terrain></world>)",
+      "ramp.xml");
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  ASSERT_EQ(w->world().features.size(), 3u);
+  EXPECT_EQ(w->world().features[1].kind(), TerrainFeature::Kind::ramp);
+  EXPECT_EQ(w->world().features[1], TerrainFeature::ramp(3, -0.4));
+  const std::optional<SupportLine> run = w->terrain().support_surface_at(3.5);
+  ASSERT_TRUE(run);
+  EXPECT_EQ(run->x0, 2.0);
+  EXPECT_EQ(run->x1, 5.0);
+  EXPECT_NEAR(run->z1, -0.4, 1e-12);
+  const std::string text = write_world(w->world());
+  EXPECT_NE(text.find("<ramp length=\"3\" rise=\"-0.4\"/>"), std::string::npos) << text;
+  auto back = read_world_string(text, "ramp.xml");
+  ASSERT_TRUE(back.ok()) << back.error().message << "\n" << text;
+  EXPECT_EQ(back->world().features, w->world().features);
+}
+
 TEST(WorldReader, EveryShippedWorldReads) {
   int count = 0;
   for (const auto& entry : std::filesystem::directory_iterator(source_dir / "worlds")) {
@@ -224,8 +245,8 @@ struct BadWorld {
 // Line 1 is "<world>", the body is on line 2, the terrain on 3, its first feature on 4.
 const BadWorld bad_worlds[] = {
     {"not XML", "<world>\n<body thigh='0.4'>\n</world>\n", 3, "body"},
-    {"unknown element", "<world>\n<terrain>\n<flat length='2'/>\n<ramp length='1'/>\n</terrain>\n</world>", 4,
-     "ramp"},
+    {"unknown element", "<world>\n<terrain>\n<flat length='2'/>\n<slide length='1'/>\n</terrain>\n</world>",
+     4, "slide"},
     {"unknown attribute",
      "<world>\n<body thigh='0.4' legs='3'/>\n<terrain><flat length='2'/></terrain>\n</world>", 2, "legs"},
     {"negative length", "<world>\n<terrain>\n<flat length='-2'/>\n</terrain>\n</world>", 3, "length"},
@@ -253,6 +274,14 @@ const BadWorld bad_worlds[] = {
     {"wrong order", "<world>\n<terrain><flat length='2'/></terrain>\n<body thigh='0.4'/>\n</world>", 3,
      "body"},
     {"no terrain", "<world>\n<body thigh='0.4'/>\n</world>", 1, "terrain"},
+    {"ramp too steep",
+     "<world>\n<terrain>\n<flat length='2'/>\n<ramp length='1' rise='1.2'/>\n</terrain>\n</world>", 4,
+     "rise"},
+    {"ramp without rise", "<world>\n<terrain>\n<flat length='2'/>\n<ramp length='1'/>\n</terrain>\n</world>",
+     4, "rise"},
+    {"ramp of no length",
+     "<world>\n<terrain>\n<flat length='2'/>\n<ramp length='0' rise='0.1'/>\n</terrain>\n</world>", 4,
+     "length"},
 };
 
 TEST(WorldReader, RefusesBadWorldsNamingLineAndField) {

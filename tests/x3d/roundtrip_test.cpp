@@ -640,6 +640,61 @@ TEST(RoundTripWorlds, FeetMatchTheEngineOnEveryShippedWorldAndGeneratedStairsInB
               worst_error * 1000, worst_sink * 1000, worst_stand * 1000);
 }
 
+// Slopes judged from the file (issue 14 item 2): worlds/ramp.xml (up a 12.2 degree ramp, level, down it) walked
+// in both gaits at 60 fps and exported reduced. From the heel, ball and toe-tip points the file puts each foot
+// at: none 1 mm into the terrain, a foot standing flat lies parallel to the run under it within a degree and
+// moves at most 0.5 mm while it stands, and the walk reaches its goal having stood on both ramps.
+TEST(RoundTripSlopes, TheRampWorldsFileStandsEachFootStillAndParallelToTheSlope) {
+  auto loaded = read_world_file((testing::source_dir() / "worlds/ramp.xml").string());
+  ASSERT_TRUE(loaded) << loaded.error().message;
+  const World& wf = loaded->world();
+  const Terrain& terrain = loaded->terrain();
+  for (const Gait gait : {Gait::human, Gait::paper}) {
+    SCOPED_TRACE(to_string(gait));
+    WalkOptions walk = wf.walk;
+    walk.gait = gait;
+    walk.fps = 60;
+    auto motion = walk_route(terrain, wf.body, wf.planner, wf.route, wf.inputs, walk);
+    ASSERT_TRUE(motion) << motion.error().message;
+    int up = 0, down = 0;
+    for (const Footstep& f : motion->footsteps) (f.hold.pitch > 0 ? up : down) += f.hold.pitch != 0;
+    EXPECT_GE(up, 3);
+    EXPECT_GE(down, 3);
+    EXPECT_GE(motion->footsteps.back().hold.x, wf.route.to - 0.5 * wf.planner.resolution);
+    const testing::Walk w{"ramp", terrain, std::move(*motion)};
+    const ParsedScene s = parse_scene(export_x3d(w, ExportOptions{}));
+    const FootNames names = foot_names("3.3");
+    double sink = 0, tilt = 0, moved = 0;
+    int sloped_frames = 0;
+    std::map<Foot, std::pair<Vec, Vec>> anchors;  // heel and toe where a flat-standing foot was set down
+    for (std::size_t k = 0; k < w.motion.frames.size(); ++k) {
+      for (const FootPair& f : foot_pairs(w, s, names, k)) {
+        for (const Vec& p : {f.heel, f.ball, f.toe})
+          sink = std::max(sink, depth_below_terrain(w, {p.z, p.x, p.y}));
+        if (w.motion.frames[k].contact(f.foot) != Contact::flat) {
+          anchors.erase(f.foot);
+          continue;
+        }
+        const std::optional<SupportLine> under = terrain.support_surface_at(0.5 * (f.heel.z + f.toe.z));
+        ASSERT_TRUE(under) << "frame " << k << ": a flat foot over no surface";
+        sloped_frames += !under->level();
+        tilt = std::max(tilt, std::abs(std::atan2(f.toe.y - f.heel.y, f.toe.z - f.heel.z) - under->pitch()));
+        const auto [it, set_down] = anchors.try_emplace(f.foot, f.heel, f.toe);
+        if (!set_down)
+          moved = std::max({moved, length(f.heel - it->second.first), length(f.toe - it->second.second)});
+      }
+    }
+    EXPECT_LE(sink, 0.001) << "a sole point in the file 1 mm into the terrain";
+    EXPECT_LE(tilt, 1 * pi / 180) << "a standing sole off the slope";
+    EXPECT_LE(moved, 0.0005) << "a standing foot in the file moved";
+    EXPECT_GT(sloped_frames, 60) << "the feet stand on the ramps";
+    std::printf(
+        "ramp world, %s gait: deepest sole point %.3f mm, standing sole off the slope by %.3f deg, "
+        "standing foot moved %.3f mm, %d foot-frames standing on the slopes\n",
+        to_string(gait), sink * 1000, tilt * 180 / pi, moved * 1000, sloped_frames);
+  }
+}
+
 // The sinking rule on courses nobody chose: seeded random courses of stairs, blocks, gaps and traps
 // (tests/motion/course.hpp), planned and walked in the human gait at 30 and 60 fps, exported reduced. A
 // course the planner cannot walk is skipped; most must walk.

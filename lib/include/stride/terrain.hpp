@@ -31,6 +31,8 @@ inline constexpr double gap_depth = 1.0;
 //   Gap      length L                         L of no support at the current height
 //   Profile  points (x h pairs)               explicit points relative to where the feature starts; x must
 //                                             not decrease; two points at the same x make a vertical jump
+//   Ramp     length L, rise R                 a straight slope L long rising R over it (negative: down), at
+//                                             most max_ramp_slope steep
 struct TerrainFeature {
   struct Flat {
     double length = 0;
@@ -57,8 +59,12 @@ struct TerrainFeature {
     std::vector<glm::dvec2> points;  // x forward, z up, relative to the feature's start, m
     bool operator==(const Profile&) const = default;
   };
-  using Shape = std::variant<Flat, Step, Stairs, Block, Gap, Profile>;
-  enum class Kind { flat, step, stairs, block, gap, profile };  // Shape's alternatives, in order
+  struct Ramp {
+    double length = 0, rise = 0;
+    bool operator==(const Ramp&) const = default;
+  };
+  using Shape = std::variant<Flat, Step, Stairs, Block, Gap, Profile, Ramp>;
+  enum class Kind { flat, step, stairs, block, gap, profile, ramp };  // Shape's alternatives, in order
 
   Shape shape;
 
@@ -77,12 +83,17 @@ struct TerrainFeature {
   static TerrainFeature block(double length, double height) { return {Block{length, height}}; }
   static TerrainFeature gap(double length) { return {Gap{length}}; }
   static TerrainFeature profile(std::vector<glm::dvec2> points) { return {Profile{std::move(points)}}; }
+  static TerrainFeature ramp(double length, double rise) { return {Ramp{length, rise}}; }
 
   bool operator==(const TerrainFeature&) const = default;
 };
 
 // The kind's name ("flat", "stairs"); "?" for a value that is not one of the kinds.
 const char* to_string(TerrainFeature::Kind kind);
+
+// The steepest ramp a terrain feature makes: 45 degrees (rise = length). No foot stands on more (a human
+// ankle's range, and the sole's grip); climbing steeper is for steps and stairs.
+inline constexpr double max_ramp_slope = 1.0;  // rise per length
 
 // One straight piece of the profile, engine frame, m.
 struct TerrainSegment {

@@ -347,6 +347,11 @@ std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node
     r.number("length", length);
     return TerrainFeature::gap(length);
   }
+  if (kind == "ramp") {
+    r.number("length", length);
+    r.number("rise", rise);
+    return TerrainFeature::ramp(length, rise);
+  }
   if (kind == "profile") {
     auto points = r.points("points");
     if (!points) return std::nullopt;

@@ -209,6 +209,13 @@ const char* world_schema() {
           <xs:attribute name="length" type="positive" use="required"><xs:annotation><xs:documentation>m</xs:documentation></xs:annotation></xs:attribute>
         </xs:complexType>
       </xs:element>
+      <xs:element name="ramp">
+        <xs:annotation><xs:documentation>a straight slope, walked with the feet pitched to it; at most 45 degrees (|rise| &lt;= length)</xs:documentation></xs:annotation>
+        <xs:complexType>
+          <xs:attribute name="length" type="positive" use="required"><xs:annotation><xs:documentation>m along x</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="rise" type="number" use="required"><xs:annotation><xs:documentation>height gained over the length, m, negative goes down</xs:documentation></xs:annotation></xs:attribute>
+        </xs:complexType>
+      </xs:element>
       <xs:element name="profile">
         <xs:annotation><xs:documentation>explicit points relative to where the feature starts</xs:documentation></xs:annotation>
         <xs:complexType>

@@ -152,6 +152,10 @@ std::string element(const TerrainFeature::Profile& f) {
   return text + "\"/>";
 }
 
+std::string element(const TerrainFeature::Ramp& f) {
+  return "<ramp length=\"" + format_number(f.length) + "\" rise=\"" + format_number(f.rise) + "\"/>";
+}
+
 void write_path(std::ostream& out, const WorldPath& path) {
   Attributes attributes;
   attributes.number_if("cornerRadius", path.corner_radius, 0.0);
