@@ -24,6 +24,7 @@
 
 #include "../motion/course.hpp"
 #include "../motion/gait_measures.hpp"
+#include "../motion/walk_checks.hpp"
 #include "stride/plane_walk.hpp"
 #include "stride/planner.hpp"
 #include "stride/skeleton.hpp"
@@ -1296,26 +1297,40 @@ FileAcceleration file_acceleration(const ParsedScene& s, double rate = 120) {
 
 // The human gait's walks judged by that rule from their exported files (60 fps, keys reduced, as the CLI
 // writes them): level ground at 1.0, 1.3 and 1.6 m/s (0.65 m steps), every shipped world and 17 / 29 cm
-// stairs up and down. Each case's worst joint is printed. Issue 11's 150 rad/s^2 is not reached: the phases
-// of a step join with a jump of joint speed (toe-off, the swing's keyframe-1 join, landing, the swing ankle's
-// range and the stance knee's least bend held by clamps), 3-5 rad/s each, which one 120 Hz sample shows as
-// 400-2000 rad/s^2 (README, the motion engine). Asserted: no case above what the gait reaches now, so a
-// change that makes a join worse is seen.
+// stairs up and down. Each case's worst joint is printed, and beside it where the value comes from: the
+// engine's own motion (the same walk made at 120 fps, joint_motion_peaks over its sagittal joint angles,
+// tests/motion/walk_checks.hpp), the file with every frame kept at 120 fps and at 60 fps, and the file as
+// written (60 fps, keys reduced). A browser interpolates linearly between keys, so a smooth motion of true
+// acceleration a measures about 2a at each 60 Hz key when sampled at 120 Hz, and a reduced file's kept keys
+// carry the dropped keys' turns as larger kinks. Issue 11's 150 rad/s^2 is not reached: the phases of a step
+// join with a jump of joint speed (toe-off, the swing's keyframe-1 join, landing, the clamps), 3-5 rad/s
+// each (README, the motion engine). Asserted: no case above what the gait reaches now, so a change that makes
+// a join worse is seen.
 constexpr double human_file_acceleration_reached = 2400;  // rad/s^2 (2120 at most now, on stairs down)
+struct SmoothnessWalk {
+  testing::Walk at_60_fps, at_120_fps;
+};
 TEST(RoundTripSmoothness, HumanJointAccelerationsInTheFileStayWithinWhatTheGaitReaches) {
-  std::vector<testing::Walk> walks;
+  std::vector<SmoothnessWalk> walks;
+  auto both_rates = [&](const std::string& name, const Terrain& terrain,
+                        const std::function<Result<Motion>(const WalkOptions&)>& make, WalkOptions options) {
+    Result<Motion> at_60 = make(options);
+    options.fps = 120;
+    Result<Motion> at_120 = make(options);
+    ASSERT_TRUE(at_60 && at_120) << name;
+    walks.push_back({{name, terrain, std::move(*at_60)}, {name, terrain, std::move(*at_120)}});
+  };
   for (double speed : {1.0, 1.3, 1.6}) {
     Body body;
     body.gait.speed = speed;
     const std::vector<TerrainFeature> features{TerrainFeature::flat(10)};
-    Terrain terrain = Terrain::from_features(features).value();
+    const Terrain terrain = Terrain::from_features(features).value();
     std::vector<double> holds;
     for (int i = 0; i <= 10; ++i) holds.push_back(0.5 + 0.65 * i);
-    auto motion = walk(terrain, body, holds, WalkOptions{});
-    ASSERT_TRUE(motion) << motion.error().message;
     char name[32];
     std::snprintf(name, sizeof name, "level %.1f m/s", speed);
-    walks.push_back({name, std::move(terrain), std::move(*motion)});
+    both_rates(
+        name, terrain, [&](const WalkOptions& o) { return walk(terrain, body, holds, o); }, WalkOptions{});
   }
   for (const double rise : {0.17, -0.17}) {
     World world;
@@ -1326,25 +1341,40 @@ TEST(RoundTripSmoothness, HumanJointAccelerationsInTheFileStayWithinWhatTheGaitR
     world.route.to = 2 + 6 * 0.29 + 1.5;
     auto loaded = load_world(world);
     ASSERT_TRUE(loaded) << loaded.error().message;
-    auto motion =
-        walk_route(loaded->terrain(), world.body, world.planner, world.route, world.inputs, world.walk);
-    ASSERT_TRUE(motion) << motion.error().message;
-    walks.push_back({world.name, loaded->terrain(), std::move(*motion)});
+    both_rates(
+        world.name, loaded->terrain(),
+        [&](const WalkOptions& o) {
+          return walk_route(loaded->terrain(), world.body, world.planner, world.route, world.inputs, o);
+        },
+        world.walk);
   }
   for (WorldWalk& world : round_trip_worlds()) {
     if (world.name.starts_with("generated")) continue;  // the 17/29 stairs above instead
     ASSERT_TRUE(world.loaded) << world.name;
     const World& wf = world.loaded->world();
-    auto motion = walk_route(world.loaded->terrain(), wf.body, wf.planner, planned_route(*world.loaded),
-                             wf.inputs, wf.walk);
-    ASSERT_TRUE(motion) << world.name << ": " << motion.error().message;
-    walks.push_back({world.name, world.loaded->terrain(), std::move(*motion)});
+    both_rates(
+        world.name, world.loaded->terrain(),
+        [&](const WalkOptions& o) {
+          return walk_route(world.loaded->terrain(), wf.body, wf.planner, planned_route(*world.loaded),
+                            wf.inputs, o);
+        },
+        wf.walk);
   }
-  for (const testing::Walk& w : walks) {
-    SCOPED_TRACE(w.name);
-    ASSERT_EQ(w.motion.fps, 60);
-    const FileAcceleration a = file_acceleration(parse_scene(export_x3d(w, ExportOptions{})));
-    std::printf("[ file acceleration ] %-18s %7.1f rad/s^2 (%s at %.3f s)\n", w.name.c_str(), a.worst,
+  ExportOptions every_frame;
+  every_frame.reduce_keys = false;
+  std::printf(
+      "[ file acceleration ] rad/s^2: engine 120 fps | file 120 fps, 60 fps every frame | file as "
+      "written\n");
+  for (const SmoothnessWalk& w : walks) {
+    SCOPED_TRACE(w.at_60_fps.name);
+    ASSERT_EQ(w.at_60_fps.motion.fps, 60);
+    const stride::testing::JointMotionPeaks engine = stride::testing::joint_motion_peaks(w.at_120_fps.motion);
+    const double engine_worst = *std::max_element(engine.acceleration.begin(), engine.acceleration.end());
+    const FileAcceleration every_120 = file_acceleration(parse_scene(export_x3d(w.at_120_fps, every_frame)));
+    const FileAcceleration every_60 = file_acceleration(parse_scene(export_x3d(w.at_60_fps, every_frame)));
+    const FileAcceleration a = file_acceleration(parse_scene(export_x3d(w.at_60_fps, ExportOptions{})));
+    std::printf("[ file acceleration ] %-18s %7.1f | %7.1f %7.1f | %7.1f (%s at %.3f s)\n",
+                w.at_60_fps.name.c_str(), engine_worst, every_120.worst, every_60.worst, a.worst,
                 a.joint.c_str(), a.time);
     EXPECT_GT(a.worst, 0);
     EXPECT_LE(a.worst, human_file_acceleration_reached) << a.joint << " at " << a.time << " s";
