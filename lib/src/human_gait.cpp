@@ -251,6 +251,36 @@ void keep_stair_swing_knee(const Body& body, glm::dvec2 pelvis, FootState& foot,
 
 Contact rocker_contact(double pitch) { return pitch > 0 ? Contact::heel : Contact::toe; }
 
+// The sole point a foot touches the ground with: its heel (pitched toe up), toe tip (toe down, or on its toe
+// tip), ball (on the forefoot rocker), or its ankle's place for a flat foot, m.
+glm::dvec2 contact_point(const Body& body, const FootState& foot, Contact contact) {
+  switch (contact) {
+    case Contact::heel:
+      return heel_point(body, foot.ankle, foot.pitch);
+    case Contact::toe:
+      return toe_point(body, foot.ankle, foot.pitch);
+    case Contact::ball:
+      return foot.ankle + rotate({ball_length(body), -body.geometry.ankle_height}, foot.pitch);
+    default:
+      return foot.ankle;
+  }
+}
+
+// The share of the phase next to lift-off and landing over which the foot's horizontal speed at the contact
+// is taken out. Short: the foot is then within a few millimetres of the ground (people's toe leaves upward and
+// the heel meets the ground from above), and the shift it makes is at most 4/27 of the speed times this.
+constexpr double no_drag_window = 0.25;
+
+// The horizontal shift that takes out a contact point's horizontal speed `drag` (per unit of s) at s = 0
+// (lift-off, from_start) or s = 1 (landing): d (1 - u)^2 with d = -drag s (or drag (1 - s)) and u the
+// distance from that end in windows; C1 and 0 at both ends of the window, its slope -drag at the contact.
+double no_drag_at_contact(double drag, double s, bool from_start) {
+  const double from_end = from_start ? s : 1 - s;
+  if (drag == 0 || from_end >= no_drag_window) return 0.0;
+  const double u = from_end / no_drag_window;
+  return (from_start ? -drag * s : drag * (1 - s)) * (1 - u) * (1 - u);
+}
+
 }  // namespace
 
 namespace detail {
@@ -276,6 +306,7 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
         keep_stair_swing_knee(body, pose.pelvis, pose.leading, smooth(s / mid_swing_window));
       pose.leading = rock_within_range(body, pose.pelvis, pose.leading, w * h.landing_pitch);
       if (s >= 1 && h.landing_pitch != 0) pose.leading.contact = rocker_contact(h.landing_pitch);
+      pose.leading.ankle.x += no_drag_at_contact(h.landing_drag, s, false);
       break;
     }
     case Phase::double_support: {
@@ -294,6 +325,7 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
       if (g.kind == StepCase::up)
         keep_stair_swing_knee(body, pose.pelvis, pose.trailing, smooth((1 - s) / mid_swing_window));
       keep_swing_ankle_in_range(body, pose.pelvis, pose.trailing);
+      pose.trailing.ankle.y -= no_drag_at_contact(h.lift_off_rise, s, true);
       break;
     }
     default:
@@ -420,6 +452,30 @@ void set_toe_off(const Body& body, StepGeometry& g) {
   g.human.toe_off_pitch_shift = human_pose->trailing.pitch - paper_pose->trailing.pitch;
   g.human.toe_off_toe = human_pose->trailing.toe;
 }
+// The contact speeds of an overlay (step.hpp, HumanOverlay::lift_off_rise and landing_drag), per unit of s
+// (one-sided differences over ds): how much faster the trailing foot's contact point moves along the ground
+// than up as the passing swing starts, and the leading foot's contact point's horizontal speed as the landing
+// swing ends.
+// Only stair steps (up or down) get them: on level steps the swing lift (swing_lift_level) already takes the
+// toe up steeply and the landing curve's retraction (step.cpp) meets the ground with no horizontal speed, and
+// the lift would cost the brisk level swing time it does not have (the knee folds at the joint-speed limit
+// just after toe-off).
+void set_contact_speeds(const Body& body, StepGeometry& g) {
+  g.human.lift_off_rise = g.human.landing_drag = 0;
+  if (g.kind == StepCase::flat) return;
+  constexpr double ds = 1e-4;
+  const Result<StepPose> toe_off = step_pose(body, g, Phase::pass, 0.0);
+  const Result<StepPose> leaving = step_pose(body, g, Phase::pass, ds);
+  const Result<StepPose> landed = step_pose(body, g, Phase::land, 1.0);
+  const Result<StepPose> landing = step_pose(body, g, Phase::land, 1 - ds);
+  if (!toe_off || !leaving || !landed || !landing) return;  // the step's checks report it
+  const Contact leaves = toe_off->trailing.contact, lands = landed->leading.contact;
+  const glm::dvec2 lift_off =
+      (contact_point(body, leaving->trailing, leaves) - contact_point(body, toe_off->trailing, leaves)) / ds;
+  g.human.lift_off_rise = std::max(0.0, std::abs(lift_off.x) - lift_off.y);
+  g.human.landing_drag =
+      (contact_point(body, landed->leading, lands).x - contact_point(body, landing->leading, lands).x) / ds;
+}
 constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets pass (rounding at contact)
 
 // True when every phase's piece edges are reachable, within the joint ranges and (with a terrain) no sole
@@ -489,7 +545,14 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
     for (double share : shares) {
       step.human = overlay_for(body, paper, share, start, end);
       set_toe_off(body, step);
+      set_contact_speeds(body, step);
       if (sound(body, step, terrain, hint)) return step;
+      // Where the lifted or shifted foot breaks a rule (a heel shifted back onto the edge just stepped down
+      // from), the step without them, as it was.
+      if (step.human.lift_off_rise != 0 || step.human.landing_drag != 0) {
+        step.human.lift_off_rise = step.human.landing_drag = 0;
+        if (sound(body, step, terrain, hint)) return step;
+      }
     }
   }
   // The paper's step, timed as the human gait's steps are (piece_turn: its own faster-half timing lets a

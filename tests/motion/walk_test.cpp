@@ -3,6 +3,7 @@
 #include <cstring>
 #include <random>
 
+#include "gait_measures.hpp"
 #include "walk_checks.hpp"
 
 namespace stride {
@@ -123,6 +124,13 @@ void expect_sound_walk(const Course& c, Gaps& gaps) {
   EXPECT_EQ(motion->footsteps.size(), c.footholds.size() + 2);
   const auto failures = testing::check_walk(terrain, *motion);
   EXPECT_TRUE(failures.empty()) << c.description << "\n" << testing::join(failures);
+  // Issue 11 item 5: no sole point within 1 mm of the ground moves 2 mm between frames (60 fps), measured
+  // from the skeleton's points (gait_measures.hpp, largest_drag): no toe drag at lift-off, no skid at landing.
+  std::vector<testing::PointsSample> samples;
+  for (const Frame& f : motion->frames)
+    samples.push_back({f.time, skeleton_points(motion->body, skeleton_pose(motion->body, f))});
+  EXPECT_LE(testing::largest_drag(samples, [&](double x) { return terrain.height_at(x); }), 0.002)
+      << c.description;
 }
 
 void report_gaps(const Gaps& gaps, int walks) {

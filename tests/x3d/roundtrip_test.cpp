@@ -1090,6 +1090,10 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
     const double heading_bound = 2 * walk.longest_step / walk.radius + 0.5 * degrees;
     EXPECT_LE(c.heading_turn, heading_bound) << "a foot turned more than the path between its footholds";
     EXPECT_LE(c.heading_turn, max_turn_per_step) << "a foot turned more than the turning limit";
+    // The gait's own near-surface move (the same motion walked straight) holds the 2 mm; laying it
+    // onto the path adds to it (the disabled test below).
+    EXPECT_LE(walk.straight_near_surface_move, 0.002)
+        << "walked straight, a sole point near the terrain moved";
     worst.deepest = std::max(worst.deepest, c.deepest);
     worst.slide = std::max(worst.slide, c.slide);
     worst.near_surface_move = std::max(worst.near_surface_move, c.near_surface_move);
@@ -1114,11 +1118,11 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
 
 // The issue's own numbers on the same 200 paths, which the walks do not hold yet (run it with
 // --gtest_also_run_disabled_tests; it stops at the first path failing). Measured on seed 1914:
-// - no sole point within 1 mm of the terrain moving more than 2 mm between frames: 21 of the 200 fail, up to
-//   4.66 mm (path 0: 2.98 mm, the right ball and toe tip at lift-off on the landing after two risers down).
-//   Two causes: the human gait's own (the same motion walked straight moves as much, up to 4.66 mm, at
-//   lift-off and landing by stairs and blocks), and the laying onto the path, which adds up to 1.17 mm (path
-//   7: 0.08 mm walked straight, 0.75 mm in the file; corner.xml 1.57 mm on level ground), probably the swing
+// - no sole point within 1 mm of the terrain moving more than 2 mm between frames: it was 21 of the 200, up
+//   to 4.66 mm, mostly the human gait's own at lift-off and landing by stairs and blocks, which the gait now
+//   takes out (human_gait.cpp, no_drag_at_contact; walked straight every path holds 2 mm, asserted above);
+//   what is left is the laying onto the path (up to 2.15 mm in the file; it added up to 1.17 mm before: path
+//   7 0.08 mm walked straight, 0.75 mm in the file; corner.xml 1.57 mm on level ground), probably the swing
 //   foot's map turning its heading with sigma while its toe is still within 1 mm of the ground;
 // (The turning limit, which path 165 broke with 40.4 degrees at radius 1.87 m by a 0.66 m step, is held since
 // the planner takes the turning_step_limits: asserted in the test above.)

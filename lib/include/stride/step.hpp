@@ -158,6 +158,12 @@ struct HumanOverlay {
   // Toe-down pitch of the swing foot as it passes the stance foot (keyframe 1), at the step's start (the
   // landing swing) and at its end (the passing swing), rad.
   double toe_down_start = 0, toe_down_end = 0;
+  // Contact speeds, per unit of the phase's progress, m: how much faster the trailing foot's contact point
+  // (ball or toe tip) would move along the ground than up as the passing swing starts, and the horizontal
+  // speed of the leading foot's (heel, toe tip or ankle) as the landing swing ends. The overlay lifts the
+  // leaving foot by the first and shifts the landing one against the second near those moments
+  // (human_gait.cpp, no_drag_at_contact), so no sole point slides along the ground as it leaves or meets it.
+  double lift_off_rise = 0, landing_drag = 0;
 };
 
 // What one step of the human gait hands to the next at keyframe 1, so the walk stays continuous.
