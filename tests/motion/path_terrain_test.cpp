@@ -138,3 +138,95 @@ TEST(PathTerrain, BeyondThePathsEndsTheStripGoesOnAsFarAsTheProfile) {
 }
 
 }  // namespace
+
+// ---- A path across a height field ---------------------------------------------------------------------------
+
+// A rolling field, spacing 0.5 m, heights a sum of waves (slopes under 20 degrees), 20 m by 16 m from (-2, -8).
+stride::HeightField rolling_field(unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> phase(0, 6.28), amplitude(0.05, 0.3), wave(0.2, 0.8);
+  const double ax = amplitude(random), ay = amplitude(random), kx = wave(random), ky = wave(random);
+  const double px = phase(random), py = phase(random);
+  stride::HeightGrid grid;
+  grid.origin = {-2, -8};
+  grid.x_spacing = grid.y_spacing = 0.5;
+  grid.x_count = 41;
+  grid.y_count = 33;
+  for (std::size_t j = 0; j < grid.y_count; ++j)
+    for (std::size_t i = 0; i < grid.x_count; ++i) {
+      const double x = grid.origin.x + 0.5 * double(i), y = grid.origin.y + 0.5 * double(j);
+      grid.heights.push_back(ax * std::sin(kx * x + px) + ay * std::cos(ky * y + py) +
+                             0.1 * std::sin(0.1 * x * y));
+    }
+  auto field = stride::HeightField::from_grid(std::move(grid));
+  EXPECT_TRUE(field.ok()) << (field.ok() ? "" : field.error().message);
+  return std::move(field).value();
+}
+
+TEST(PathTerrainOverField, TheProfileIsTheFieldUnderTheCentreLine) {
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    const stride::HeightField field = rolling_field(seed);
+    // A straight leg, a left turn, a straight leg, a right turn and a last leg, all on the grid.
+    const double radius = 1 + 0.1 * seed;  // the corners' arcs fit the 4.5 m middle leg up to 3 m
+    const GroundPath path = path_of({{0, 0}, {6, 0}, {8, 4}, {14, 2}}, radius);
+    auto laid = PathTerrain::over_field(path, field, 0.6);
+    ASSERT_TRUE(laid.ok()) << laid.error().message;
+    ASSERT_NE(laid->field(), nullptr);
+    const Terrain& profile = laid->profile();
+    EXPECT_LT(profile.start_x(), -0.99);  // the overrun behind the start, on the grid
+    EXPECT_GT(profile.end_x(), path.length() + 0.99);
+    double worst_straight = 0, worst_arc = 0;
+    for (int k = 0; k <= 2000; ++k) {
+      const double s = path.length() * k / 2000.0;
+      const stride::PathPoint q = path.at(s);
+      const double error = std::abs(profile.height_at(s) - field.height_at(q.position));
+      (q.curvature == 0 ? worst_straight : worst_arc) =
+          std::max(q.curvature == 0 ? worst_straight : worst_arc, error);
+    }
+    EXPECT_LT(worst_straight, 1e-9) << "seed " << seed;
+    // The bound of field_profile's comment: the steepest gradient times the sagitta.
+    EXPECT_LT(worst_arc, std::tan(field.steepest_slope()) * stride::field_arc_sagitta + 1e-9)
+        << "seed " << seed;
+    EXPECT_GT(worst_arc, 0) << "seed " << seed;  // the arcs are cut into chords: not exact
+    // Heights in 3D are the field's wherever the grid is, the strip or not.
+    for (dvec2 p : {dvec2{3, 0.3}, dvec2{-1.5, 7.5}, dvec2{17.9, -7.9}})
+      EXPECT_EQ(laid->height_at(p), field.height_at(p));
+    EXPECT_FALSE(laid->height_at({18.1, 0}).has_value());
+  }
+}
+
+TEST(PathTerrainOverField, AFieldTiltedSidewaysIsLevelAlongAPathAcrossTheTilt) {
+  stride::HeightGrid grid;
+  grid.origin = {-1.3, -2};
+  grid.x_spacing = 0.7;
+  grid.y_spacing = 0.4;
+  grid.x_count = 20;
+  grid.y_count = 11;
+  for (std::size_t j = 0; j < grid.y_count; ++j)
+    for (std::size_t i = 0; i < grid.x_count; ++i)
+      grid.heights.push_back(0.3 + std::tan(0.2) * 0.4 * double(j));
+  auto field = stride::HeightField::from_grid(grid);
+  ASSERT_TRUE(field.ok()) << field.error().message;
+  auto laid = PathTerrain::over_field(path_of({{0, 0.1}, {10, 0.1}}, 0), *field, 0.6);
+  ASSERT_TRUE(laid.ok()) << laid.error().message;
+  for (const stride::TerrainSegment& segment : laid->profile().segments()) EXPECT_TRUE(segment.level());
+  EXPECT_NEAR(laid->profile().height_at(5), 0.3 + std::tan(0.2) * 2.1, 1e-12);
+  // 0.1 m to the left is higher by the tilt.
+  EXPECT_NEAR(*laid->height_at({5, 0.2}) - *laid->height_at({5, 0.1}), 0.1 * std::tan(0.2), 1e-12);
+}
+
+TEST(PathTerrainOverField, AStripThatLeavesTheGridIsRefused) {
+  const stride::HeightField field = rolling_field(3);
+  // The grid covers y from -8 to 8: a path along y = 7.7 with a strip 0.6 m wide either side leaves it.
+  for (const std::vector<dvec2>& points :
+       {std::vector<dvec2>{{0, 7.7}, {10, 7.7}}, std::vector<dvec2>{{0, 0}, {19, 0}},
+        std::vector<dvec2>{{0, 0}, {8, 0}, {8, 9}}}) {
+    auto laid = PathTerrain::over_field(path_of(points, 2), field, 0.6);
+    ASSERT_FALSE(laid.ok());
+    EXPECT_EQ(laid.error().field, "path");
+    EXPECT_NE(laid.error().message.find("leaves its height field"), std::string::npos)
+        << laid.error().message;
+  }
+  EXPECT_FALSE(PathTerrain::over_field(path_of({{0, 0}, {5, 0}}, 0), field, 0).ok());
+  EXPECT_TRUE(PathTerrain::over_field(path_of({{0, 7.3}, {10, 7.3}}, 0), field, 0.6).ok());
+}
