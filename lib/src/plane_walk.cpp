@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <limits>
+#include <optional>
 
 #include "leg_ik_3d.hpp"
 
@@ -106,37 +107,75 @@ double standing_s(const Body& body, const Motion& m, const Frame& f, Foot foot) 
   return hold ? hold->hold.x : straight_ankle_x(body, f, foot);
 }
 
+// Where a foot stands in the straight walk: its ankle's x (the arc length), its side offset y and the ground
+// height under it (Footstep::hold).
+struct Stand {
+  double s = 0, y = 0, height = 0;
+};
+
+// The frame at or just before time t (the one footholds_on_path reads the ankle's side offset from).
+const Frame& frame_at(const Motion& m, double t) {
+  const auto after = std::upper_bound(m.frames.begin(), m.frames.end(), t + 1e-9,
+                                      [](double v, const Frame& f) { return v < f.time; });
+  return after == m.frames.begin() ? *after : *(after - 1);
+}
+
+Stand stand_on(const Motion& m, const Footstep& step) {
+  const double inset = frame_at(m, step.time).ankle_inset;
+  return {step.hold.x, side(step.foot) * (0.5 * m.body.geometry.hip_width - inset), step.hold.height};
+}
+
+// How a foot is placed in frame k: the arc length whose map it takes, and the footholds it stands on (one,
+// `from`, while it stands; lift-off and landing while it swings, with its share of the way between them).
+struct FootPlacement {
+  double s = 0;
+  std::optional<Stand> from, to;
+  double share = 0;  // 0 at lift-off, 1 at landing
+};
+
 // The arc length whose map a foot takes in frame k: its foothold's while it stands; while it swings, sigma
 // going from the lift-off foothold's x to the landing foothold's x in proportion to the ankle's straight x
 // between its values in the last frame standing before and the first frame standing after (by time where
 // the ankle does not move forward). A swing that has not landed within the frames (a walk still being built)
 // goes to the foot's next footstep, or moves with the ankle when there is none.
-double foot_map_s(const Body& body, const Motion& m, std::size_t k, Foot foot) {
+FootPlacement foot_placement(const Body& body, const Motion& m, std::size_t k, Foot foot) {
   const std::vector<Frame>& frames = m.frames;
   const Frame& f = frames[k];
-  if (standing(f, foot)) return standing_s(body, m, f, foot);
+  const auto stand_at = [&](const Frame& g) -> std::optional<Stand> {
+    if (const Footstep* hold = foothold_at(m, foot, g.time)) return stand_on(m, *hold);
+    return std::nullopt;
+  };
+  if (standing(f, foot)) return {standing_s(body, m, f, foot), stand_at(f), std::nullopt, 0};
   std::size_t lift = k, land = k;
   while (lift > 0 && !standing(frames[lift], foot)) --lift;
   while (land + 1 < frames.size() && !standing(frames[land], foot)) ++land;
   const double x = straight_ankle_x(body, f, foot), x_a = straight_ankle_x(body, frames[lift], foot);
   const Footstep* from = standing(frames[lift], foot) ? foothold_at(m, foot, frames[lift].time) : nullptr;
   const double s_a = from ? from->hold.x : x_a;
+  FootPlacement placed;
+  if (from) placed.from = stand_on(m, *from);
   double x_b = 0, s_b = 0, t_b = 0;
   if (standing(frames[land], foot)) {
     x_b = straight_ankle_x(body, frames[land], foot);
     s_b = standing_s(body, m, frames[land], foot);
     t_b = frames[land].time;
+    placed.to = stand_at(frames[land]);
   } else if (const Footstep* to = from ? next_foothold(m, from) : nullptr) {
     x_b = s_b = to->hold.x;
     t_b = to->time;
+    placed.to = stand_on(m, *to);
   } else {
-    return s_a + (x - x_a);
+    placed.s = s_a + (x - x_a);
+    placed.to = placed.from;
+    return placed;
   }
   const double span = x_b - x_a, duration = t_b - frames[lift].time;
   const double share = span > 1e-9        ? (x - x_a) / span
                        : duration > 1e-12 ? (f.time - frames[lift].time) / duration
                                           : 1.0;
-  return s_a + std::clamp(share, 0.0, 1.0) * (s_b - s_a);
+  placed.share = std::clamp(share, 0.0, 1.0);
+  placed.s = s_a + placed.share * (s_b - s_a);
+  return placed;
 }
 
 glm::dvec3 hip_of(const Body& body, const SkeletonPose& pose, Foot foot) {
@@ -166,6 +205,75 @@ double drop_to_length(double length, glm::dvec3 hip, glm::dvec3 ankle) {
 // remove it.
 double pelvis_drop_for(double to_straight, double to_reach) { return std::max(to_straight, to_reach); }
 
+// ---- Feet on a height field ------------------------------------------------------------------------------
+// The straight walk stands each foot on the profile under the path's centre line; a foot stands beside it, so
+// across a cross-slope its ground is higher or lower, and tilted. Each foothold gets one rigid correction
+// p -> turn p + shift (plane frame), constant while the foot stands on it (so the foot cannot slide): the turn
+// takes the profile's normal there (its slope along the heading) to the field's normal under the foot, about
+// the point under the ankle, and the shift lifts that point onto the field, and further where the field
+// under the sole (sole_samples points from heel to toe, flat) would be above it (a crease under the foot).
+// A swing foot's correction goes from its lift-off foothold's to its landing one's with its share of the way
+// (turn by slerp, shift linearly), so it has no jump at either end.
+
+struct FootCorrection {
+  glm::dquat turn{1, 0, 0, 0};
+  glm::dvec3 shift{0};
+  bool identity() const { return turn == glm::dquat{1, 0, 0, 0} && shift == glm::dvec3{0}; }
+  glm::dvec3 operator()(glm::dvec3 p) const { return turn * p + shift; }
+};
+
+// The shortest turn taking unit vector a to unit vector b (never opposite here: both point up).
+glm::dquat turn_between(glm::dvec3 a, glm::dvec3 b) {
+  return glm::normalize(glm::dquat{1 + glm::dot(a, b), glm::cross(a, b)});
+}
+
+// The profile's slope (dz/ds) at arc length s: of the segment s is on.
+double profile_slope(const Terrain& profile, double s) {
+  const auto segments = profile.segments();
+  auto at = std::lower_bound(segments.begin(), segments.end(), s,
+                             [](const TerrainSegment& segment, double v) { return segment.x1 < v; });
+  if (at == segments.end()) --at;
+  return at->x1 > at->x0 ? (at->z1 - at->z0) / (at->x1 - at->x0) : 0.0;
+}
+
+constexpr int sole_samples = 9;
+
+FootCorrection correction_for(const Body& body, const GroundPath& path, const PathTerrain& ground,
+                              const Stand& stand) {
+  const HeightField& field = *ground.field();
+  const GroundMap m = map_at(path, stand.s);
+  const double slope = profile_slope(ground.profile(), stand.s);
+  const glm::dvec3 under_ankle = apply(m, {stand.s, stand.y, stand.height});
+  const glm::dvec3 profile_normal =
+      glm::normalize(glm::dvec3{-slope * m.forward.x, -slope * m.forward.y, 1.0});
+  FootCorrection c;
+  c.turn = turn_between(profile_normal, field.normal_at({under_ankle.x, under_ankle.y}));
+  c.shift = under_ankle - c.turn * under_ankle;
+  c.shift.z += field.height_at({under_ankle.x, under_ankle.y}) - stand.height;
+  double below = 0;
+  const BodyGeometry& g = body.geometry;
+  for (int i = 0; i < sole_samples; ++i) {
+    const double x = -g.heel_length + (g.heel_length + g.toe_length) * i / (sole_samples - 1.0);
+    const glm::dvec3 sole = c(apply(m, {stand.s + x, stand.y, stand.height + slope * x}));
+    below = std::max(below, field.height_at({sole.x, sole.y}) - sole.z);
+  }
+  c.shift.z += below;
+  return c;
+}
+
+FootCorrection blend(const FootCorrection& a, const FootCorrection& b, double share) {
+  return {glm::slerp(a.turn, b.turn, share), a.shift + share * (b.shift - a.shift)};
+}
+
+// The correction of a foot placed as `placed` (identity without a height field).
+FootCorrection foot_correction(const Body& body, const GroundPath& path, const PathTerrain* ground,
+                               const FootPlacement& placed) {
+  if (!ground || !ground->field() || !placed.from) return {};
+  const FootCorrection from = correction_for(body, path, *ground, *placed.from);
+  if (!placed.to) return from;
+  return blend(from, correction_for(body, path, *ground, *placed.to), placed.share);
+}
+
 // Where a foot goes in the plane: its ankle, the sole's world orientation, and the direction it faces (the
 // knee bends toward it).
 struct FootTarget {
@@ -193,18 +301,23 @@ struct LaidPose {
   double drop = 0;  // m below skeleton_pose's pelvis
 };
 
-LaidPose lay_pose(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path) {
+LaidPose lay_pose(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path,
+                  const PathTerrain* ground) {
   const Frame& f = motion.frames[k];
   const SkeletonPose straight = skeleton_pose(body, f);
   const GroundMap pelvis_map = map_at(path, f.pelvis.x);
-  const GroundMap foot_maps[2] = {map_at(path, foot_map_s(body, motion, k, Foot::left)),
-                                  map_at(path, foot_map_s(body, motion, k, Foot::right))};
+  const FootPlacement placed[2] = {foot_placement(body, motion, k, Foot::left),
+                                   foot_placement(body, motion, k, Foot::right)};
+  const GroundMap foot_maps[2] = {map_at(path, placed[0].s), map_at(path, placed[1].s)};
+  const FootCorrection corrections[2] = {foot_correction(body, path, ground, placed[0]),
+                                         foot_correction(body, path, ground, placed[1])};
   LaidPose laid{straight, 0};
   SkeletonPose& pose = laid.pose;
   pose.pelvis = apply(pelvis_map, straight.pelvis);
   // The trunk is relative to the pelvis: it turns with it.
   pose.pelvis_rotation = pelvis_map.turn * straight.pelvis_rotation;
-  const bool rigid[2] = {same_map(pelvis_map, foot_maps[0]), same_map(pelvis_map, foot_maps[1])};
+  const bool rigid[2] = {same_map(pelvis_map, foot_maps[0]) && corrections[0].identity(),
+                         same_map(pelvis_map, foot_maps[1]) && corrections[1].identity()};
   if (rigid[0] && rigid[1]) return laid;  // the whole body on one straight piece: moved as it is
 
   const StraightLeg legs[2] = {straight_leg(body, straight, Foot::left),
@@ -213,7 +326,8 @@ LaidPose lay_pose(const Body& body, const Motion& motion, std::size_t k, const G
   for (Foot foot : {Foot::left, Foot::right}) {
     const GroundMap& m = foot_maps[index(foot)];
     const StraightLeg& l = legs[index(foot)];
-    targets[index(foot)] = {apply(m, l.ankle), m.turn * l.sole, {m.forward.x, m.forward.y, 0}};
+    const FootCorrection& c = corrections[index(foot)];
+    targets[index(foot)] = {c(apply(m, l.ankle)), c.turn * m.turn * l.sole, {m.forward.x, m.forward.y, 0}};
   }
   double to_straight = 0, to_reach = 0;
   const double reach = body.leg_length();
@@ -253,11 +367,19 @@ glm::dvec3 point_on_path(const GroundPath& path, glm::dvec3 straight) {
 }
 
 SkeletonPose pose_on_path(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path) {
-  return lay_pose(body, motion, k, path).pose;
+  return lay_pose(body, motion, k, path, nullptr).pose;
+}
+
+SkeletonPose pose_on_path(const Body& body, const Motion& motion, std::size_t k, const PathTerrain& ground) {
+  return lay_pose(body, motion, k, ground.path(), &ground).pose;
 }
 
 double path_pelvis_drop(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path) {
-  return lay_pose(body, motion, k, path).drop;
+  return lay_pose(body, motion, k, path, nullptr).drop;
+}
+
+double path_pelvis_drop(const Body& body, const Motion& motion, std::size_t k, const PathTerrain& ground) {
+  return lay_pose(body, motion, k, ground.path(), &ground).drop;
 }
 
 std::vector<PlaneFoothold> footholds_on_path(const Motion& motion, const GroundPath& path) {

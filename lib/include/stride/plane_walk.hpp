@@ -39,6 +39,18 @@
 // pelvis rotation at the smallest radius (tests/motion/plane_walk_test.cpp), under half the hip's 45 degrees
 // of internal and external rotation, so the leg stays in a comfortable range.
 //
+// Over a height field (a PathTerrain with field(), the overloads taking a PathTerrain): the straight walk stands
+// each foot on the profile under the path's centre line, but a foot stands beside it, where across a
+// cross-slope the ground is higher or lower and tilted. Each foothold gets one rigid correction (plane frame),
+// constant from landing to lift-off so the foot still cannot slide: a turn about the point under its ankle
+// taking the profile's normal there to the field's normal under the foot (the roll across the slope, and the
+// pitch where the field's slope along the foot differs from the profile's), and a lift putting that point on
+// the field, raised further where the field under the flat sole (nine points from heel to toe) would be above
+// it. A swing foot's correction goes from its lift-off foothold's to its landing one's with the same share as
+// sigma (turn by slerp, lift linearly). The legs are solved again to the corrected feet, and the pelvis drop
+// rule above keeps them no longer than in the straight walk (the downhill foot is lowered: the pelvis comes
+// down with it). Without a field the PathTerrain overloads are the GroundPath ones.
+//
 // A corner sharper than min_corner_radius (or a sharp corner, radius 0): the feet turn more than the limit per
 // stride, nothing else breaks (no NaN): the maps stay rigid, a standing foot still stands still, but at a
 // sharp corner the swing foot's map jumps where sigma passes the corner (the foot is moved and turned at once,
@@ -52,6 +64,7 @@
 #include "stride/body.hpp"
 #include "stride/motion.hpp"
 #include "stride/path.hpp"
+#include "stride/path_terrain.hpp"
 #include "stride/skeleton.hpp"
 
 namespace stride {
@@ -79,9 +92,14 @@ glm::dvec3 point_on_path(const GroundPath& path, glm::dvec3 straight);
 // solved again (on arcs), 1.35 on straight pieces (stride_bench --benchmark_filter=Poses).
 SkeletonPose pose_on_path(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path);
 
+// The same over a PathTerrain: over a height field each foot stands on the field (see above); otherwise
+// pose_on_path(body, motion, k, ground.path()).
+SkeletonPose pose_on_path(const Body& body, const Motion& motion, std::size_t k, const PathTerrain& ground);
+
 // How far pose_on_path lowers the pelvis below skeleton_pose's so no leg is longer than in the straight walk,
-// m (0 on any straight piece).
+// m (0 on any straight piece without a height field).
 double path_pelvis_drop(const Body& body, const Motion& motion, std::size_t k, const GroundPath& path);
+double path_pelvis_drop(const Body& body, const Motion& motion, std::size_t k, const PathTerrain& ground);
 
 // A foothold laid onto the path: where the foot stands flat on it.
 struct PlaneFoothold {
