@@ -1,6 +1,7 @@
 // Hostile input, end to end: the real `stride` binary (STRIDE_BINARY) run on the bad-input corpus in
 // tests/cli/hostile_inputs/ (one world file per case, listed in `hostile_worlds` below), on worlds generated
-// at test time (a million features, deep nesting, a file over the size limit, 100000 features at the limit),
+// at test time (a million features, deep nesting, a file over the size limit, 100000 features at the limit, a
+// height field over its point limit),
 // on paths that are not files, and on bad command lines (`hostile_commands`). Each case must:
 //   - end by itself within its timeout (a hang fails) and never by a signal (a crash fails; under the
 //   sanitizer
@@ -268,6 +269,12 @@ const HostileWorld hostile_worlds[] = {
     {"95-path-two-paths.xml", 2, 12, "path"},
     {"96-ramp-too-steep.xml", 2, 5, "steeper than any foot can stand on"},
     {"97-ramp-nan-rise.xml", 2, 6, "rise"},
+    {"96-field-height-count.xml", 2, 4, "has 324 heights where 25 by 13 grid points need 325"},
+    {"97-field-hundred-million.xml", 2, 4, "heightField attribute 'xDimension'"},
+    {"98-field-nan-height.xml", 2, 4, "height 3 ('NaN') is not a finite number"},
+    {"99-field-too-steep.xml", 2, 4, "heightField attribute 'heights': has a slope of"},
+    {"100-field-path-leaves.xml", 2, 7, "leaves its height field"},
+    {"101-field-no-path.xml", 2, 4, "needs a <path>"},
 };
 
 void PrintTo(const HostileWorld& w, std::ostream* os) { *os << w.file; }
@@ -344,6 +351,19 @@ TEST(GeneratedWorld, AMillionFeaturesAreRefusedNamingTheLimit) {
   const fs::path world = dir.parent_path() / "million.xml";
   write_all(world, repeated("<world><terrain>", "<step rise=\"0\"/>", 1'000'000, "</terrain></world>"));
   expect_refused(world, 2, 1, "100000", dir, 120);
+}
+
+TEST(GeneratedWorld, AHeightFieldOverThePointLimitIsRefusedFromItsDimensions) {
+  // 2001 by 2000 grid points with all 4 002 000 heights (8 MB): refused by the dimensions, before the
+  // heights are parsed or anything the size of the grid is allocated.
+  const fs::path dir = fresh_dir("field");
+  const fs::path world = dir.parent_path() / "field.xml";
+  write_all(world, repeated("<world><terrain>\n<heightField xDimension=\"2001\" yDimension=\"2000\" "
+                            "xSpacing=\"0.1\" ySpacing=\"0.1\" heights=\"",
+                            "0 ", 2001 * 2000,
+                            "\"/></terrain><path><point x=\"1\" y=\"1\"/><point x=\"2\" y=\"1\"/></path>"
+                            "</world>"));
+  expect_refused(world, 2, 2, "2001 by 2000 grid points are more than the 4000000 allowed", dir);
 }
 
 TEST(GeneratedWorld, AFileOverTheSizeLimitIsRefusedUnread) {

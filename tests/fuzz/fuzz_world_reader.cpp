@@ -4,7 +4,9 @@
 //   - a success comes with its terrain (LoadedWorld), the route inside it going forward, inputs in time order, and
 //     write_world() gives a document that reads back to a world that writes the same text again;
 //   - a world with a path comes with its PathTerrain (and one without, without), the route on the path (arc
-//     lengths from 0 to its length), and the terrain's height at each path point the profile's there.
+//     lengths from 0 to its length), and the terrain's height at each path point the profile's there (over a
+//     height field within the profile's bound on arcs, field_profile);
+//   - a world with a height field has a PathTerrain over it, and one without has none.
 // Any broken promise aborts (a crash for libFuzzer).
 
 #include <algorithm>
@@ -47,16 +49,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     broken("accepted route outside the terrain", text);
   if (world->path.has_value() != loaded->path_terrain().has_value())
     broken("a path without its PathTerrain, or the other way round", text);
+  const auto& over = loaded->path_terrain();
+  if (world->height_field.has_value() != (over && over->field() != nullptr))
+    broken("a height field without its PathTerrain over it, or the other way round", text);
   if (const auto& laid = loaded->path_terrain()) {
     const double length = laid->path().length();
+    // On an arc the profile of a field is cut into chords (path_terrain.hpp); on a straight piece exact.
+    const double tolerance =
+        laid->field() ? std::tan(laid->field()->steepest_slope()) * stride::field_arc_sagitta + 1e-9 : 1e-9;
     if (world->route.from < 0 || world->route.to > length) broken("accepted route off the path", text);
     for (double s : {0.0, 0.5 * length, length}) {
       const auto height = laid->height_at(laid->path().at(s).position);
       // Inside a corner another arc length can be nearer, but only on a level landing: the same height. On a
       // riser the projection may fall a rounding either side of it: either height is right.
       const double near[] = {terrain.height_at(s - 1e-6), terrain.height_at(s), terrain.height_at(s + 1e-6)};
-      const bool matches = height && std::any_of(std::begin(near), std::end(near),
-                                                 [&](double h) { return std::abs(*height - h) <= 1e-9; });
+      const bool matches = height && std::any_of(std::begin(near), std::end(near), [&](double h) {
+                             return std::abs(*height - h) <= tolerance;
+                           });
       if (!matches) broken("the laid terrain's height on the path is not the profile's", text);
     }
   }

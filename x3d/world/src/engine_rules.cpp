@@ -133,6 +133,46 @@ std::optional<PathTerrain> lay_path(const World& world, const Terrain* terrain, 
   return std::move(laid).value();
 }
 
+// A HeightField message ("height field: xCount" ...) on the heightField's line, naming the world-file
+// attribute.
+std::string field_problem(const Error& e, const WorldLines& lines) {
+  const std::pair<const char*, const char*> names[] = {{"xCount", "xDimension"}, {"yCount", "yDimension"},
+                                                       {"xSpacing", "xSpacing"}, {"ySpacing", "ySpacing"},
+                                                       {"origin", "originX"},    {"heights", "heights"}};
+  const std::string prefix = "height field: ";
+  std::string attribute = "heights";
+  for (const auto& [engine, file] : names)
+    if (e.field == prefix + engine) attribute = file;
+  return where(lines.file, line_or_world(lines.height_field, lines)) +
+         attribute_problem("heightField", attribute, e.message);
+}
+
+// The world's path across its height field, or nothing (and the problems) when the field, the path or the
+// strip on the grid fails.
+std::optional<PathTerrain> lay_over_field(const World& world, const WorldLines& lines, Problems& problems) {
+  auto field = HeightField::from_grid(*world.height_field);
+  if (!field) problems.push_back(field_problem(field.error(), lines));
+  const auto path = build_path(world);
+  if (!path) {
+    problems.push_back(
+        where(lines.file, line_or_world(lines.height_field, lines)) +
+        "heightField: a height field needs a <path> across it (two points make a straight walk)");
+    return std::nullopt;
+  }
+  if (!*path) {
+    problems.push_back(path_problem(path->error(), lines));
+    return std::nullopt;
+  }
+  check_corner_radius(world, **path, lines, problems);
+  if (!field) return std::nullopt;
+  auto laid = PathTerrain::over_field(**path, std::move(field).value(), world.width / 2);
+  if (!laid) {
+    problems.push_back(path_problem(laid.error(), lines));
+    return std::nullopt;
+  }
+  return std::move(laid).value();
+}
+
 void check_settings(const World& world, const WorldLines& lines, Problems& problems) {
   if (!std::isfinite(world.width) || world.width <= 0 || world.width > 100) {
     problems.push_back(where(lines.file, lines.terrain) +
@@ -239,12 +279,21 @@ Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, con
   Problems problems;
   add_broken_fields<Body>(body_fields, world.body, where(lines.file, line_or_world(lines.body, lines)),
                           "body", problems);
-  if (!terrain) problems.push_back(terrain_problem(terrain.error(), lines));
-  const Terrain* built = terrain ? &*terrain : nullptr;
+  const bool over_field = world.height_field.has_value();
+  if (!terrain && !over_field) problems.push_back(terrain_problem(terrain.error(), lines));
+  if (over_field && !world.features.empty())
+    problems.push_back(where(lines.file, line_or_world(lines.height_field, lines)) +
+                       "heightField: a height field is the whole terrain; the world has " +
+                       std::to_string(world.features.size()) + " terrain feature(s) beside it");
   check_settings(world, lines, problems);
-  std::optional<PathTerrain> laid = lay_path(world, built, lines, problems);
+  // Over a height field the terrain the walk is planned on is the field's profile under the path.
+  std::optional<PathTerrain> laid = over_field
+                                        ? lay_over_field(world, lines, problems)
+                                        : lay_path(world, terrain ? &*terrain : nullptr, lines, problems);
+  if (over_field) terrain = laid ? Result<Terrain>(laid->profile()) : terrain;
+  const Terrain* built = terrain ? &*terrain : nullptr;
   // A path that failed to build or lay leaves the route unchecked against it: the path's problem is said.
-  const bool path_failed = world.path && !laid;
+  const bool path_failed = (world.path || over_field) && !laid;
   if (!path_failed) check_route(world, built, laid ? &*laid : nullptr, lines, problems);
   check_inputs(world, built, laid ? &*laid : nullptr, lines, problems);
   if (!problems.empty()) return world_error(problems);
@@ -256,7 +305,9 @@ Result<LoadedWorld> check_engine_rules(World world, Result<Terrain> terrain, con
 Result<LoadedWorld> load_world(World world) {
   world_detail::WorldLines lines;
   lines.file = world.name.empty() ? std::string("world") : world.name;
-  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
+  auto terrain = world.height_field
+                     ? Result<Terrain>(Error::invalid_argument("terrain", "a height field"))
+                     : Terrain::from_features(world.features, world.start_x, world.start_height);
   return world_detail::check_engine_rules(std::move(world), std::move(terrain), lines);
 }
 

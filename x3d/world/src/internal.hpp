@@ -11,7 +11,8 @@ namespace stride::world_detail {
 // Where each part of a world came from, for messages. Line 0: unknown (a world built in memory).
 struct WorldLines {
   std::string file;
-  int world = 0, body = 0, planner = 0, weights = 0, motion = 0, terrain = 0, path = 0, route = 0;
+  int world = 0, body = 0, planner = 0, weights = 0, motion = 0, terrain = 0, height_field = 0, path = 0,
+      route = 0;
   std::vector<int> features;     // one per terrain feature
   std::vector<int> path_points;  // one per <point> of the path
   std::vector<int> inputs;       // one per input

@@ -360,6 +360,76 @@ std::optional<TerrainFeature> read_feature(ElementReader& r, const xmlNode* node
   return std::nullopt;  // the schema allows no other
 }
 
+// The separators of a list of numbers: white space and commas.
+bool list_separator(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == ','; }
+
+// The numbers of a list, one string_view each (no copy).
+std::vector<std::string_view> list_items(std::string_view text) {
+  std::vector<std::string_view> items;
+  std::size_t k = 0;
+  while (k < text.size()) {
+    while (k < text.size() && list_separator(text[k])) ++k;
+    const std::size_t begin = k;
+    while (k < text.size() && !list_separator(text[k])) ++k;
+    if (k > begin) items.push_back(text.substr(begin, k - begin));
+  }
+  return items;
+}
+
+// Whether "xDimension by yDimension" grid points are more than the engine takes (max_height_field_points),
+// checked by division so no product overflows.
+bool too_many_grid_points(unsigned long long x, unsigned long long y) {
+  return x != 0 && y != 0 && x > max_height_field_points / y;
+}
+
+std::string too_many_grid_points_message(unsigned long long x, unsigned long long y) {
+  return std::to_string(x) + " by " + std::to_string(y) + " grid points are more than the " +
+         std::to_string(max_height_field_points) + " allowed";
+}
+
+// <heightField>: dimensions and their product first, then the count of heights, and only then the heights
+// themselves, so a hostile grid allocates nothing before it is known to fit.
+std::optional<HeightGrid> read_height_field(ElementReader& r) {
+  HeightGrid grid;
+  long long x_count = 0, y_count = 0;
+  const long long most = static_cast<long long>(max_height_field_points);
+  if (!r.integer("xDimension", x_count, 2, most) || !r.integer("yDimension", y_count, 2, most))
+    return std::nullopt;
+  const auto x = static_cast<unsigned long long>(x_count), y = static_cast<unsigned long long>(y_count);
+  if (too_many_grid_points(x, y)) {
+    r.fail("xDimension", too_many_grid_points_message(x, y));
+    return std::nullopt;
+  }
+  grid.x_count = static_cast<std::size_t>(x);
+  grid.y_count = static_cast<std::size_t>(y);
+  r.number("xSpacing", grid.x_spacing);
+  r.number("ySpacing", grid.y_spacing);
+  r.number("originX", grid.origin.x);
+  r.number("originY", grid.origin.y);
+  const std::string text = r.text("heights").value_or("");
+  const std::vector<std::string_view> items = list_items(text);
+  const std::size_t needed = grid.x_count * grid.y_count;
+  if (items.size() != needed) {
+    r.fail("heights", "has " + std::to_string(items.size()) + " heights where " + std::to_string(x) + " by " +
+                          std::to_string(y) + " grid points need " + std::to_string(needed));
+    return std::nullopt;
+  }
+  grid.heights.reserve(needed);
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    std::string_view digits = items[k];
+    if (digits.starts_with('+')) digits.remove_prefix(1);
+    double value = 0;
+    auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    if (error != std::errc() || end != digits.data() + digits.size() || !std::isfinite(value)) {
+      r.fail("heights", "height " + std::to_string(k + 1) + " ('" + std::string(items[k].substr(0, 40)) +
+                            "') is not a finite number");
+      return std::nullopt;
+    }
+    grid.heights.push_back(value);
+  }
+  return grid;
+}
+
 // <path cornerRadius="..."> and its <point x y> children, each point's line in `lines`.
 WorldPath read_path(ElementReader& r, const xmlNode* node, const std::string& file,
                     std::vector<std::string>& problems, world_detail::WorldLines& lines) {
@@ -428,14 +498,27 @@ Result<LoadedWorld> convert(const xmlNode* root, const std::string& file) {
       r.number("startX", world.start_x);
       r.number("startHeight", world.start_height);
       r.number("width", world.width);
+      std::size_t elements = 0;
       for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
         if (child->type != XML_ELEMENT_NODE) continue;
+        ++elements;
         ElementReader f(child, file, problems);
-        if (auto feature = read_feature(f, child)) {
+        if (element_name(child) == "heightField") {
+          if (lines.height_field == 0) lines.height_field = f.line();
+          world.height_field = read_height_field(f);
+        } else if (auto feature = read_feature(f, child)) {
           world.features.push_back(std::move(*feature));
           lines.features.push_back(f.line());
         }
       }
+      // A height field is the whole terrain: it places itself, and features would need a place on it.
+      if (lines.height_field && elements > 1)
+        problems.push_back(where(file, lines.height_field) +
+                           "heightField: a height field is the whole terrain; the terrain has " +
+                           std::to_string(elements - 1) + " other element(s) beside it");
+      for (const char* placed : {"startX", "startHeight"})
+        if (lines.height_field && attribute(node, placed))
+          r.fail(placed, "has no meaning with a heightField (the grid's origin places it)");
     } else if (name == "path") {
       lines.path = r.line();
       world.path = read_path(r, node, file, problems, lines);
@@ -458,9 +541,32 @@ Result<LoadedWorld> convert(const xmlNode* root, const std::string& file) {
   }
   if (!problems.empty()) return world_error(problems);
   // Route defaults need the terrain's extent: build it before the checks, which take it as built.
-  auto terrain = Terrain::from_features(world.features, world.start_x, world.start_height);
+  auto terrain = world.height_field
+                     ? Result<Terrain>(Error::invalid_argument("terrain", "a height field"))
+                     : Terrain::from_features(world.features, world.start_x, world.start_height);
   set_route_defaults(world, terrain, has_route_from, has_route_to);
   return world_detail::check_engine_rules(std::move(world), std::move(terrain), lines);
+}
+
+// A <heightField> in `terrain` with more grid points than the engine takes, refused before the schema and
+// before its heights are looked at: "FILE:LINE: heightField attribute 'xDimension': ...". Dimensions that
+// are not whole numbers are left to the schema.
+std::optional<std::string> oversized_height_field(const xmlNode* terrain, const std::string& file) {
+  for (const xmlNode* child = terrain->children; child != nullptr; child = child->next) {
+    if (child->type != XML_ELEMENT_NODE || element_name(child) != "heightField") continue;
+    unsigned long long counts[2] = {0, 0};
+    for (int k = 0; k < 2; ++k) {
+      const std::string text = attribute(child, k == 0 ? "xDimension" : "yDimension").value_or("");
+      const std::string_view digits = trim(text);
+      auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), counts[k]);
+      if (error != std::errc() || end != digits.data() + digits.size()) counts[k] = 0;
+    }
+    if (too_many_grid_points(counts[0], counts[1]))
+      return where(file, line_of(child)) +
+             world_detail::attribute_problem("heightField", "xDimension",
+                                             too_many_grid_points_message(counts[0], counts[1]));
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -510,6 +616,8 @@ Result<LoadedWorld> read_world_string(const std::string& text, const std::string
       for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
         children += child->type == XML_ELEMENT_NODE;
       }
+      if (terrain)
+        if (auto oversized = oversized_height_field(node, file)) return world_error({*oversized});
       const std::size_t most = terrain ? max_terrain_features : max_path_points;
       if (children > most) {
         return world_error({where(file, line_of(node)) + name + " has " + std::to_string(children) +

@@ -34,6 +34,13 @@ const char* world_schema() {
     </xs:restriction>
   </xs:simpleType>
 
+  <!-- A height field's count of grid points along one direction. -->
+  <xs:simpleType name="gridDimension">
+    <xs:restriction base="xs:integer">
+      <xs:minInclusive value="2"/>
+    </xs:restriction>
+  </xs:simpleType>
+
   <xs:element name="world">
     <xs:annotation><xs:documentation>One walk. Children in this order; only terrain is required.</xs:documentation></xs:annotation>
     <xs:complexType>
@@ -166,7 +173,7 @@ const char* world_schema() {
   <!-- End of the generated part. -->
 
   <xs:complexType name="terrain">
-    <xs:annotation><xs:documentation>Features laid end to end along x (stride::TerrainFeature, terrain.hpp).</xs:documentation></xs:annotation>
+    <xs:annotation><xs:documentation>Features laid end to end along x (stride::TerrainFeature, terrain.hpp), or one heightField.</xs:documentation></xs:annotation>
     <xs:choice minOccurs="1" maxOccurs="100000">
       <xs:element name="flat">
         <xs:annotation><xs:documentation>level ground</xs:documentation></xs:annotation>
@@ -222,9 +229,21 @@ const char* world_schema() {
           <xs:attribute name="points" type="points" use="required"><xs:annotation><xs:documentation>"x h  x h ...", m; x never decreases; equal x makes a vertical jump</xs:documentation></xs:annotation></xs:attribute>
         </xs:complexType>
       </xs:element>
+      <xs:element name="heightField">
+        <xs:annotation><xs:documentation>the whole terrain as a grid of heights over the ground plane (stride::HeightGrid, height_field.hpp; X3D ElevationGrid's shape in the engine frame: x forward, y left), each cell split along its diagonal from (i, j) to (i + 1, j + 1); alone in its terrain, and the world needs a path across it</xs:documentation></xs:annotation>
+        <xs:complexType>
+          <xs:attribute name="xDimension" type="gridDimension" use="required"><xs:annotation><xs:documentation>grid points along x; at most 4000000 points in all</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="yDimension" type="gridDimension" use="required"><xs:annotation><xs:documentation>grid points along y</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="xSpacing" type="positive" use="required"><xs:annotation><xs:documentation>between grid points along x, m, at most 100</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="ySpacing" type="positive" use="required"><xs:annotation><xs:documentation>between grid points along y, m, at most 100</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="originX" type="number"><xs:annotation><xs:documentation>x of grid point (0, 0), m, default 0</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="originY" type="number"><xs:annotation><xs:documentation>y of grid point (0, 0), m, default 0</xs:documentation></xs:annotation></xs:attribute>
+          <xs:attribute name="heights" type="xs:string" use="required"><xs:annotation><xs:documentation>xDimension * yDimension heights, m, separated by white space or commas, x fastest: grid point (i, j) is height i + j * xDimension; no triangle steeper than 35 degrees</xs:documentation></xs:annotation></xs:attribute>
+        </xs:complexType>
+      </xs:element>
     </xs:choice>
-    <xs:attribute name="startX" type="number"><xs:annotation><xs:documentation>x where the terrain starts, m</xs:documentation></xs:annotation></xs:attribute>
-    <xs:attribute name="startHeight" type="number"><xs:annotation><xs:documentation>height where it starts, m</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="startX" type="number"><xs:annotation><xs:documentation>x where the terrain starts, m (not with a heightField)</xs:documentation></xs:annotation></xs:attribute>
+    <xs:attribute name="startHeight" type="number"><xs:annotation><xs:documentation>height where it starts, m (not with a heightField)</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="width" type="positive"><xs:annotation><xs:documentation>width across the walk, for scenes only, m</xs:documentation></xs:annotation></xs:attribute>
   </xs:complexType>
 

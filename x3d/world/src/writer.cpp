@@ -156,6 +156,19 @@ std::string element(const TerrainFeature::Ramp& f) {
   return "<ramp length=\"" + format_number(f.length) + "\" rise=\"" + format_number(f.rise) + "\"/>";
 }
 
+// <heightField> with its heights one grid row (fixed y) to a line.
+void write_height_field(std::ostream& out, const HeightGrid& grid) {
+  out << "    <heightField xDimension=\"" << grid.x_count << "\" yDimension=\"" << grid.y_count
+      << "\" xSpacing=\"" << format_number(grid.x_spacing) << "\" ySpacing=\""
+      << format_number(grid.y_spacing) << "\" originX=\"" << format_number(grid.origin.x) << "\" originY=\""
+      << format_number(grid.origin.y) << "\"\n        heights=\"";
+  for (std::size_t k = 0; k < grid.heights.size(); ++k) {
+    if (k > 0) out << (grid.x_count > 0 && k % grid.x_count == 0 ? "\n                 " : " ");
+    out << format_number(grid.heights[k]);
+  }
+  out << "\"/>\n";
+}
+
 void write_path(std::ostream& out, const WorldPath& path) {
   Attributes attributes;
   attributes.number_if("cornerRadius", path.corner_radius, 0.0);
@@ -186,6 +199,7 @@ std::string write_world(const World& world) {
   for (const TerrainFeature& f : world.features) {
     out << "    " << std::visit([](const auto& kind) { return element(kind); }, f.shape) << '\n';
   }
+  if (world.height_field) write_height_field(out, *world.height_field);
   out << "  </terrain>\n";
   if (world.path) write_path(out, *world.path);
   out << "  <route from=\"" << format_number(world.route.from) << "\" to=\"" << format_number(world.route.to)

@@ -38,6 +38,18 @@
 // GroundPath and PathTerrain refuse: a corner radius below min_corner_radius (plane_walk.hpp) for the longest
 // step the walk may take. Without a path the walk is straight along x, as it always was.
 //
+// A height field (<terrain><heightField xDimension yDimension xSpacing ySpacing originX originY heights/>
+// </terrain>): the whole terrain is a grid of heights over the ground plane (HeightGrid, height_field.hpp; X3D
+// ElevationGrid's fields in the engine frame, x forward and y left, heights x fastest), alone in its terrain (no
+// other feature, no startX or startHeight), and the world needs a path across it (two points make a straight
+// walk). The walk is planned on the field's height under the path's centre line (field_profile,
+// path_terrain.hpp) and its feet stand on the field itself; the terrain's width is the path's strip, which must
+// lie on the grid. Refused, each naming the heightField's line and attribute: a dimension below 2, more than
+// max_height_field_points grid points (before the heights are read: the dimensions are checked first, before
+// the schema, so a 10^4 by 10^4 grid costs nothing), a height count that does not match the dimensions, a
+// height that is not a finite number, a triangle steeper than max_standing_slope (35 degrees), a grid without a
+// path or a path whose strip leaves it.
+//
 // Safety: the parser never loads external entities, DTDs or anything from the network, refuses any DOCTYPE
 // (so no entity expansion), and refuses input over max_world_bytes.
 //
@@ -49,6 +61,7 @@
 #include <vector>
 
 #include "stride/body.hpp"
+#include "stride/height_field.hpp"
 #include "stride/motion.hpp"
 #include "stride/path_terrain.hpp"
 #include "stride/planner.hpp"
@@ -75,9 +88,10 @@ struct World {
   Body body;
   PlannerSettings planner;
   WalkOptions walk;
-  std::optional<WorldPath> path;  // none: the walk goes straight along x
-  Route route;                    // with a path: arc lengths along it, m
-  std::vector<WalkInput> inputs;  // ordered by `at`
+  std::optional<HeightGrid> height_field;  // the whole terrain when set (features then empty), engine frame
+  std::optional<WorldPath> path;           // none: the walk goes straight along x
+  Route route;                             // with a path: arc lengths along it, m
+  std::vector<WalkInput> inputs;           // ordered by `at`
 };
 
 namespace world_detail {
@@ -92,7 +106,8 @@ class LoadedWorld {
  public:
   const World& world() const { return world_; }
   const Terrain& terrain() const { return terrain_; }
-  // The terrain laid along the world's path; nothing when the world has no path.
+  // The terrain laid along the world's path (over its height field when it has one, PathTerrain::field());
+  // nothing when the world has no path.
   const std::optional<PathTerrain>& path_terrain() const { return path_terrain_; }
 
  private:
