@@ -269,12 +269,12 @@ const HostileWorld hostile_worlds[] = {
     {"95-path-two-paths.xml", 2, 12, "path"},
     {"96-ramp-too-steep.xml", 2, 5, "steeper than any foot can stand on"},
     {"97-ramp-nan-rise.xml", 2, 6, "rise"},
-    {"96-field-height-count.xml", 2, 4, "has 324 heights where 25 by 13 grid points need 325"},
-    {"97-field-hundred-million.xml", 2, 4, "heightField attribute 'xDimension'"},
-    {"98-field-nan-height.xml", 2, 4, "height 3 ('NaN') is not a finite number"},
-    {"99-field-too-steep.xml", 2, 4, "heightField attribute 'heights': has a slope of"},
+    {"96-field-height-count.xml", 2, 5, "has 324 heights where 25 by 13 grid points need 325"},
+    {"97-field-hundred-million.xml", 2, 5, "heightField attribute 'xDimension'"},
+    {"98-field-nan-height.xml", 2, 5, "height 3 ('NaN') is not a finite number"},
+    {"99-field-too-steep.xml", 2, 5, "heightField attribute 'heights': has a slope of"},
     {"100-field-path-leaves.xml", 2, 7, "leaves its height field"},
-    {"101-field-no-path.xml", 2, 4, "needs a <path>"},
+    {"101-field-no-path.xml", 2, 5, "needs a <path>"},
 };
 
 void PrintTo(const HostileWorld& w, std::ostream* os) { *os << w.file; }
