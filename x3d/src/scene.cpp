@@ -241,17 +241,86 @@ std::vector<Shape> path_terrain_shapes(const PathTerrain& laid) {
   return shapes;
 }
 
-// Footstep markers on the path: each a thin slab under the sole, turned to the foot's heading.
-std::vector<Shape> path_footstep_markers(const Motion& motion, const GroundPath& path) {
+// ---- A path across a height field ------------------------------------------------------------------------
+
+const glm::dvec3 field_colour{0.42, 0.55, 0.33}, trail_colour{0.62, 0.52, 0.38};
+
+// The field as an ElevationGrid. Engine x, y, z are scene Z, X, Y (DESIGN.md), so the grid's scene X runs
+// along the engine's y (its xDimension is the field's y count) and its scene Z along the engine's x; grid
+// point (i', j') of the ElevationGrid is the field's (j', i'). X3D leaves open along which diagonal a browser
+// splits each quad: the drawn surface can differ from the field's triangles inside a cell (the walk is checked
+// against the field, not the drawing).
+Shape field_grid(const HeightField& field) {
+  const HeightGrid& g = field.grid();
+  Shape s;
+  s.kind = Shape::Kind::elevation_grid;
+  s.colour = field_colour;
+  s.translation = scene_point(g.origin, 0);
+  s.grid.x_count = g.y_count;
+  s.grid.z_count = g.x_count;
+  s.grid.x_spacing = g.y_spacing;
+  s.grid.z_spacing = g.x_spacing;
+  s.grid.heights.reserve(g.heights.size());
+  for (std::size_t i = 0; i < g.x_count; ++i)
+    for (std::size_t j = 0; j < g.y_count; ++j) s.grid.heights.push_back(g.heights[i + j * g.x_count]);
+  return s;
+}
+
+// The path's strip drawn on the field: a ribbon of the strip's width 1 cm above the field, a station every
+// 10 cm of arc length and five points across (so it follows the field's creases closely), drawn from both
+// sides.
+Shape trail_on_field(const PathTerrain& laid) {
+  const GroundPath& path = laid.path();
+  const HeightField& field = *laid.field();
+  Shape s;
+  s.kind = Shape::Kind::faces;
+  s.colour = trail_colour;
+  constexpr int across = 5;
+  const std::size_t stations = 2 + static_cast<std::size_t>(std::ceil(path.length() / 0.1));
+  for (std::size_t i = 0; i < stations; ++i) {
+    const PathPoint at = path.at(path.length() * static_cast<double>(i) / static_cast<double>(stations - 1));
+    for (int c = 0; c < across; ++c) {
+      const double offset = laid.half_width() * (1 - 2.0 * c / (across - 1));  // left edge to right edge
+      const glm::dvec2 p = at.position + offset * left_of(at.heading);
+      s.points.push_back(scene_point(p, field.height_at(p) + 0.01));
+    }
+    if (i == 0) continue;
+    const int a = across * static_cast<int>(i - 1), b = a + across;
+    for (int c = 0; c + 1 < across; ++c)
+      s.index.insert(s.index.end(), {a + c, a + c + 1, b + c + 1, b + c, -1});
+  }
+  return s;
+}
+
+// The terrain of a path across a height field: the field, the strip on it, and the ground (as along a path)
+// 10 cm below the field's lowest point.
+std::vector<Shape> field_terrain_shapes(const PathTerrain& laid) {
+  const HeightField& field = *laid.field();
+  const double base = *std::min_element(field.grid().heights.begin(), field.grid().heights.end()) - 0.1;
+  std::vector<Shape> shapes{field_grid(field), trail_on_field(laid)};
+  const glm::dvec3 low = scene_point(field.min_corner(), 0), high = scene_point(field.max_corner(), 0);
+  const double reach = 500;
+  const glm::dvec2 centre{0.5 * (low.x + high.x), 0.5 * (low.z + high.z)};
+  shapes.push_back(box_between({centre.x - reach, base - 0.05, centre.y - reach},
+                               {centre.x + reach, base - 0.002, centre.y + reach}, ground_colour));
+  shapes.push_back(ground_grid_over(std::floor(low.x) - 15, std::ceil(high.x) + 15, std::floor(low.z) - 20,
+                                    std::ceil(high.z) + 20, base + 0.005));
+  return shapes;
+}
+
+// Footstep markers on the path: each a thin slab under the sole, turned to the foot's heading; over a height
+// field at the field's height under the marker's middle.
+std::vector<Shape> path_footstep_markers(const Motion& motion, const PathTerrain& laid) {
+  const GroundPath& path = laid.path();
   const Body& body = motion.body;
   const double heel = body.geometry.heel_length + 0.01, toe = body.geometry.toe_length + 0.01;
   std::vector<Shape> markers;
   const std::vector<PlaneFoothold> holds = footholds_on_path(motion, path);
   for (std::size_t i = 0; i < holds.size() && i < motion.footsteps.size(); ++i) {
     const PlaneFoothold& hold = holds[i];
-    const double height = motion.footsteps[i].hold.height;
     const glm::dvec2 ankle{hold.ankle.x, hold.ankle.y};
     const glm::dvec2 centre = ankle + 0.5 * (toe - heel) * heading_direction(hold.heading);
+    const double height = laid.field() ? laid.field()->height_at(centre) : motion.footsteps[i].hold.height;
     const glm::dvec3 colour =
         hold.foot == Foot::left ? glm::dvec3{0.15, 0.35, 0.95} : glm::dvec3{0.95, 0.3, 0.1};
     Shape m = box_between({-0.06, -0.002, -0.5 * (heel + toe)}, {0.06, 0.002, 0.5 * (heel + toe)}, colour);
@@ -264,12 +333,12 @@ std::vector<Shape> path_footstep_markers(const Motion& motion, const GroundPath&
   return markers;
 }
 
-Shape path_pelvis_path(const Motion& motion, const GroundPath& path) {
+Shape path_pelvis_path(const Motion& motion, const PathTerrain& laid) {
   Shape line;
   line.kind = Shape::Kind::lines;
   line.colour = {0.9, 0.1, 0.6};
   for (std::size_t k = 0; k < motion.frames.size(); ++k)
-    line.points.push_back(to_scene(walk_pose(motion.body, motion, k, &path).pelvis));
+    line.points.push_back(to_scene(walk_pose(motion.body, motion, k, &laid).pelvis));
   return line;
 }
 
@@ -470,11 +539,12 @@ void path_follow_tracks(const Motion& motion, const GroundPath& path, double hip
 // first pelvis position to its last; the first heading when the walk ends near where it began), so the
 // three-quarter view comes from ahead-left and above and the side view from the walker's right, both far
 // enough back to hold the whole walk, its breadth across the chord included.
-std::vector<ViewpointModel> path_viewpoints(const Motion& motion, const GroundPath& path, double hip_height,
+std::vector<ViewpointModel> path_viewpoints(const Motion& motion, const PathTerrain& laid, double hip_height,
                                             const Scene& scene) {
+  const GroundPath& path = laid.path();
   std::vector<glm::dvec3> pelvis;
   for (std::size_t k = 0; k < motion.frames.size(); ++k)
-    pelvis.push_back(walk_pose(motion.body, motion, k, &path).pelvis);
+    pelvis.push_back(walk_pose(motion.body, motion, k, &laid).pelvis);
   const glm::dvec2 chord = glm::dvec2(pelvis.back()) - glm::dvec2(pelvis.front());
   const glm::dvec2 forward =
       glm::length(chord) > 1 ? glm::normalize(chord) : heading_direction(path.at(0).heading);
@@ -595,15 +665,15 @@ Result<Scene> scene_of(const Terrain& terrain, const PathTerrain* laid, const Mo
   const NameSet names = options.x3d_version == X3dVersion::v4_0 ? NameSet::hanim_v2 : NameSet::iso19774_v1;
   scene.humanoid =
       build_humanoid(motion.body, names, options.figure == Figure::automatic ? Figure::skin : options.figure);
-  Timelines full = sample_timelines(scene.humanoid, motion.body, motion, path);
+  Timelines full = sample_timelines(scene.humanoid, motion.body, motion, laid);
   scene.timelines =
       options.reduce_keys ? reduce_keys(full, scene.humanoid, reduction_bounds(options)) : std::move(full);
   if (laid) {
-    scene.terrain = path_terrain_shapes(*laid);
-    if (options.markers) scene.markers = path_footstep_markers(motion, *path);
-    if (options.pelvis_path) scene.pelvis_path = path_pelvis_path(motion, *path);
+    scene.terrain = laid->field() ? field_terrain_shapes(*laid) : path_terrain_shapes(*laid);
+    if (options.markers) scene.markers = path_footstep_markers(motion, *laid);
+    if (options.pelvis_path) scene.pelvis_path = path_pelvis_path(motion, *laid);
     path_follow_tracks(motion, *path, scene.humanoid.hip_height, scene);
-    scene.viewpoints = path_viewpoints(motion, *path, scene.humanoid.hip_height, scene);
+    scene.viewpoints = path_viewpoints(motion, *laid, scene.humanoid.hip_height, scene);
     return scene;
   }
   scene.terrain = terrain_shapes(terrain, options.terrain_width_m);

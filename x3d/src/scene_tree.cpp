@@ -79,6 +79,14 @@ Node geometry(const Shape& s) {
         faces.add("normal", std::move(Node("Normal").set("vector", Vec3s{s.normals, 3})));
       return faces;
     }
+    case Shape::Kind::elevation_grid:
+      return std::move(Node("ElevationGrid")
+                           .set("xDimension", Number{static_cast<double>(s.grid.x_count), 0})
+                           .set("zDimension", Number{static_cast<double>(s.grid.z_count), 0})
+                           .set("xSpacing", Number{s.grid.x_spacing, 5})
+                           .set("zSpacing", Number{s.grid.z_spacing, 5})
+                           .set("height", Numbers{s.grid.heights, 4})
+                           .set("solid", false));
     case Shape::Kind::lines: {
       Int32s index{{s.index.begin(), s.index.end()}};
       if (index.values.empty()) {  // one polyline through every point

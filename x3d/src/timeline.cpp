@@ -69,8 +69,8 @@ glm::dquat elbow_turn(double arm) {
 glm::dvec3 to_scene(glm::dvec3 e) { return {e.y, e.z, e.x}; }
 glm::dquat to_scene(const glm::dquat& q) { return glm::dquat{q.w, q.y, q.z, q.x}; }
 
-SkeletonPose walk_pose(const Body& body, const Motion& motion, std::size_t k, const GroundPath* path) {
-  return path ? pose_on_path(body, motion, k, *path) : skeleton_pose(body, motion.frames[k]);
+SkeletonPose walk_pose(const Body& body, const Motion& motion, std::size_t k, const PathTerrain* laid) {
+  return laid ? pose_on_path(body, motion, k, *laid) : skeleton_pose(body, motion.frames[k]);
 }
 
 HumanoidPose scene_pose(const HumanoidModel& humanoid, const Body& body, const Frame& frame) {
@@ -147,7 +147,7 @@ void hold_ends(Timelines& t) {
 }  // namespace
 
 Timelines sample_timelines(const HumanoidModel& humanoid, const Body& body, const Motion& motion,
-                           const GroundPath* path) {
+                           const PathTerrain* laid) {
   Timelines t;
   t.duration = motion.duration;
   t.rotations.resize(moving_joints.size());
@@ -167,7 +167,7 @@ Timelines sample_timelines(const HumanoidModel& humanoid, const Body& body, cons
     last_time = frame.time;
     ++t.frames;
     const double fraction = std::clamp(motion.duration > 0 ? frame.time / motion.duration : 0.0, 0.0, 1.0);
-    const HumanoidPose pose = scene_pose(humanoid, walk_pose(body, motion, k, path), frame);
+    const HumanoidPose pose = scene_pose(humanoid, walk_pose(body, motion, k, laid), frame);
     push_key(t, fraction, pose.root_translation, pose);
     t.standing.push_back({frame.left_contact != Contact::none, frame.right_contact != Contact::none});
   }

@@ -17,7 +17,7 @@
 namespace stride::x3d {
 
 struct Shape {
-  enum class Kind { box, cylinder, sphere, faces, lines };
+  enum class Kind { box, cylinder, sphere, faces, lines, elevation_grid };
   Kind kind = Kind::box;
   glm::dvec3 translation{0};  // m
   glm::dvec3 axis{1, 0, 0};
@@ -31,6 +31,13 @@ struct Shape {
   bool solid = false;               // faces: drawn from outside only (closed surfaces)
   glm::dvec3 colour{0.8};           // diffuse (emissive for lines), 0..1
   double transparency = 0;
+  // elevation_grid: an ElevationGrid in the scene frame at `translation`: grid.x_count points x_spacing
+  // apart along scene X, grid.z_count z_spacing apart along scene Z, heights (scene Y) X fastest.
+  struct Grid {
+    std::size_t x_count = 0, z_count = 0;
+    double x_spacing = 1, z_spacing = 1;  // m
+    std::vector<double> heights;          // m
+  } grid;
 };
 
 // An axis-aligned box from corner `low` to corner `high`.

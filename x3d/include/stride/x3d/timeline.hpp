@@ -28,7 +28,7 @@
 #include <vector>
 
 #include "stride/motion.hpp"
-#include "stride/path.hpp"
+#include "stride/path_terrain.hpp"
 #include "stride/skeleton.hpp"
 #include "stride/x3d/humanoid.hpp"
 
@@ -58,9 +58,9 @@ struct Timelines {
 
 // The walk's 3D pose at frame k, the one source of every frame's pose in a scene: skeleton_pose for a straight
 // walk (no path), pose_on_path (plane_walk.hpp) for a walk laid onto a path (the pelvis rotation then holds the
-// path's heading, so it shows on sacroiliac and everything below turns with it). `body` is the body the motion
-// was made for; k indexes motion.frames.
-SkeletonPose walk_pose(const Body& body, const Motion& motion, std::size_t k, const GroundPath* path);
+// path's heading, so it shows on sacroiliac and everything below turns with it; over a height field the feet
+// stand on the field). `body` is the body the motion was made for; k indexes motion.frames.
+SkeletonPose walk_pose(const Body& body, const Motion& motion, std::size_t k, const PathTerrain* laid);
 
 // The humanoid's pose for one engine frame (mapping above). `body` is the body the motion was made for.
 HumanoidPose scene_pose(const HumanoidModel& humanoid, const Body& body, const Frame& frame);
@@ -71,10 +71,10 @@ HumanoidPose scene_pose(const HumanoidModel& humanoid, const SkeletonPose& skele
 glm::dvec3 to_scene(glm::dvec3 engine);
 glm::dquat to_scene(const glm::dquat& engine);
 
-// One key per frame, each frame posed by walk_pose (laid onto `path` when there is one). The motion must have
+// One key per frame, each frame posed by walk_pose (laid onto `laid`'s path when there is one). The motion must have
 // at least one frame and a positive duration.
 Timelines sample_timelines(const HumanoidModel& humanoid, const Body& body, const Motion& motion,
-                           const GroundPath* path = nullptr);
+                           const PathTerrain* laid = nullptr);
 
 // Evaluation with X3D's rules: linear between keys for positions, shortest-arc slerp for rotations; clamped
 // outside the keys.

@@ -1,0 +1,95 @@
+// Scenes of walks across a height field (build_scene of a PathTerrain over a field): the field drawn as an
+// ElevationGrid whose every grid point, taken back from the scene frame (X3D y up) to the engine's (z up), has
+// the field's height there; the path's strip drawn on the field, above it; the written X3D and VRML carrying the
+// ElevationGrid with the field's dimensions turned to the scene's axes. On the shipped field worlds.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "stride/planner.hpp"
+#include "stride/world/world.hpp"
+#include "stride/x3d/export.hpp"
+#include "test_walks.hpp"
+
+namespace stride::x3d {
+namespace {
+
+struct FieldWalk {
+  LoadedWorld loaded;
+  Motion motion;
+};
+
+FieldWalk walk_world(const std::string& name) {
+  auto loaded = read_world_file((testing::source_dir() / "worlds" / (name + ".xml")).string());
+  if (!loaded) throw std::runtime_error(loaded.error().message);
+  const World& w = loaded->world();
+  auto motion = walk_route(loaded->terrain(), w.body, w.planner, w.route, w.inputs, w.walk);
+  if (!motion) throw std::runtime_error(motion.error().message);
+  return {std::move(loaded).value(), std::move(motion).value()};
+}
+
+glm::dvec2 plane_of(glm::dvec3 scene) { return {scene.z, scene.x}; }  // scene (x, y, z) -> ground (x, y)
+
+class FieldScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FieldScene, TheElevationGridIsTheFieldInTheSceneFrame) {
+  const FieldWalk p = walk_world(GetParam());
+  const PathTerrain& laid = *p.loaded.path_terrain();
+  ASSERT_NE(laid.field(), nullptr);
+  const HeightField& field = *laid.field();
+  const auto scene = build_scene(laid, p.motion, SceneOptions{});
+  ASSERT_TRUE(scene) << scene.error().message;
+  const auto grid = std::find_if(scene->terrain.begin(), scene->terrain.end(),
+                                 [](const Shape& s) { return s.kind == Shape::Kind::elevation_grid; });
+  ASSERT_NE(grid, scene->terrain.end());
+  const Shape::Grid& g = grid->grid;
+  ASSERT_EQ(g.x_count * g.z_count, g.heights.size());
+  EXPECT_EQ(g.x_count, field.grid().y_count);  // scene X is the engine's y
+  EXPECT_EQ(g.z_count, field.grid().x_count);
+  for (std::size_t j = 0; j < g.z_count; ++j)
+    for (std::size_t i = 0; i < g.x_count; ++i) {
+      // ElevationGrid point (i, j) is at (i xSpacing, height, j zSpacing) from the Transform's translation.
+      const glm::dvec3 at =
+          grid->translation + glm::dvec3{double(i) * g.x_spacing, 0, double(j) * g.z_spacing};
+      ASSERT_NEAR(g.heights[i + j * g.x_count], field.height_at(plane_of(at)), 1e-9) << i << ", " << j;
+    }
+  // The strip lies above the field, by 1 cm at its stations, and on the path's strip.
+  int trail_points = 0;
+  for (const Shape& s : scene->terrain) {
+    if (s.kind != Shape::Kind::faces) continue;
+    for (const glm::dvec3& q : s.points) {
+      const glm::dvec2 ground = plane_of(q);
+      EXPECT_NEAR(q.y - field.height_at(ground), 0.01, 1e-9);
+      EXPECT_LE(laid.path().project(ground).distance, laid.half_width() + 1e-9);
+      ++trail_points;
+    }
+  }
+  EXPECT_GT(trail_points, 100);
+}
+
+TEST_P(FieldScene, TheFilesCarryTheElevationGrid) {
+  const FieldWalk p = walk_world(GetParam());
+  const PathTerrain& laid = *p.loaded.path_terrain();
+  const HeightGrid& g = laid.field()->grid();
+  for (Format format : {Format::x3d, Format::vrml}) {
+    std::ostringstream out;
+    ASSERT_TRUE(write_scene(out, laid, p.motion, format, ExportOptions{}));
+    const std::string text = out.str();
+    const std::string x = std::to_string(g.y_count), z = std::to_string(g.x_count);
+    const std::string dims = format == Format::x3d ? "xDimension=\"" + x + "\" zDimension=\"" + z + "\""
+                                                   : "xDimension " + x + " zDimension " + z;
+    EXPECT_NE(text.find("ElevationGrid"), std::string::npos);
+    EXPECT_NE(text.find(dims), std::string::npos) << dims;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Worlds, FieldScene, ::testing::Values("cross-slope"), [](const auto& param_info) {
+  std::string name = param_info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+});
+
+}  // namespace
+}  // namespace stride::x3d
