@@ -4,6 +4,7 @@
 // pelvis track. Hand-written SVG.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -203,6 +204,45 @@ std::vector<glm::dvec2> strip_centre(const PathTerrain& laid) {
   return points;
 }
 
+// Contour lines of a height field every `step` metres of height over the box [low, high] of the ground plane:
+// each triangle of the field's cells (split from (i, j) to (i + 1, j + 1)) crossed by a level gives one
+// segment, found by linear interpolation along its edges (exact: the surface is linear on each triangle).
+std::vector<std::pair<glm::dvec2, glm::dvec2>> field_contours(const HeightField& field, glm::dvec2 low,
+                                                              glm::dvec2 high, double step) {
+  const HeightGrid& g = field.grid();
+  const auto index_range = [](double lo, double hi, double origin, double spacing, std::size_t count) {
+    const double first = std::floor((lo - origin) / spacing), last = std::ceil((hi - origin) / spacing);
+    return std::pair{static_cast<std::size_t>(std::clamp(first, 0.0, double(count - 1))),
+                     static_cast<std::size_t>(std::clamp(last, 0.0, double(count - 1)))};
+  };
+  const auto [i0, i1] = index_range(low.x, high.x, g.origin.x, g.x_spacing, g.x_count);
+  const auto [j0, j1] = index_range(low.y, high.y, g.origin.y, g.y_spacing, g.y_count);
+  const auto corner = [&](std::size_t i, std::size_t j) {
+    return glm::dvec3{g.origin.x + g.x_spacing * double(i), g.origin.y + g.y_spacing * double(j),
+                      g.heights[i + j * g.x_count]};
+  };
+  std::vector<std::pair<glm::dvec2, glm::dvec2>> segments;
+  for (std::size_t j = j0; j < j1; ++j)
+    for (std::size_t i = i0; i < i1; ++i)
+      for (const auto& triangle : {std::array{corner(i, j), corner(i + 1, j), corner(i + 1, j + 1)},
+                                   std::array{corner(i, j), corner(i + 1, j + 1), corner(i, j + 1)}}) {
+        const double lo = std::min({triangle[0].z, triangle[1].z, triangle[2].z});
+        const double hi = std::max({triangle[0].z, triangle[1].z, triangle[2].z});
+        for (double level = std::ceil(lo / step) * step; level < hi; level += step) {
+          std::vector<glm::dvec2> crossings;
+          for (int e = 0; e < 3; ++e) {
+            const glm::dvec3 a = triangle[e], b = triangle[(e + 1) % 3];
+            if ((a.z < level) != (b.z < level)) {
+              const double t = (level - a.z) / (b.z - a.z);
+              crossings.push_back(glm::dvec2(a) + t * (glm::dvec2(b) - glm::dvec2(a)));
+            }
+          }
+          if (crossings.size() == 2) segments.emplace_back(crossings[0], crossings[1]);
+        }
+      }
+  return segments;
+}
+
 // Beside the sagittal view, for a walk along a path: the strip of terrain, the path, each foothold as a bar
 // from heel to toe along its heading, numbered as in the sagittal view, and the pelvis track.
 void draw_top_view(std::ostream& out, const LoadedWorld& loaded, const Motion& motion, double scale,
@@ -211,7 +251,7 @@ void draw_top_view(std::ostream& out, const LoadedWorld& loaded, const Motion& m
   const std::vector<glm::dvec2> centre = strip_centre(laid);
   std::vector<glm::dvec2> pelvis;
   for (std::size_t k = 0; k < motion.frames.size(); ++k) {
-    const glm::dvec3 p = pose_on_path(motion.body, motion, k, laid.path()).pelvis;
+    const glm::dvec3 p = pose_on_path(motion.body, motion, k, laid).pelvis;
     pelvis.emplace_back(p.x, p.y);
   }
   glm::dvec2 low{1e300}, high{-1e300};
@@ -231,9 +271,18 @@ void draw_top_view(std::ostream& out, const LoadedWorld& loaded, const Motion& m
   };
   out << "  <g id=\"top-view\">\n";
   out << "    <text x=\"" << Canvas::px(left + 10) << "\" y=\"38\" font-size=\"12\">from above: the path "
-      << "(dashed), footholds with their headings, the pelvis track</text>\n";
+      << "(dashed), footholds with their headings, the pelvis track"
+      << (laid.field() ? "; the height field's contours every 10 cm" : "") << "</text>\n";
   out << "    <polyline id=\"strip\" fill=\"none\" stroke=\"#d9d3c3\" stroke-width=\""
       << Canvas::px(2 * laid.half_width() * scale) << "\" points=\"" << polyline(centre) << "\"/>\n";
+  if (const HeightField* field = laid.field()) {
+    // Over a height field: its contours every 10 cm under the strip and the path (drawn over them).
+    std::string d;
+    for (const auto& [a, b] : field_contours(*field, low, high, 0.1))
+      d += "M" + c.point(a) + "L" + c.point(b);
+    out << "    <path id=\"contours\" fill=\"none\" stroke=\"#6f8f55\" stroke-width=\"0.8\" d=\"" << d
+        << "\"/>\n";
+  }
   out << "    <polyline id=\"path\" fill=\"none\" stroke=\"#4a4a4a\" stroke-dasharray=\"6 4\" points=\""
       << polyline(centre) << "\"/>\n";
   const Body& body = motion.body;
