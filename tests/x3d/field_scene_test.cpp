@@ -85,11 +85,12 @@ TEST_P(FieldScene, TheFilesCarryTheElevationGrid) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Worlds, FieldScene, ::testing::Values("cross-slope"), [](const auto& param_info) {
-  std::string name = param_info.param;
-  std::replace(name.begin(), name.end(), '-', '_');
-  return name;
-});
+INSTANTIATE_TEST_SUITE_P(Worlds, FieldScene, ::testing::Values("cross-slope", "hillside"),
+                         [](const auto& param_info) {
+                           std::string name = param_info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace stride::x3d
