@@ -11,31 +11,20 @@
 #include "stride/planner.hpp"
 #include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
-#include "test_walks.hpp"
+#include "world_walks.hpp"
 
 namespace stride::x3d {
 namespace {
 
-struct FieldWalk {
-  LoadedWorld loaded;
-  Motion motion;
-};
-
-FieldWalk walk_world(const std::string& name) {
-  auto loaded = read_world_file((testing::source_dir() / "worlds" / (name + ".xml")).string());
-  if (!loaded) throw std::runtime_error(loaded.error().message);
-  const World& w = loaded->world();
-  auto motion = walk_route(loaded->terrain(), w.body, w.planner, w.route, w.inputs, w.walk);
-  if (!motion) throw std::runtime_error(motion.error().message);
-  return {std::move(loaded).value(), std::move(motion).value()};
-}
+using testing::walk_shipped_world;
+using testing::WorldWalk;
 
 glm::dvec2 plane_of(glm::dvec3 scene) { return {scene.z, scene.x}; }  // scene (x, y, z) -> ground (x, y)
 
 class FieldScene : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(FieldScene, TheElevationGridIsTheFieldInTheSceneFrame) {
-  const FieldWalk p = walk_world(GetParam());
+  const WorldWalk p = walk_shipped_world(GetParam());
   const PathTerrain& laid = *p.loaded.path_terrain();
   ASSERT_NE(laid.field(), nullptr);
   const HeightField& field = *laid.field();
@@ -70,7 +59,7 @@ TEST_P(FieldScene, TheElevationGridIsTheFieldInTheSceneFrame) {
 }
 
 TEST_P(FieldScene, TheFilesCarryTheElevationGrid) {
-  const FieldWalk p = walk_world(GetParam());
+  const WorldWalk p = walk_shipped_world(GetParam());
   const PathTerrain& laid = *p.loaded.path_terrain();
   const HeightGrid& g = laid.field()->grid();
   for (Format format : {Format::x3d, Format::vrml}) {

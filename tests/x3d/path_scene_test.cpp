@@ -11,27 +11,13 @@
 #include "stride/planner.hpp"
 #include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
-#include "test_walks.hpp"
+#include "world_walks.hpp"
 
 namespace stride::x3d {
 namespace {
 
-struct PathWalk {
-  LoadedWorld loaded;
-  Motion motion;
-};
-
-PathWalk walk_world(const std::string& name) {
-  auto loaded = read_world_file((testing::source_dir() / "worlds" / (name + ".xml")).string());
-  if (!loaded) throw std::runtime_error(loaded.error().message);
-  const World& w = loaded->world();
-  // As `stride walk` plans it (walk_world, tools/src/common.cpp): steps held to the turning limit on arcs.
-  Route route = w.route;
-  if (loaded->path_terrain()) route.step_limits = turning_step_limits(loaded->path_terrain()->path());
-  auto motion = walk_route(loaded->terrain(), w.body, w.planner, route, w.inputs, w.walk);
-  if (!motion) throw std::runtime_error(motion.error().message);
-  return {std::move(loaded).value(), std::move(motion).value()};
-}
+using testing::walk_shipped_world;
+using testing::WorldWalk;
 
 glm::dvec2 plane_of(glm::dvec3 scene) { return {scene.z, scene.x}; }  // scene (x, y, z) -> ground (x, y)
 
@@ -40,7 +26,7 @@ class PathScene : public ::testing::TestWithParam<std::string> {};
 // Every terrain prism's top, face by face: its middle lies on the strip and at the laid terrain's height there,
 // so the boxes are turned with the path and the corner's landing is where the path turns.
 TEST_P(PathScene, TheTerrainsTopsLieOnTheStripAtItsHeights) {
-  const PathWalk p = walk_world(GetParam());
+  const WorldWalk p = walk_shipped_world(GetParam());
   const PathTerrain& laid = *p.loaded.path_terrain();
   const auto scene = build_scene(laid, p.motion, SceneOptions{});
   ASSERT_TRUE(scene) << scene.error().message;
@@ -93,7 +79,7 @@ TEST_P(PathScene, TheTerrainsTopsLieOnTheStripAtItsHeights) {
 
 // The root carries the pose_on_path pelvis and the sacroiliac its rotation (the path's heading in it).
 TEST_P(PathScene, TheHumanoidCarriesThePoseOnThePath) {
-  const PathWalk p = walk_world(GetParam());
+  const WorldWalk p = walk_shipped_world(GetParam());
   const GroundPath& path = p.loaded.path_terrain()->path();
   SceneOptions options;
   options.reduce_keys = false;
@@ -116,7 +102,7 @@ TEST_P(PathScene, TheHumanoidCarriesThePoseOnThePath) {
 // The following camera: beside the walker on its right at the follow distance, level with the figure's
 // middle, looking at it (its orientation's view direction points at the centre), and turning smoothly.
 TEST_P(PathScene, TheFollowingCameraGoesRoundTheCornerBesideTheWalker) {
-  const PathWalk p = walk_world(GetParam());
+  const WorldWalk p = walk_shipped_world(GetParam());
   const GroundPath& path = p.loaded.path_terrain()->path();
   const auto scene = build_scene(*p.loaded.path_terrain(), p.motion, SceneOptions{});
   ASSERT_TRUE(scene) << scene.error().message;

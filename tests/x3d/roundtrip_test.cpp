@@ -31,6 +31,7 @@
 #include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
 #include "test_walks.hpp"
+#include "world_walks.hpp"
 #include "xml_support.hpp"
 
 namespace stride::x3d {
@@ -38,13 +39,7 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-// The route `stride walk` plans a world on (walk_world, tools/src/common.cpp): on a path, with the turning
-// limits of its arcs (turning_step_limits).
-Route planned_route(const LoadedWorld& loaded) {
-  Route route = loaded.world().route;
-  if (loaded.path_terrain()) route.step_limits = turning_step_limits(loaded.path_terrain()->path());
-  return route;
-}
+using testing::planned_route;
 
 struct Vec {
   double x = 0, y = 0, z = 0;
