@@ -23,6 +23,50 @@ glm::dvec2 plane_of(glm::dvec3 scene) { return {scene.z, scene.x}; }  // scene (
 
 class FieldScene : public ::testing::TestWithParam<std::string> {};
 
+bool on_border(glm::dvec2 p, const HeightField& field) {
+  const glm::dvec2 low = field.min_corner(), high = field.max_corner();
+  constexpr double e = 1e-9;
+  return std::abs(p.x - low.x) < e || std::abs(p.x - high.x) < e || std::abs(p.y - low.y) < e ||
+         std::abs(p.y - high.y) < e;
+}
+
+bool all_on_border(const Shape& s, const HeightField& field) {
+  return std::all_of(s.points.begin(), s.points.end(),
+                     [&](const glm::dvec3& q) { return on_border(plane_of(q), field); });
+}
+
+// The field's sides close it down to the ground: every border grid point stands on a wall that reaches from
+// the field's height there down below the field's lowest point, so no side camera sees under the field.
+TEST_P(FieldScene, TheFieldsSidesReachFromItsBorderDownBelowItsLowestPoint) {
+  const WorldWalk p = walk_shipped_world(GetParam());
+  const HeightField& field = *p.loaded.path_terrain()->field();
+  const HeightGrid& g = field.grid();
+  const auto scene = build_scene(*p.loaded.path_terrain(), p.motion, SceneOptions{});
+  ASSERT_TRUE(scene) << scene.error().message;
+  const auto sides = std::find_if(scene->terrain.begin(), scene->terrain.end(), [&](const Shape& s) {
+    return s.kind == Shape::Kind::faces && all_on_border(s, field);
+  });
+  ASSERT_NE(sides, scene->terrain.end()) << "no wall round the field";
+  const double lowest = *std::min_element(g.heights.begin(), g.heights.end());
+  std::size_t border_points = 0;
+  for (std::size_t i = 0; i < g.x_count; ++i)
+    for (std::size_t j = 0; j < g.y_count; ++j) {
+      if (i != 0 && j != 0 && i + 1 != g.x_count && j + 1 != g.y_count) continue;
+      ++border_points;
+      const glm::dvec2 at = g.origin + glm::dvec2{g.x_spacing * double(i), g.y_spacing * double(j)};
+      bool top = false, bottom = false;
+      for (const glm::dvec3& q : sides->points) {
+        if (glm::length(plane_of(q) - at) > 1e-9) continue;
+        top = top || std::abs(q.y - g.heights[i + j * g.x_count]) < 1e-9;
+        bottom = bottom || q.y < lowest;
+      }
+      EXPECT_TRUE(top && bottom) << "border point " << i << ", " << j;
+    }
+  EXPECT_EQ(sides->points.size(), 2 * border_points);
+  // Every wall face joins two neighbouring border points, top and bottom.
+  EXPECT_EQ(sides->index.size(), 5 * border_points);
+}
+
 TEST_P(FieldScene, TheElevationGridIsTheFieldInTheSceneFrame) {
   const WorldWalk p = walk_shipped_world(GetParam());
   const PathTerrain& laid = *p.loaded.path_terrain();
@@ -47,7 +91,7 @@ TEST_P(FieldScene, TheElevationGridIsTheFieldInTheSceneFrame) {
   // The strip lies above the field, by 1 cm at its stations, and on the path's strip.
   int trail_points = 0;
   for (const Shape& s : scene->terrain) {
-    if (s.kind != Shape::Kind::faces) continue;
+    if (s.kind != Shape::Kind::faces || all_on_border(s, field)) continue;
     for (const glm::dvec3& q : s.points) {
       const glm::dvec2 ground = plane_of(q);
       EXPECT_NEAR(q.y - field.height_at(ground), 0.01, 1e-9);

@@ -243,7 +243,8 @@ std::vector<Shape> path_terrain_shapes(const PathTerrain& laid) {
 
 // ---- A path across a height field ------------------------------------------------------------------------
 
-const glm::dvec3 field_colour{0.42, 0.55, 0.33}, trail_colour{0.62, 0.52, 0.38};
+const glm::dvec3 field_colour{0.42, 0.55, 0.33}, field_side_colour{0.58, 0.47, 0.35},
+    trail_colour{0.62, 0.52, 0.38};
 
 // The field as an ElevationGrid. Engine x, y, z are scene Z, X, Y (DESIGN.md), so the grid's scene X runs
 // along the engine's y (its xDimension is the field's y count) and its scene Z along the engine's x; grid
@@ -292,12 +293,38 @@ Shape trail_on_field(const PathTerrain& laid) {
   return s;
 }
 
+// The field's sides: a wall from each border grid point down to `base`, once round the border, so the field
+// does not float where its edge stands above the ground (the side cameras look under it otherwise).
+Shape field_sides(const HeightField& field, double base) {
+  const HeightGrid& g = field.grid();
+  std::vector<std::pair<std::size_t, std::size_t>> ring;  // (i, j) round the border, each point once
+  for (std::size_t i = 0; i < g.x_count; ++i) ring.emplace_back(i, 0);
+  for (std::size_t j = 1; j < g.y_count; ++j) ring.emplace_back(g.x_count - 1, j);
+  for (std::size_t i = g.x_count - 1; i-- > 0;) ring.emplace_back(i, g.y_count - 1);
+  for (std::size_t j = g.y_count - 1; j-- > 1;) ring.emplace_back(0, j);
+  Shape s;
+  s.kind = Shape::Kind::faces;
+  s.colour = field_side_colour;
+  for (const auto& [i, j] : ring) {
+    const glm::dvec2 p =
+        g.origin + glm::dvec2{g.x_spacing * static_cast<double>(i), g.y_spacing * static_cast<double>(j)};
+    s.points.push_back(scene_point(p, g.heights[i + j * g.x_count]));
+    s.points.push_back(scene_point(p, base));
+  }
+  const int n = static_cast<int>(ring.size());
+  for (int k = 0; k < n; ++k) {
+    const int a = 2 * k, b = 2 * ((k + 1) % n);
+    s.index.insert(s.index.end(), {a, b, b + 1, a + 1, -1});
+  }
+  return s;
+}
+
 // The terrain of a path across a height field: the field, the strip on it, and the ground (as along a path)
 // 10 cm below the field's lowest point.
 std::vector<Shape> field_terrain_shapes(const PathTerrain& laid) {
   const HeightField& field = *laid.field();
   const double base = *std::min_element(field.grid().heights.begin(), field.grid().heights.end()) - 0.1;
-  std::vector<Shape> shapes{field_grid(field), trail_on_field(laid)};
+  std::vector<Shape> shapes{field_grid(field), field_sides(field, base), trail_on_field(laid)};
   const glm::dvec3 low = scene_point(field.min_corner(), 0), high = scene_point(field.max_corner(), 0);
   const double reach = 500;
   const glm::dvec2 centre{0.5 * (low.x + high.x), 0.5 * (low.z + high.z)};
