@@ -6,11 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <sstream>
 
 #include "stride/planner.hpp"
 #include "stride/world/world.hpp"
 #include "stride/x3d/export.hpp"
+#include "stride/x3d/scene_tree.hpp"
 #include "world_walks.hpp"
 
 namespace stride::x3d {
@@ -115,6 +117,51 @@ TEST_P(FieldScene, TheFilesCarryTheElevationGrid) {
                                                    : "xDimension " + x + " zDimension " + z;
     EXPECT_NE(text.find("ElevationGrid"), std::string::npos);
     EXPECT_NE(text.find(dims), std::string::npos) << dims;
+  }
+}
+
+// X3DOM's core build has no ElevationGrid (it draws nothing where one stands), so its page carries the field
+// as an IndexedFaceSet: the grid's points, and each cell as two triangles split along the field's own
+// diagonal, wound counter-clockwise seen from above (normals up, the side the key light falls on).
+TEST_P(FieldScene, TheX3domPageDrawsTheFieldAsTheFieldsOwnTriangles) {
+  const WorldWalk p = walk_shipped_world(GetParam());
+  const PathTerrain& laid = *p.loaded.path_terrain();
+  const HeightField& field = *laid.field();
+  const auto scene = build_scene(laid, p.motion, SceneOptions{});
+  ASSERT_TRUE(scene) << scene.error().message;
+  const tree::Document page = tree::for_x3dom(tree::build_document(*scene));
+  const tree::Node* faces = nullptr;
+  glm::dvec3 origin{0};
+  for (const tree::Node& top : page.nodes) {
+    tree::visit(top, [&](const tree::Node& n) {
+      EXPECT_NE(n.type, "ElevationGrid") << "X3DOM's core draws no ElevationGrid";
+      if (n.type != "Transform" || n.field("translation") == nullptr) return;
+      const tree::NodeField* children = n.child_field("children");
+      if (children == nullptr || children->nodes.size() != 1) return;
+      const tree::NodeField* geometry = children->nodes[0].child_field("geometry");
+      if (geometry == nullptr || geometry->nodes[0].type != "IndexedFaceSet") return;
+      const tree::NodeField* coord = geometry->nodes[0].child_field("coord");
+      if (coord == nullptr) return;
+      const auto& points = std::get<tree::Vec3s>(coord->nodes[0].field("point")->value).values;
+      if (points.size() != field.grid().heights.size()) return;
+      faces = &geometry->nodes[0];
+      origin = std::get<tree::Vec3>(n.field("translation")->value).value;
+    });
+  }
+  ASSERT_NE(faces, nullptr) << "no face set with a point for every grid point";
+  const auto& points =
+      std::get<tree::Vec3s>(faces->child_field("coord")->nodes[0].field("point")->value).values;
+  for (const glm::dvec3& q : points) ASSERT_NEAR(q.y, field.height_at(plane_of(origin + q)), 1e-9);
+  const auto& index = std::get<tree::Int32s>(faces->field("coordIndex")->value).values;
+  const HeightGrid& g = field.grid();
+  ASSERT_EQ(index.size(), 8 * (g.x_count - 1) * (g.y_count - 1));  // two triangles a cell, each ended by -1
+  for (std::size_t k = 0; k < index.size(); k += 4) {
+    ASSERT_EQ(index[k + 3], -1);
+    const glm::dvec3 a = points.at(index[k]), b = points.at(index[k + 1]), c = points.at(index[k + 2]);
+    EXPECT_GT(glm::cross(b - a, c - a).y, 0) << "triangle " << k / 4 << " faces down";
+    // A plane through three points of one field triangle has the field's height everywhere inside it.
+    const glm::dvec3 centre = (a + b + c) / 3.0;
+    EXPECT_NEAR(centre.y, field.height_at(plane_of(origin + centre)), 1e-9) << "triangle " << k / 4;
   }
 }
 

@@ -422,7 +422,38 @@ Document for_vrml97(Document doc) {
   return doc;
 }
 
+// X3DOM's core build has no ElevationGrid (it draws nothing there): the same surface as an IndexedFaceSet, the
+// grid's points with each cell split along the diagonal from its point (i, j) to (i + 1, j + 1), which is the
+// field's own triangle split (scene.cpp, field_grid), wound counter-clockwise seen from above so that the
+// normals point up as the ElevationGrid's do.
+Node elevation_grid_as_faces(const Node& grid) {
+  const auto number = [&](const char* name) { return std::get<Number>(grid.field(name)->value).value; };
+  const auto x_count = static_cast<std::int32_t>(number("xDimension"));
+  const auto z_count = static_cast<std::int32_t>(number("zDimension"));
+  const std::vector<double>& heights = std::get<Numbers>(grid.field("height")->value).values;
+  Vec3s points{{}, 5};
+  for (std::int32_t j = 0; j < z_count; ++j)
+    for (std::int32_t i = 0; i < x_count; ++i)
+      points.values.push_back({i * number("xSpacing"), heights[i + j * x_count], j * number("zSpacing")});
+  Int32s index;
+  for (std::int32_t j = 0; j + 1 < z_count; ++j)
+    for (std::int32_t i = 0; i + 1 < x_count; ++i) {
+      const std::int32_t here = i + j * x_count, next_x = here + 1, next_z = here + x_count,
+                         across = next_z + 1;
+      index.values.insert(index.values.end(), {here, next_z, across, -1, here, across, next_x, -1});
+    }
+  Node faces("IndexedFaceSet", grid.def);
+  faces.set("coordIndex", std::move(index)).set("solid", false);
+  faces.add("coord", std::move(Node("Coordinate").set("point", std::move(points))));
+  return faces;
+}
+
 Document for_x3dom(Document doc) {
+  for (Node& node : doc.nodes) {
+    visit_mutable(node, [](Node& n) {
+      if (n.type == "ElevationGrid") n = elevation_grid_as_faces(n);
+    });
+  }
   for (Node& node : doc.nodes) {
     if (node.type != "HAnimHumanoid") continue;
     drop_skin(node);

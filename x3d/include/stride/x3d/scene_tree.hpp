@@ -5,7 +5,8 @@
 // the tree, not a walker of their own:
 //   for_vrml97   HAnim nodes -> the H-Anim 1.1 PROTO instances (Humanoid, Joint, Segment, Site), the
 //                skeleton field -> humanoidBody, humanoid version 1.1
-//   for_x3dom    HAnim nodes -> Transform / Group with the same DEF names (X3DOM's core has no HAnim)
+//   for_x3dom    HAnim nodes -> Transform / Group with the same DEF names (X3DOM's core has no HAnim), and
+//                an ElevationGrid -> an IndexedFaceSet of the same triangles (nor has it an ElevationGrid)
 // Both drop a skin (neither draws one; write_scene gives those formats the rigid segments).
 //
 // A Node has a type, a DEF name or a USE reference, value fields (name and a typed value, in the order they
