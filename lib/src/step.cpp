@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <tuple>
 #include <utility>
@@ -87,6 +88,28 @@ glm::dvec2 down_along(double angle) { return {std::sin(angle), -std::cos(angle)}
 
 Error infeasible(const std::string& what, double x) { return Error::infeasible(what).at_x(x); }
 
+// The value last computed from a few numbers, kept per thread and given again while the numbers are the same
+// bit for bit: for parts of a step check that depend on the step only and would otherwise be computed afresh
+// at each of hundreds of samples. What it gives is always what computing it anew would give.
+template <std::size_t N, typename Value>
+class LastComputed {
+ public:
+  template <typename Compute>
+  const Value& get(const std::array<double, N>& key, Compute compute) {
+    if (!known_ || std::memcmp(key.data(), key_.data(), sizeof key) != 0) {
+      value_ = compute();
+      key_ = key;
+      known_ = true;
+    }
+    return value_;
+  }
+
+ private:
+  std::array<double, N> key_{};
+  Value value_{};
+  bool known_ = false;
+};
+
 // The trailing foot rolls about its toe tip: its ankle for a pitch (absolute; from.pitch is the foot flat on
 // its surface, lower pitches raise the heel).
 glm::dvec2 rolled_ankle(const Body& body, const StepGeometry& g, double pitch) {
@@ -109,21 +132,34 @@ double reach_with_knee(const Body& body, double knee) {
 // at every sample and frame of double support).
 Result<double> heel_rise_needed(const Body& body, const StepGeometry& g, glm::dvec2 pelvis,
                                 double reach_limit) {
-  auto too_far = [&](double pitch) {
-    return glm::length(pelvis - rolled_ankle(body, g, pitch)) > reach_limit + reach_tolerance;
-  };
   const double flat = g.from.pitch, highest_heel = flat - body.limits.max_heel_rise;
-  if (!too_far(flat)) return flat;
-  if (too_far(highest_heel)) {
+  // What does not depend on the pelvis (the same at every sample of the step's double support).
+  struct Roll {
+    glm::dvec2 flat_ankle{0}, highest_ankle{0}, toe{0};
+    double rho = 0, phi0 = 0;
+  };
+  thread_local LastComputed<6, Roll> last;
+  const Roll& roll =
+      last.get({g.trailing_ankle.x, g.trailing_ankle.y, flat, body.limits.max_heel_rise,
+                body.geometry.toe_length, body.geometry.ankle_height},
+               [&] {
+                 return Roll{rolled_ankle(body, g, flat), rolled_ankle(body, g, highest_heel),
+                             toe_point(body, g.trailing_ankle, flat),
+                             std::hypot(body.geometry.toe_length, body.geometry.ankle_height),
+                             std::atan2(-body.geometry.ankle_height, body.geometry.toe_length)};
+               });
+  auto too_far = [&](glm::dvec2 ankle) {
+    return glm::length(pelvis - ankle) > reach_limit + reach_tolerance;
+  };
+  if (!too_far(roll.flat_ankle)) return flat;
+  if (too_far(roll.highest_ankle)) {
     return infeasible("the trailing leg cannot reach the pelvis even with the heel raised", g.from.x);
   }
   // ankle(p) = toe - rho (cos(p + phi0), sin(p + phi0)); |ankle(p) - pelvis| = reach gives
   // cos(p + phi0 - psi) = k with psi the direction from the pelvis to the toe.
-  const glm::dvec2 toe = toe_point(body, g.trailing_ankle, flat), d = toe - pelvis;
-  const double rho = std::hypot(body.geometry.toe_length, body.geometry.ankle_height),
-               distance = glm::length(d);
-  const double phi0 = std::atan2(-body.geometry.ankle_height, body.geometry.toe_length),
-               psi = std::atan2(d.y, d.x);
+  const glm::dvec2 d = roll.toe - pelvis;
+  const double rho = roll.rho, distance = glm::length(d);
+  const double phi0 = roll.phi0, psi = std::atan2(d.y, d.x);
   const double k = std::clamp(
       (distance * distance + rho * rho - reach_limit * reach_limit) / (2 * rho * distance), -1.0, 1.0);
   constexpr double pi = 3.14159265358979323846;
@@ -174,11 +210,28 @@ double land_trailing_pitch(const StepGeometry& g, double s) {
 
 // Phase 1 pelvis: on the arc around the trailing ankle (radius and angle interpolated, an exact arc when both
 // keyframes are at the same distance), or on the line between the keyframes when going down.
+// The arc's ends (angle from the vertical and radius at KF1 and KF2) depend only on three points of the step,
+// and land_pelvis runs a few hundred times a step check (the swing search's samples, two per landing curve
+// tried, the landing phase's checks): the last step's ends are kept, per thread, and used again while the
+// three points are the same bit for bit (LastComputed), so every pelvis is the one computed afresh.
+struct LandArcEnds {
+  double angle1 = 0, angle2 = 0, radius1 = 0, radius2 = 0;
+};
+const LandArcEnds& land_arc_ends(const StepGeometry& g) {
+  thread_local LastComputed<6, LandArcEnds> last;
+  return last.get(
+      {g.trailing_ankle.x, g.trailing_ankle.y, g.pelvis_kf1.x, g.pelvis_kf1.y, g.pelvis_kf2.x,
+       g.pelvis_kf2.y},
+      [&] {
+        const glm::dvec2 a = g.pelvis_kf1 - g.trailing_ankle, b = g.pelvis_kf2 - g.trailing_ankle;
+        return LandArcEnds{std::atan2(a.x, a.y), std::atan2(b.x, b.y), glm::length(a), glm::length(b)};
+      });
+}
 glm::dvec2 land_pelvis(const StepGeometry& g, double s) {
   if (g.kind == StepCase::down) return lerp(g.pelvis_kf1, g.pelvis_kf2, s);
-  const glm::dvec2 a = g.pelvis_kf1 - g.trailing_ankle, b = g.pelvis_kf2 - g.trailing_ankle;
-  const double angle = lerp(std::atan2(a.x, a.y), std::atan2(b.x, b.y), s);
-  const double radius = lerp(glm::length(a), glm::length(b), s);
+  const LandArcEnds& ends = land_arc_ends(g);
+  const double angle = lerp(ends.angle1, ends.angle2, s);
+  const double radius = lerp(ends.radius1, ends.radius2, s);
   return g.trailing_ankle + radius * glm::dvec2{std::sin(angle), std::cos(angle)};
 }
 

@@ -297,6 +297,9 @@ std::size_t Terrain::segment_index(double x) const {
 namespace {
 double height_on(const TerrainSegment& s, double x) {
   if (s.x1 == s.x0) return std::max(s.z0, s.z1);
+  // Level: what the interpolation below gives for any x, bit for bit (t * +0 is +0, so z0 + 0.0; a -0.0 height
+  // comes out +0.0 there too), without its division. Every tread, landing and floor is level.
+  if (s.z0 == s.z1) return s.z0 + 0.0;
   const double t = std::clamp((x - s.x0) / (s.x1 - s.x0), 0.0, 1.0);
   return s.z0 + t * (s.z1 - s.z0);
 }
@@ -317,8 +320,8 @@ double Terrain::clearance(glm::dvec2 p) const {
 }
 
 double Terrain::lowest_clearance(glm::dvec2 a, glm::dvec2 b) const {
-  for (double v : {a.x, a.y, b.x, b.y}) {
-    if (!std::isfinite(v)) return std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) {
+    return std::numeric_limits<double>::quiet_NaN();
   }
   if (b.x < a.x) std::swap(a, b);
   auto line_z = [&](double x) {
@@ -326,22 +329,26 @@ double Terrain::lowest_clearance(glm::dvec2 a, glm::dvec2 b) const {
   };
   // height_at for x that never decrease: the segment it would search for only moves forward, so a cursor
   // walks to it (this query runs for every sample of every swing curve tried).
+  const TerrainSegment* const segments = segments_.data();
+  const std::size_t count = segments_.size();
   const std::size_t first = segment_index(a.x);
   std::size_t cursor = first;
   auto height = [&](double x) {
-    while (cursor + 1 < segments_.size() && segments_[cursor].x1 < x) ++cursor;
-    double h = height_on(segments_[cursor], x);
-    if (cursor + 1 < segments_.size() && segments_[cursor + 1].x0 <= x) {
-      h = std::max(h, height_on(segments_[cursor + 1], x));
-    }
+    while (cursor + 1 < count && segments[cursor].x1 < x) ++cursor;
+    double h = height_on(segments[cursor], x);
+    if (cursor + 1 < count && segments[cursor + 1].x0 <= x)
+      h = std::max(h, height_on(segments[cursor + 1], x));
     return h;
   };
   double lowest = a.y - height(a.x);
-  // The difference is linear between terrain vertices, so its minimum is at a vertex or an end.
-  for (std::size_t i = first; i < segments_.size() && segments_[i].x0 <= b.x; ++i) {
-    for (double x : {segments_[i].x0, segments_[i].x1}) {
-      if (x >= a.x && x <= b.x) lowest = std::min(lowest, line_z(x) - height(x));
-    }
+  // The difference is linear between terrain vertices, so its minimum is at a vertex or an end. A vertex two
+  // segments share (x1 of one is x0 of the next) is measured once: height(x) is the same for the same x.
+  double previous_end = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t i = first; i < count && segments[i].x0 <= b.x; ++i) {
+    const double x0 = segments[i].x0, x1 = segments[i].x1;
+    if (x0 >= a.x && x0 != previous_end) lowest = std::min(lowest, line_z(x0) - height(x0));
+    if (x1 >= a.x && x1 <= b.x) lowest = std::min(lowest, line_z(x1) - height(x1));
+    previous_end = x1;
   }
   return std::min(lowest, b.y - height(b.x));
 }

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "contract_support.hpp"
 #include "stride/stride.hpp"
@@ -43,6 +45,60 @@ TEST(Terrain, LowestClearanceSeesEveryVertex) {
   EXPECT_NEAR(t.lowest_clearance({0.5, 0.1}, {1.5, 0.1}), -0.05, 1e-12);
   EXPECT_NEAR(t.lowest_clearance({0.5, 0.2}, {1.5, 0.2}), 0.05, 1e-12);
   EXPECT_NEAR(t.clearance({0.5, 0.3}), 0.3, 1e-12);
+}
+
+// lowest_clearance walks the vertices with a cursor and skips the division on level segments; it must give,
+// bit for bit, the plain definition: the least of line - height_at over both ends and every vertex between.
+TEST(Terrain, LowestClearanceIsThePlainMinimumBitForBit) {
+  std::mt19937 random(12);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int compared = 0;
+  for (int course = 0; course < 40; ++course) {
+    std::vector<TerrainFeature> features{F::flat(0.5 + unit(random))};
+    for (int i = 0; i < 6; ++i) {
+      switch (static_cast<int>(unit(random) * 6)) {
+        case 0:
+          features.push_back(F::stairs(1 + static_cast<int>(unit(random) * 4), 0.05 + 0.15 * unit(random),
+                                       0.25 + 0.15 * unit(random)));
+          break;
+        case 1:
+          features.push_back(F::block(0.1 + 0.3 * unit(random), 0.05 + 0.2 * unit(random)));
+          break;
+        case 2:
+          features.push_back(F::gap(0.1 + 0.3 * unit(random)));
+          break;
+        case 3:
+          features.push_back(F::step(0.3 * unit(random) - 0.15));
+          break;
+        case 4:
+          features.push_back(F::profile({{0, 0}, {0.4, 0.1 * unit(random)}, {0.8, -0.05 * unit(random)}}));
+          break;
+        default:
+          features.push_back(F::flat(0.2 + unit(random)));
+      }
+    }
+    features.push_back(F::flat(1));
+    const Terrain t = Terrain::from_features(features).value();
+    for (int q = 0; q < 200; ++q) {
+      const double x0 = t.start_x() - 0.2 + (t.end_x() - t.start_x() + 0.4) * unit(random);
+      const glm::dvec2 a{x0, 0.4 * unit(random) - 0.1},
+          b{q % 10 == 0 ? x0 : x0 + 0.6 * unit(random) - 0.1, 0.4 * unit(random) - 0.1};
+      const glm::dvec2 lo = b.x < a.x ? b : a, hi = b.x < a.x ? a : b;
+      auto line_z = [&](double x) {
+        return hi.x == lo.x ? std::min(lo.y, hi.y) : lo.y + (x - lo.x) / (hi.x - lo.x) * (hi.y - lo.y);
+      };
+      double plain = lo.y - t.height_at(lo.x);
+      for (const TerrainSegment& s : t.segments()) {
+        for (double x : {s.x0, s.x1}) {
+          if (x >= lo.x && x <= hi.x) plain = std::min(plain, line_z(x) - t.height_at(x));
+        }
+      }
+      plain = std::min(plain, hi.y - t.height_at(hi.x));
+      EXPECT_EQ(t.lowest_clearance(a, b), plain) << "course " << course << " from " << a.x << " to " << b.x;
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, 8000);
 }
 
 TEST(Terrain, ProfilePointsAreRelativeAndMayJump) {
