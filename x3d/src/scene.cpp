@@ -693,8 +693,9 @@ Result<Scene> scene_of(const Terrain& terrain, const PathTerrain* laid, const Mo
   scene.humanoid =
       build_humanoid(motion.body, names, options.figure == Figure::automatic ? Figure::skin : options.figure);
   Timelines full = sample_timelines(scene.humanoid, motion.body, motion, laid);
-  scene.timelines =
-      options.reduce_keys ? reduce_keys(full, scene.humanoid, reduction_bounds(options)) : std::move(full);
+  scene.timelines = options.reduce_keys
+                        ? reduce_keys(std::move(full), scene.humanoid, reduction_bounds(options))
+                        : std::move(full);
   if (laid) {
     scene.terrain = laid->field() ? field_terrain_shapes(*laid) : path_terrain_shapes(*laid);
     if (options.markers) scene.markers = path_footstep_markers(motion, *laid);

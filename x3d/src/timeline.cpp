@@ -439,13 +439,20 @@ double foot_error(const FootPoints& got, const FootPoints& want, bool standing, 
   return std::max(distance / (standing ? std::min(b.standing_foot_m, b.foot_m) : b.foot_m), sink / b.sink_m);
 }
 
-// One foot's check: where the full timelines put it at every key, and the stretches of keys still to check.
+// One foot's check: the stretches of keys still to check.
 struct FootCheck {
   Side side = Side::left;
   FootChain chain;
-  std::array<std::size_t, 5> leg{};  // rotation tracks from the pelvis to the toe
-  std::vector<FootPoints> target;
+  std::array<std::size_t, 5> leg{};                           // rotation tracks from the pelvis to the toe
   std::vector<std::pair<std::size_t, std::size_t>> to_check;  // [first, last] key ranges
+  // Where the full timelines put the foot at key i. Worked out again at each check rather than kept for every
+  // key: a table of them was half a megabyte of fresh memory a scene, whose first touch cost more than the
+  // forward kinematics of the keys checked again.
+  FootPoints target(const Timelines& full, std::size_t i) const {
+    std::array<glm::dquat, 5> turns;
+    for (std::size_t c = 0; c < leg.size(); ++c) turns[c] = full.rotations[leg[c]].value[i];
+    return chain.at(full.root.value[i], turns);
+  }
   // True when the root and every leg track keep key i: the foot is where the full timelines put it.
   bool exact(const KeptTrack& root, const std::vector<KeptTrack>& rotations, std::size_t i) const {
     if (!root.keep[i]) return false;
@@ -476,7 +483,8 @@ std::vector<double> foot_errors(const FootCheck& foot, const KeptTrack& root,
     const glm::dvec3 root_translation = root_at.position(i);
     for (std::size_t c = 0; c < chain.size(); ++c) turns[c] = chain[c].rotation(i);
     const bool standing = !full.standing.empty() && full.standing[i][s];
-    errors.push_back(foot_error(foot.chain.at(root_translation, turns), foot.target[i], standing, bounds));
+    errors.push_back(
+        foot_error(foot.chain.at(root_translation, turns), foot.target(full, i), standing, bounds));
   }
   return errors;
 }
@@ -515,8 +523,15 @@ std::pair<std::vector<double>, std::vector<T>> kept(const std::vector<double>& k
 
 }  // namespace
 
-Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
-  if (full.root.key.size() <= 2) return full;
+namespace {
+
+// Which keys of `full` (more than two) reduce_keys keeps: the root's, then each rotation track's.
+struct KeysKept {
+  std::vector<char> root;
+  std::vector<std::vector<char>> rotations;
+};
+
+KeysKept keys_kept(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
   constexpr double margin = 0.95;  // room for the writers' text rounding
   const std::size_t n = full.root.key.size();
   const std::vector<double>& key = full.root.key;
@@ -556,18 +571,10 @@ Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, cons
   with_margin.foot_m *= margin;
   with_margin.standing_foot_m *= margin;
   with_margin.sink_m *= margin;
-  std::array<FootCheck, 2> feet{FootCheck{Side::left, FootChain(humanoid, Side::left), {}, {}, {}},
-                                FootCheck{Side::right, FootChain(humanoid, Side::right), {}, {}, {}}};
+  std::array<FootCheck, 2> feet{FootCheck{Side::left, FootChain(humanoid, Side::left), {}, {}},
+                                FootCheck{Side::right, FootChain(humanoid, Side::right), {}, {}}};
   for (FootCheck& foot : feet) {
     foot.leg = leg_tracks(full, foot.side);
-    std::array<glm::dquat, 5> turns;
-    // Only where the foot is not exact already (keys are only ever added, so it stays exact there).
-    foot.target.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (foot.exact(root, rotations, i)) continue;
-      for (std::size_t c = 0; c < foot.leg.size(); ++c) turns[c] = full.rotations[foot.leg[c]].value[i];
-      foot.target[i] = foot.chain.at(full.root.value[i], turns);
-    }
     foot.to_check = {{0, n - 1}};
   }
   while (!feet[0].to_check.empty() || !feet[1].to_check.empty()) {
@@ -604,17 +611,53 @@ Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, cons
       }
     }
   }
+  KeysKept out;
+  out.root = std::move(root.keep);
+  for (KeptTrack& track : rotations) out.rotations.push_back(std::move(track.keep));
+  return out;
+}
+
+// The kept keys and values moved to the front of their vectors, the rest cut off.
+template <class T>
+void keep_in_place(std::vector<double>& key, std::vector<T>& value, const std::vector<char>& keep) {
+  std::size_t kept_count = 0;
+  for (std::size_t i = 0; i < key.size(); ++i) {
+    if (!keep[i]) continue;
+    key[kept_count] = key[i];
+    value[kept_count] = value[i];
+    ++kept_count;
+  }
+  key.resize(kept_count);
+  value.resize(kept_count);
+}
+
+}  // namespace
+
+Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
+  if (full.root.key.size() <= 2) return full;
+  const KeysKept keep = keys_kept(full, humanoid, bounds);
   Timelines out;
   out.duration = full.duration;
   out.frames = full.frames;
-  std::tie(out.root.key, out.root.value) = kept(key, full.root.value, root.keep);
+  std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep.root);
   for (std::size_t r = 0; r < full.rotations.size(); ++r) {
     RotationTrack track;
     track.joint = full.rotations[r].joint;
     std::tie(track.key, track.value) =
-        kept(full.rotations[r].key, full.rotations[r].value, rotations[r].keep);
+        kept(full.rotations[r].key, full.rotations[r].value, keep.rotations[r]);
     out.rotations.push_back(std::move(track));
   }
+  return out;
+}
+
+Timelines reduce_keys(Timelines&& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
+  if (full.root.key.size() <= 2) return std::move(full);
+  const KeysKept keep = keys_kept(full, humanoid, bounds);
+  Timelines out = std::move(full);
+  keep_in_place(out.root.key, out.root.value, keep.root);
+  for (std::size_t r = 0; r < out.rotations.size(); ++r)
+    keep_in_place(out.rotations[r].key, out.rotations[r].value, keep.rotations[r]);
+  out.standing.clear();
   return out;
 }
 

@@ -66,10 +66,15 @@ class XmlOut {
   void attr(const char* name, const std::string& value) {
     if (ok_) check(xmlTextWriterWriteAttribute(writer_, x(name), x(value.c_str())));
   }
-  // An attribute whose value needs no escaping (numbers), copied as it is.
-  void raw_attr(const char* name, const std::string& value) {
+  // An attribute whose value is number text (digits, signs, points, spaces and commas: nothing to escape),
+  // written straight into the document's text: libxml2's buffer is flushed into it first, so the text lands
+  // after ` name="`, and the closing quote after the text. Through xmlTextWriterWriteRaw a key list was
+  // written into a string of its own, then copied into libxml2's buffer and from there into the document
+  // (a scene's keys are most of its megabytes).
+  void number_attr(const char* name, const tree::Value& value) {
     if (ok_) check(xmlTextWriterStartAttribute(writer_, x(name)));
-    if (ok_) check(xmlTextWriterWriteRaw(writer_, x(value.c_str())));
+    if (ok_) check(xmlTextWriterFlush(writer_));
+    if (ok_) detail::append_number_text(text_, value);
     if (ok_) check(xmlTextWriterEndAttribute(writer_));
   }
   void text(const std::string& value) {
@@ -141,18 +146,14 @@ bool is_number(const tree::Value& value) {
 // attributes, containerField when its parent's field is not the type's default, its child nodes inside.
 struct XmlEncoder {
   XmlOut& out;
-  std::string numbers;  // one field's number text, its buffer reused from field to field
 
   void node(const tree::Node& n, const std::string& container) {
     out.start(n.type.c_str());
     if (!n.use.empty()) out.attr("USE", n.use);
     if (!n.def.empty()) out.attr("DEF", n.def);
     for (const tree::Field& f : n.fields) {
-      // Number text is digits, signs, points, spaces and commas: nothing to escape.
       if (is_number(f.value)) {
-        numbers.clear();
-        detail::append_number_text(numbers, f.value);
-        out.raw_attr(f.name.c_str(), numbers);
+        out.number_attr(f.name.c_str(), f.value);
       } else {
         out.attr(f.name.c_str(), attribute_text(f.value));
       }
@@ -206,7 +207,7 @@ std::optional<std::string> x3d_document(const Scene& scene) {
   }
   out.end();  // head
   out.start("Scene");
-  XmlEncoder{out, {}}.scene_nodes(doc);
+  XmlEncoder{out}.scene_nodes(doc);
   out.end();  // Scene
   out.end();  // X3D
   return out.finish();
@@ -629,7 +630,7 @@ stride::Status write_x3dom_page(std::ostream& out, const Scene& scene, const Pag
   page.attr("width", "960px");
   page.attr("height", "540px");
   page.start("scene");
-  XmlEncoder{page, {}}.scene_nodes(tree::for_x3dom(tree::build_document(scene)));
+  XmlEncoder{page}.scene_nodes(tree::for_x3dom(tree::build_document(scene)));
   page.end();  // scene
   page.end();  // x3d
   status_line(page, "Loading the X3DOM player...");

@@ -107,5 +107,7 @@ struct ReductionBounds {
 // (times the log of a kept stretch's length), with no sine or cosine per sample where frames are evenly
 // spaced. Bounds are met with a 5% margin for the text rounding of the writers.
 Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds);
+// The same, the kept keys moved to the front of full's own vectors (no second copy of the timelines).
+Timelines reduce_keys(Timelines&& full, const HumanoidModel& humanoid, const ReductionBounds& bounds);
 
 }  // namespace stride::x3d
