@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "stride/planner.hpp"
@@ -99,8 +100,10 @@ BENCHMARK(BM_PlanPerStep)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(3);
 
-// The paper planner with n = 3 on the trap and on stairs: plain depth-first search (every step synthesised
-// anew each time it is met) against the one that keeps feasibility, in one run; ratio = plain / reuse time.
+// The paper planner with n = 3 and 5 on flat ground, stairs and the trap: plain depth-first search (every step
+// synthesised anew each time it is met) against the one that keeps feasibility, in one run; ratio = plain /
+// reuse wall time, cpu_ratio = the same in the process's CPU time (std::clock), which a loaded machine's
+// preemption does not inflate (at load 9 the wall ratio on the stairs ranged 1.7-10.6 from run to run).
 void BM_PlainVersusReuse(benchmark::State& state) {
   const int world = static_cast<int>(state.range(0));
   const Terrain terrain = make(world);
@@ -109,16 +112,21 @@ void BM_PlainVersusReuse(benchmark::State& state) {
   reuse.lookahead = static_cast<int>(state.range(1));
   PlannerSettings plain = reuse;
   plain.reuse_feasibility = false;
-  double plain_s = 0, reuse_s = 0;
+  double plain_s = 0, reuse_s = 0, plain_cpu = 0, reuse_cpu = 0;
   std::size_t plain_checks = 0, reuse_checks = 0;
   for (auto _ : state) {
+    const std::clock_t c0 = std::clock();
     auto t0 = std::chrono::steady_clock::now();
     Result<Plan> a = plan_route(terrain, body, plain, route_on(world));
     auto t1 = std::chrono::steady_clock::now();
+    const std::clock_t c1 = std::clock();
     Result<Plan> b = plan_route(terrain, body, reuse, route_on(world));
     auto t2 = std::chrono::steady_clock::now();
+    const std::clock_t c2 = std::clock();
     plain_s += std::chrono::duration<double>(t1 - t0).count();
     reuse_s += std::chrono::duration<double>(t2 - t1).count();
+    plain_cpu += static_cast<double>(c1 - c0) / CLOCKS_PER_SEC;
+    reuse_cpu += static_cast<double>(c2 - c1) / CLOCKS_PER_SEC;
     if (a.ok()) plain_checks = a->stats.feasibility_checks;
     if (b.ok()) reuse_checks = b->stats.feasibility_checks;
   }
@@ -126,13 +134,16 @@ void BM_PlainVersusReuse(benchmark::State& state) {
   state.counters["plain_ms"] = 1e3 * plain_s / static_cast<double>(state.iterations());
   state.counters["reuse_ms"] = 1e3 * reuse_s / static_cast<double>(state.iterations());
   state.counters["ratio"] = reuse_s > 0 ? plain_s / reuse_s : 0;
+  state.counters["plain_cpu_ms"] = 1e3 * plain_cpu / static_cast<double>(state.iterations());
+  state.counters["reuse_cpu_ms"] = 1e3 * reuse_cpu / static_cast<double>(state.iterations());
+  state.counters["cpu_ratio"] = reuse_cpu > 0 ? plain_cpu / reuse_cpu : 0;
   state.counters["plain_syntheses"] = static_cast<double>(plain_checks);
   state.counters["reuse_syntheses"] = static_cast<double>(reuse_checks);
 }
 BENCHMARK(BM_PlainVersusReuse)
     ->ArgsProduct({{flat, stairs, trap}, {3, 5}})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(2);
+    ->Iterations(10);
 
 // A 100-step route on flat ground planned by the optimal planner (target: under 50 ms).
 void BM_Optimal100Steps(benchmark::State& state) {
