@@ -61,15 +61,29 @@ GroundMap map_at(const GroundPath& path, double s) {
   return {piece.start + offset / piece.curvature, on_path, forward, turn_toward(forward), h, i, false};
 }
 
-// Two maps that are the same rigid motion: the same straight piece, or the same point of an arc.
-bool same_map(const GroundMap& a, const GroundMap& b) {
-  return a.piece == b.piece && (a.straight || a.s_ref == b.s_ref);
-}
-
 glm::dvec3 apply(const GroundMap& m, glm::dvec3 p) {
   const double along = p.x - m.s_ref;
   return {m.origin.x + m.forward.x * along - m.forward.y * p.y,
           m.origin.y + m.forward.y * along + m.forward.x * p.y, p.z};
+}
+
+// A swing foot's map: M(sigma)'s point on the path, but the heading of arc length `heading_s` (see
+// swing_heading_share), turned about that point: p -> path.at(sigma) + R(heading(heading_s)) (x - sigma, y).
+// Where both lie on one straight piece it is M(sigma) itself, bit for bit. Otherwise it is no map of the path,
+// and `piece` says so (mixed_piece: same_map never takes it for the pelvis's).
+constexpr std::size_t mixed_piece = std::numeric_limits<std::size_t>::max();
+GroundMap swing_map(const GroundPath& path, double sigma, double heading_s) {
+  const GroundMap at = map_at(path, sigma);
+  if (heading_s == sigma) return at;
+  const GroundMap turned = map_at(path, heading_s);
+  if (at.straight && turned.straight && at.piece == turned.piece) return at;
+  const glm::dvec3 point = apply(at, {sigma, 0, 0});  // M(sigma) of the straight frame's (sigma, 0)
+  return {{point.x, point.y}, sigma, turned.forward, turned.turn, turned.heading, mixed_piece, false};
+}
+
+// Two maps that are the same rigid motion: the same straight piece, or the same point of an arc.
+bool same_map(const GroundMap& a, const GroundMap& b) {
+  return a.piece == b.piece && a.piece != mixed_piece && (a.straight || a.s_ref == b.s_ref);
 }
 
 // The ankle's x in the straight walk, as skeleton.cpp's foot_target finds it (the sagittal engine's).
@@ -125,10 +139,31 @@ Stand stand_on(const Motion& m, const Footstep& step) {
   return {step.hold.x, side(step.foot) * (0.5 * m.body.geometry.hip_width - inset), step.hold.height};
 }
 
+// How far a swing foot's heading has turned from its lift-off foothold's toward its landing one's, for its
+// share u of the way between them: at a rate growing from 0 over the first tenth of the way (u^2 / (2 a (1 -
+// a)), a = 0.1), then evenly, and slowing to 0 over the last tenth, so it starts and ends turning at rate 0.
+// A choice: turning with the share itself (as the position does) turned the foot at its full rate from the
+// first frame after lift-off, about the path point beside the ankle, while the toe tip, 0.2 m ahead of it,
+// was still within 1 mm of the ground: on an arc of radius r the toe swept sideways by (its lead) / r of the
+// ankle's move in that frame, 1.1 mm at 60 fps at the smallest radius, on top of the gait's own (the file's
+// near-surface move, issue 14 item 7: 2.15 mm on the random paths). The same at landing, for the heel; the
+// toe is within 1 mm for a frame or two, under 3 % of the way. The price: in mid-swing the heading lags the
+// path's at sigma by up to 0.044 of the stride's turn (1.8 degrees at the turning limit) and turns 1.11 times
+// as fast; the feet's least gap at the smallest radius went from 96.8 to 95.9 mm (human gait; smoothstep,
+// lagging up to 0.1 of the turn, took the paper gait's to 157 mm of its straight 180, beyond the 1.5 cm
+// plane_walk_test allows).
+double swing_heading_share(double u) {
+  constexpr double a = 0.1;
+  if (u > 0.5) return 1 - swing_heading_share(1 - u);
+  if (u < a) return u * u / (2 * a * (1 - a));
+  return (u - 0.5 * a) / (1 - a);
+}
+
 // How a foot is placed in frame k: the arc length whose map it takes, and the footholds it stands on (one,
 // `from`, while it stands; lift-off and landing while it swings, with its share of the way between them).
 struct FootPlacement {
   double s = 0;
+  double heading_s = 0;  // the arc length whose heading it takes (s but for a swing, swing_heading_share)
   std::optional<Stand> from, to;
   double share = 0;  // 0 at lift-off, 1 at landing
 };
@@ -145,7 +180,10 @@ FootPlacement foot_placement(const Body& body, const Motion& m, std::size_t k, F
     if (const Footstep* hold = foothold_at(m, foot, g.time)) return stand_on(m, *hold);
     return std::nullopt;
   };
-  if (standing(f, foot)) return {standing_s(body, m, f, foot), stand_at(f), std::nullopt, 0};
+  if (standing(f, foot)) {
+    const double s = standing_s(body, m, f, foot);
+    return {s, s, stand_at(f), std::nullopt, 0};
+  }
   std::size_t lift = k, land = k;
   while (lift > 0 && !standing(frames[lift], foot)) --lift;
   while (land + 1 < frames.size() && !standing(frames[land], foot)) ++land;
@@ -165,7 +203,7 @@ FootPlacement foot_placement(const Body& body, const Motion& m, std::size_t k, F
     t_b = to->time;
     placed.to = stand_on(m, *to);
   } else {
-    placed.s = s_a + (x - x_a);
+    placed.s = placed.heading_s = s_a + (x - x_a);
     placed.to = placed.from;
     return placed;
   }
@@ -175,6 +213,7 @@ FootPlacement foot_placement(const Body& body, const Motion& m, std::size_t k, F
                                           : 1.0;
   placed.share = std::clamp(share, 0.0, 1.0);
   placed.s = s_a + placed.share * (s_b - s_a);
+  placed.heading_s = s_a + swing_heading_share(placed.share) * (s_b - s_a);
   return placed;
 }
 
@@ -308,7 +347,8 @@ LaidPose lay_pose(const Body& body, const Motion& motion, std::size_t k, const G
   const GroundMap pelvis_map = map_at(path, f.pelvis.x);
   const FootPlacement placed[2] = {foot_placement(body, motion, k, Foot::left),
                                    foot_placement(body, motion, k, Foot::right)};
-  const GroundMap foot_maps[2] = {map_at(path, placed[0].s), map_at(path, placed[1].s)};
+  const GroundMap foot_maps[2] = {swing_map(path, placed[0].s, placed[0].heading_s),
+                                  swing_map(path, placed[1].s, placed[1].heading_s)};
   const FootCorrection corrections[2] = {foot_correction(body, path, ground, placed[0]),
                                          foot_correction(body, path, ground, placed[1])};
   LaidPose laid{straight, 0};

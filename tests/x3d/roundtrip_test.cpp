@@ -840,14 +840,11 @@ PathWalkChecks check_path_walk(const testing::Walk& w, const ParsedScene& s) {
   return c;
 }
 
-// The checks every walk along a path holds in its file (issue 14 item 7). `near_surface_bound`: 2 mm, the
-// issue's; on sloped runs (hillside.xml) the walks do not hold it yet: 3.2 mm measured, held to 3.5 mm (the
-// cause, the slope engine's step or the laying, not found yet).
-void expect_path_checks(const PathWalkChecks& c, double near_surface_bound = 0.002) {
+// The checks every walk along a path holds in its file (issue 14 item 7), on level and sloped runs alike.
+void expect_path_checks(const PathWalkChecks& c) {
   EXPECT_LE(c.deepest, 0.001) << "a sole point 1 mm into the terrain";
   EXPECT_LE(c.slide, 0.0005) << "a standing foot slid";
-  EXPECT_LE(c.near_surface_move, near_surface_bound)
-      << "a sole point within 1 mm of the terrain moved more than " << near_surface_bound * 1000 << " mm";
+  EXPECT_LE(c.near_surface_move, 0.002) << "a sole point within 1 mm of the terrain moved more than 2 mm";
   EXPECT_GE(c.feet_apart, 0.03) << "the feet came within 3 cm";
   EXPECT_LE(c.pelvis_off_path, 0.10) << "the pelvis left the path on level ground";
   EXPECT_LE(c.heading_turn, max_turn_per_step)
@@ -873,10 +870,7 @@ TEST(RoundTripPaths, WalksAlongEveryShippedPathHoldTheirChecksInTheFile) {
                           world.loaded->path_terrain()};
     const ParsedScene s = parse_scene(export_x3d(w, ExportOptions{}));
     const PathWalkChecks c = check_path_walk(w, s);
-    const auto runs = world.loaded->terrain().support_surfaces();
-    const bool sloped =
-        std::any_of(runs.begin(), runs.end(), [](const SupportLine& l) { return !l.level(); });
-    expect_path_checks(c, sloped ? 0.0035 : 0.002);
+    expect_path_checks(c);
     std::printf(
         "%s: deepest %.3f mm, slide %.3f mm, feet apart >= %.1f mm, pelvis off the path <= %.1f mm, "
         "goal missed by %.1f mm, near-surface move %.3f mm, heading turn %.1f deg over %d footholds\n",
@@ -1069,12 +1063,15 @@ void walk_random_paths(int count, const std::function<void(const RandomPathWalk&
 }
 
 // 200 random paths (18 s in the release build on two cores at load 3; excluded from tools/sanitize.sh), walked
-// as `stride walk` walks them (planned_route: steps on the arcs held to the turning limit). Asserted as on the
-// shipped worlds (expect_path_checks) but for the rule the walks do not hold yet, which the disabled test below
-// holds to the issue's number: the near-surface move is measured and printed, not asserted. A foot's heading
-// turns by at most max_turn_per_step from one foothold to its next (issue 14 item 7), and by at most what
-// plane_walk.hpp promises, the path's turn over two of the walk's longest steps, 2 L / r (plus 0.5 degrees
-// for the file's keys).
+// as `stride walk` walks them (planned_route: steps on the arcs held to the turning limit), asserted as on the
+// shipped worlds (expect_path_checks, the near-surface move of 2 mm included). A foot's heading turns by at
+// most max_turn_per_step from one foothold to its next (issue 14 item 7), and by at most what plane_walk.hpp
+// promises, the path's turn over two of the walk's longest steps, 2 L / r (plus 0.5 degrees for the file's
+// keys). The near-surface move, measured on seed 1914: 2.149 mm before the swing foot's heading was eased in
+// and out (plane_walk.cpp, swing_heading_share: the toe tip swept sideways at lift-off as the heading turned,
+// up to 1.40 mm more in the engine's laid poses than walked straight); now at most 0.11 mm more, and what
+// the file adds beyond the engine's poses is the key reduction's (up to 1.19 mm, a heel coming down to land;
+// 1.69 mm in all).
 TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
   PathWalkChecks worst;
   double worst_heading_over_bound = -1e9, worst_move_over_straight = 0;
@@ -1082,17 +1079,10 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
   walk_random_paths(200, [&](const RandomPathWalk& walk) {
     const PathWalkChecks& c = walk.file;
     ++paths;
-    EXPECT_LE(c.deepest, 0.001) << "a sole point 1 mm into the terrain";
-    EXPECT_LE(c.slide, 0.0005) << "a standing foot slid";
-    EXPECT_GE(c.feet_apart, 0.03) << "the feet came within 3 cm";
-    EXPECT_LE(c.pelvis_off_path, 0.10) << "the pelvis left the path on level ground";
-    EXPECT_GE(c.footholds, 6) << "too few footholds measured";
-    EXPECT_LE(c.goal_miss, 0.05) << "the walk ends away from the path's last point";
+    expect_path_checks(c);
     const double heading_bound = 2 * walk.longest_step / walk.radius + 0.5 * degrees;
     EXPECT_LE(c.heading_turn, heading_bound) << "a foot turned more than the path between its footholds";
-    EXPECT_LE(c.heading_turn, max_turn_per_step) << "a foot turned more than the turning limit";
-    // The gait's own near-surface move (the same motion walked straight) holds the issue's 2 mm; laying it
-    // onto the path adds to it (the disabled test below).
+    // The gait's own near-surface move (the same motion walked straight) holds the issue's 2 mm too.
     EXPECT_LE(walk.straight_near_surface_move, 0.002)
         << "walked straight, a sole point near the terrain moved";
     worst.deepest = std::max(worst.deepest, c.deepest);
@@ -1115,22 +1105,6 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
       paths, worst.deepest * 1000, worst.slide * 1000, worst.near_surface_move * 1000,
       worst_move_over_straight * 1000, worst.feet_apart * 1000, worst.pelvis_off_path * 1000,
       worst.heading_turn / degrees, worst_heading_over_bound / degrees, worst.goal_miss * 1000);
-}
-
-// The issue's own numbers on the same 200 paths, which the walks do not hold yet (run it with
-// --gtest_also_run_disabled_tests; it stops at the first path failing). Measured on seed 1914:
-// - no sole point within 1 mm of the terrain moving more than 2 mm between frames: it was 21 of the 200, up
-//   to 4.66 mm, mostly the human gait's own at lift-off and landing by stairs and blocks, which the gait now
-//   takes out (human_gait.cpp, no_drag_at_contact; walked straight every path holds 2 mm, asserted above);
-//   what is left is the laying onto the path (up to 2.15 mm in the file; it added up to 1.17 mm before: path
-//   7 0.08 mm walked straight, 0.75 mm in the file; corner.xml 1.57 mm on level ground), probably the swing
-//   foot's map turning its heading with sigma while its toe is still within 1 mm of the ground;
-// (The turning limit, which path 165 broke with 40.4 degrees at radius 1.87 m by a 0.66 m step, is held since
-// the planner takes the turning_step_limits: asserted in the test above.)
-TEST(RoundTripPaths, DISABLED_TwoHundredSeededRandomPathsHoldTheIssuesNearSurfaceRule) {
-  walk_random_paths(200, [&](const RandomPathWalk& walk) {
-    EXPECT_LE(walk.file.near_surface_move, 0.002) << "a sole point within 1 mm of the terrain moved 2 mm";
-  });
 }
 
 }  // namespace

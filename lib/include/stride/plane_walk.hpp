@@ -18,7 +18,11 @@
 //   rise and toe roll alike), and its heading is the path's at its foothold;
 // - a swing foot: M(sigma), sigma going from its lift-off foothold's s to its landing foothold's s in
 //   proportion to its ankle's straight x between its values at lift-off and at landing (so there is no jump
-//   at either end, and the ankle stays near the path's tangent at sigma); its heading turns with sigma;
+//   at either end, and the ankle stays near the path's tangent at sigma); its heading is the path's at an arc
+//   length that goes the same way but starts and ends at rate 0 (swing_heading_share in plane_walk.cpp), the
+//   foot turned about the path point at sigma, so the toe tip does not sweep sideways while it is still on
+//   the ground after lift-off, nor the heel before landing (in mid-swing the heading lags the path's by up to
+//   1.8 degrees at the turning limit);
 // - each leg is solved again by the 3D two-link IK from the mapped hip to the mapped ankle (knee bending
 //   toward the foot's heading), the foot's orientation given (its straight pitch, turned to its heading) and
 //   the toe's rotation relative to the foot kept. Where a foot's map is the pelvis's (both on one straight
