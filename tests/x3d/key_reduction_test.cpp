@@ -1,7 +1,12 @@
 // Key reduction's fast paths against the slow ones: the reduction in place (reduce_keys(Timelines&&)) keeps
-// exactly the keys and values the copying reduction keeps, on flat, stairs-up and stairs-down walks.
+// exactly the keys and values the copying reduction keeps, on flat, stairs-up and stairs-down walks; the
+// chord's verdict on a rotation key (chord_check.hpp) is never other than the slerp's.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "../../x3d/src/chord_check.hpp"
 #include "stride/x3d/humanoid.hpp"
 #include "stride/x3d/timeline.hpp"
 #include "test_walks.hpp"
@@ -47,6 +52,63 @@ TEST(KeyReduction, InPlaceKeepsTheSameKeysAsTheCopy) {
         EXPECT_EQ(in_place.rotations[r].value[i], copied.rotations[r].value[i]);
     }
   }
+}
+
+glm::dquat random_unit(std::mt19937_64& random) {
+  std::normal_distribution<double> normal;
+  return glm::normalize(glm::dquat{normal(random), normal(random), normal(random), normal(random)});
+}
+// A unit quaternion orthogonal to `q`.
+glm::dquat orthogonal_to(const glm::dquat& q, std::mt19937_64& random) {
+  const glm::dquat r = random_unit(random);
+  return glm::normalize(r - q * glm::dot(q, r));
+}
+
+// Keys off the slerp by angles around the bound's (and right at it, to 1e-6 of it) on arcs of every length
+// the chord takes: where the chord says reproduced or not, the slerp (X3D's rule, evaluate()) says the same.
+TEST(KeyReduction, TheChordNeverDecidesOtherwiseThanTheSlerp) {
+  std::mt19937_64 random(20261218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::size_t reproduced = 0, not_reproduced = 0, unsure = 0;
+  for (const double joint_rad : {0.25 * degrees, 0.01 * degrees, 2.0 * degrees, 20.0 * degrees}) {
+    const double bound = 1 - std::cos(0.95 * joint_rad / 2);  // as reduce_keys
+    const double beta = std::acos(1 - bound);
+    for (int trial = 0; trial < 40000; ++trial) {
+      const glm::dquat a = random_unit(random);
+      const double phi = std::pow(unit(random), 3) * 0.99;  // mostly short arcs, as kept stretches are
+      const glm::dquat b = a * std::cos(phi) + orthogonal_to(a, random) * std::sin(phi);
+      const double d = glm::dot(a, b);
+      if (!detail::ChordCheck::applies(d, bound)) continue;
+      RotationTrack track;
+      track.key = {0.0, 1.0};
+      track.value = {a, b};
+      const double u = unit(random);
+      const glm::dquat s = evaluate(track, u);
+      const double off = trial % 4 == 0 ? beta * (1 + (unit(random) - 0.5) * 2e-6) : beta * 2 * unit(random);
+      glm::dquat q = s * std::cos(off) + orthogonal_to(s, random) * std::sin(off);
+      if (trial % 2 == 1) q = -q;  // the check is on |dot|
+      const bool slerp_reproduces = !(1 - std::abs(glm::dot(s, q)) > bound);
+      switch (detail::ChordCheck(a, b, d, bound).at(u, q)) {
+        case detail::ChordVerdict::reproduced:
+          ++reproduced;
+          EXPECT_TRUE(slerp_reproduces)
+              << "phi " << phi << " u " << u << " off " << off << " bound " << bound;
+          break;
+        case detail::ChordVerdict::not_reproduced:
+          ++not_reproduced;
+          EXPECT_FALSE(slerp_reproduces)
+              << "phi " << phi << " u " << u << " off " << off << " bound " << bound;
+          break;
+        case detail::ChordVerdict::unsure:
+          ++unsure;
+          break;
+      }
+    }
+  }
+  // The chord decides most keys itself (else it would save nothing), and leaves some to the slerp.
+  EXPECT_GT(reproduced, 20000u);
+  EXPECT_GT(not_reproduced, 20000u);
+  EXPECT_GT(unsure, 100u);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <optional>
 
+#include "chord_check.hpp"
 #include "stride/plane_walk.hpp"
 #include "stride/skeleton.hpp"
 
@@ -276,11 +277,36 @@ struct KeptTrack {
     if (b == a + 2) {
       if (const std::optional<bool> within = midpoint_within(a)) return *within;
     }
+    if (const std::optional<bool> within = chord_within(a, b)) return *within;
     ArcSampler arc((*rotation)[a], (*rotation)[b], k[a], k[b]);
     for (std::size_t i = a + 1; i < b; ++i) {
       if (1 - std::abs(glm::dot(arc.at(k[i]), (*rotation)[i])) > bound) return false;
     }
     return true;
+  }
+  // reproduces() for rotations decided from the chord between keys a and b (chord_check.hpp: no arc cosine,
+  // sine or cosine), or nothing when the chord cannot tell for some key between and no key is surely off.
+  std::optional<bool> chord_within(std::size_t a, std::size_t b) const {
+    const std::vector<double>& k = *key;
+    const glm::dquat& first = (*rotation)[a];
+    glm::dquat last = (*rotation)[b];
+    double d = glm::dot(first, last);
+    if (d < 0) {  // as ArcSampler: the shortest arc
+      last = -last;
+      d = -d;
+    }
+    if (!detail::ChordCheck::applies(d, bound)) return std::nullopt;
+    const detail::ChordCheck chord(first, last, d, bound);
+    const double span = k[b] - k[a];
+    bool all_reproduced = true;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const double u = span > 0 ? (k[i] - k[a]) / span : 1.0;  // as ArcSampler::at
+      const detail::ChordVerdict verdict = chord.at(u, (*rotation)[i]);
+      if (verdict == detail::ChordVerdict::not_reproduced) return false;
+      if (verdict == detail::ChordVerdict::unsure) all_reproduced = false;
+    }
+    if (all_reproduced) return true;
+    return std::nullopt;
   }
   // Whether interpolating from key a to key a + 2 reproduces key a + 1 within the bound, decided without a sine
   // or cosine where key a + 1 lies halfway (frames at a fixed rate): the slerp there is the normalised sum of
