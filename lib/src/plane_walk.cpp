@@ -256,9 +256,10 @@ double pelvis_drop_for(double to_straight, double to_reach) { return std::max(to
 
 struct FootCorrection {
   glm::dquat turn{1, 0, 0, 0};
-  glm::dvec3 shift{0};
-  bool identity() const { return turn == glm::dquat{1, 0, 0, 0} && shift == glm::dvec3{0}; }
-  glm::dvec3 operator()(glm::dvec3 p) const { return turn * p + shift; }
+  glm::dvec3 pivot{0};  // the point the turn is about: under the foothold's ankle, on the profile, plane, m
+  glm::dvec3 lift{0};   // the move after the turn, plane, m (upward)
+  bool identity() const { return turn == glm::dquat{1, 0, 0, 0} && lift == glm::dvec3{0}; }
+  glm::dvec3 operator()(glm::dvec3 p) const { return pivot + turn * (p - pivot) + lift; }
 };
 
 // The shortest turn taking unit vector a to unit vector b (never opposite here: both point up).
@@ -287,8 +288,8 @@ FootCorrection correction_for(const Body& body, const GroundPath& path, const Pa
       glm::normalize(glm::dvec3{-slope * m.forward.x, -slope * m.forward.y, 1.0});
   FootCorrection c;
   c.turn = turn_between(profile_normal, field.normal_at({under_ankle.x, under_ankle.y}));
-  c.shift = under_ankle - c.turn * under_ankle;
-  c.shift.z += field.height_at({under_ankle.x, under_ankle.y}) - stand.height;
+  c.pivot = under_ankle;
+  c.lift.z = field.height_at({under_ankle.x, under_ankle.y}) - stand.height;
   double below = 0;
   const BodyGeometry& g = body.geometry;
   for (int i = 0; i < sole_samples; ++i) {
@@ -296,12 +297,18 @@ FootCorrection correction_for(const Body& body, const GroundPath& path, const Pa
     const glm::dvec3 sole = c(apply(m, {stand.s + x, stand.y, stand.height + slope * x}));
     below = std::max(below, field.height_at({sole.x, sole.y}) - sole.z);
   }
-  c.shift.z += below;
+  c.lift.z += below;
   return c;
 }
 
+// A choice: the turn about a pivot going from one foothold's to the other's. Blending the turn (about the
+// plane's origin) and the shift that undid it at each foothold instead put the turn's pivot wherever the
+// two shifts' mean put it: metres away where the plane's origin is far from the path, so a tilt twisting
+// between two footholds (a field rolling every 3-5 m) moved a swing foot by the chord-versus-arc error of
+// the turn times that distance, sinking a sole 5-31 mm into the field on 5 of 24 random rolling fields.
 FootCorrection blend(const FootCorrection& a, const FootCorrection& b, double share) {
-  return {glm::slerp(a.turn, b.turn, share), a.shift + share * (b.shift - a.shift)};
+  return {glm::slerp(a.turn, b.turn, share), a.pivot + share * (b.pivot - a.pivot),
+          a.lift + share * (b.lift - a.lift)};
 }
 
 // The correction of a foot placed as `placed` (identity without a height field).

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <sstream>
 
 #include "stride/planner.hpp"
@@ -162,6 +164,43 @@ TEST_P(FieldScene, TheX3domPageDrawsTheFieldAsTheFieldsOwnTriangles) {
     // A plane through three points of one field triangle has the field's height everywhere inside it.
     const glm::dvec3 centre = (a + b + c) / 3.0;
     EXPECT_NEAR(centre.y, field.height_at(plane_of(origin + centre)), 1e-9) << "triangle " << k / 4;
+  }
+}
+
+// The footstep markers (--markers) lie on the field, as footprints would: each slab's bottom face (1 mm above
+// the sole it marks, reaching 1 cm beyond heel and toe and 6 cm to either side), pitched up the ramps and
+// rolled across the slopes with the feet, has its middle 0-4 mm above the field; on hillside, planar under
+// each foot, its four corners too. Before, a marker was level at the field's height under its middle, its
+// ends about 28 mm above and below hillside's 12 degree ramps (0.13 m times tan 12 degrees). cross-slope's tilt twists under the
+// feet (a foot bridges a crease by up to 7.7 mm, FieldWalk.*), where a flat slab cannot lie on the field at
+// every corner: measured -1.2 to 10 mm, printed.
+TEST_P(FieldScene, EachFootstepMarkerLiesOnTheField) {
+  const WorldWalk p = walk_shipped_world(GetParam());
+  const PathTerrain& laid = *p.loaded.path_terrain();
+  SceneOptions options;
+  options.markers = true;
+  const auto scene = build_scene(laid, p.motion, options);
+  ASSERT_TRUE(scene) << scene.error().message;
+  ASSERT_EQ(scene->markers.size(), p.motion.footsteps.size());
+  const auto above_field = [&](glm::dvec3 q) { return q.y - laid.field()->height_at(plane_of(q)); };
+  double lowest = 1e9, highest = -1e9;
+  for (const Shape& m : scene->markers) {
+    const glm::dquat turn = glm::angleAxis(m.angle, glm::normalize(m.axis));
+    const double middle = above_field(m.translation + turn * glm::dvec3{0, -0.5 * m.size.y, 0});
+    EXPECT_GE(middle, 0.0);
+    EXPECT_LE(middle, 0.004);
+    for (double across : {-0.5, 0.5})
+      for (double along : {-0.5, 0.5}) {
+        const double corner = above_field(m.translation + turn * (glm::dvec3{across, -0.5, along} * m.size));
+        lowest = std::min(lowest, corner);
+        highest = std::max(highest, corner);
+      }
+  }
+  std::printf("%s: marker corners %.2f to %.2f mm above the field\n", GetParam().c_str(), lowest * 1000,
+              highest * 1000);
+  if (GetParam() == "hillside") {
+    EXPECT_GE(lowest, 0.0);
+    EXPECT_LE(highest, 0.004);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <numbers>
+#include <optional>
 
 #include "stride/plane_walk.hpp"
 #include "stride/skeleton.hpp"
@@ -335,8 +336,29 @@ std::vector<Shape> field_terrain_shapes(const PathTerrain& laid) {
   return shapes;
 }
 
-// Footstep markers on the path: each a thin slab under the sole, turned to the foot's heading; over a height
-// field at the field's height under the marker's middle.
+// The first frame from a footstep's landing until the foot lifts again in which it stands flat, or none.
+std::optional<std::size_t> flat_frame(const Motion& motion, const Footstep& step) {
+  auto k =
+      static_cast<std::size_t>(std::lower_bound(motion.frames.begin(), motion.frames.end(), step.time - 1e-9,
+                                                [](const Frame& f, double t) { return f.time < t; }) -
+                               motion.frames.begin());
+  for (bool landed = false; k < motion.frames.size(); ++k) {
+    const Contact c = motion.frames[k].contact(step.foot);
+    if (c == Contact::flat) return k;
+    if (c != Contact::none) landed = true;
+    if (c == Contact::none && landed) break;
+  }
+  return std::nullopt;
+}
+
+// Footstep markers on the path: each a thin slab under the sole, lying as the sole lies where the foot stands
+// flat on its foothold (walk_pose of that frame: over a height field the foot's correction, tilted to the
+// field and lifted onto it, so the marker lies on the field, pitched up a slope and rolled across one, as a
+// footprint would, 3 mm above it; on a level profile the foothold's heading, level). A foothold the foot
+// never stands flat on (a walk cut short) gets footholds_on_path's ankle and heading, level at the foothold's
+// height. A choice: before, over a field a marker was level at the field's height under its middle, 3 cm
+// into a 12 degree ramp at one end and 3 cm above it at the other, and placed from the straight walk's ankle
+// (the foot stands beside the path, where the correction moves it: about 1 cm at 10 degrees of roll).
 std::vector<Shape> path_footstep_markers(const Motion& motion, const PathTerrain& laid) {
   const GroundPath& path = laid.path();
   const Body& body = motion.body;
@@ -345,16 +367,32 @@ std::vector<Shape> path_footstep_markers(const Motion& motion, const PathTerrain
   const std::vector<PlaneFoothold> holds = footholds_on_path(motion, path);
   for (std::size_t i = 0; i < holds.size() && i < motion.footsteps.size(); ++i) {
     const PlaneFoothold& hold = holds[i];
-    const glm::dvec2 ankle{hold.ankle.x, hold.ankle.y};
-    const glm::dvec2 centre = ankle + 0.5 * (toe - heel) * heading_direction(hold.heading);
-    const double height = laid.field() ? laid.field()->height_at(centre) : motion.footsteps[i].hold.height;
     const glm::dvec3 colour =
         hold.foot == Foot::left ? glm::dvec3{0.15, 0.35, 0.95} : glm::dvec3{0.95, 0.3, 0.1};
     Shape m = box_between({-0.06, -0.002, -0.5 * (heel + toe)}, {0.06, 0.002, 0.5 * (heel + toe)}, colour);
-    m.translation = scene_point(centre, height + 0.003);
-    m.axis = {0, 1, 0};
-    m.angle = hold.heading;  // the box's length (its z) along the foot (scene z is engine x)
     m.transparency = 0.3;
+    if (const std::optional<std::size_t> k = flat_frame(motion, motion.footsteps[i])) {
+      const SkeletonPose pose = walk_pose(body, motion, *k, &laid);
+      const LegRotations& r = pose.leg(hold.foot);
+      const glm::dquat sole = glm::normalize(pose.pelvis_rotation * r.hip * r.knee * r.ankle);
+      const glm::dvec3 forward = sole * glm::dvec3{1, 0, 0}, up = sole * glm::dvec3{0, 0, 1};
+      const glm::dvec3 ankle = skeleton_points(body, pose).leg(hold.foot).ankle;
+      const glm::dvec3 centre =
+          ankle - body.geometry.ankle_height * up + 0.5 * (toe - heel) * forward + 0.003 * up;
+      m.translation = to_scene(centre);
+      // The sole's turn in the scene frame: the engine's axes are the scene's z, x, y (a proper rotation).
+      const glm::dquat q = sole.w < 0 ? -sole : sole;
+      const glm::dvec3 v{q.x, q.y, q.z};
+      const double sine = glm::length(v);
+      m.angle = 2 * std::atan2(sine, q.w);
+      m.axis = sine > 1e-12 ? to_scene(v / sine) : glm::dvec3{0, 1, 0};
+    } else {
+      const glm::dvec2 centre =
+          glm::dvec2{hold.ankle.x, hold.ankle.y} + 0.5 * (toe - heel) * heading_direction(hold.heading);
+      m.translation = scene_point(centre, motion.footsteps[i].hold.height + 0.003);
+      m.axis = {0, 1, 0};
+      m.angle = hold.heading;  // the box's length (its z) along the foot (scene z is engine x)
+    }
     markers.push_back(m);
   }
   return markers;
