@@ -37,21 +37,27 @@ class ChordCheck {
     const double chord_off = phi_squared * std::sqrt(phi_squared) / 48 * 1.01;  // delta, rounded up
     const double g = chord_off + 1e-9;
     const double cos_beta = 1 - bound, sin_beta = std::sqrt(bound * (2 - bound));
-    reproduced_above_ = cos_beta + sin_beta * g + 1e-13;
-    not_reproduced_below_ = cos_beta * (1 - g * g / 2) - sin_beta * g - 1e-13;
+    const double reproduced_above = cos_beta + sin_beta * g + 1e-13;
+    const double not_reproduced_below = cos_beta * (1 - g * g / 2) - sin_beta * g - 1e-13;
+    reproduced_above_squared_ = reproduced_above * reproduced_above;
+    not_reproduced_below_squared_ =
+        not_reproduced_below > 0 ? not_reproduced_below * not_reproduced_below : -1;
   }
 
+  // cos alpha = |n . q| / |n| against the thresholds, all squared (none is negative): no square root or
+  // division a key.
   ChordVerdict at(double u, const glm::dquat& q) const {
     const glm::dquat n = a_ + delta_ * u;
-    const double c = std::abs(glm::dot(n, q)) / std::sqrt(glm::dot(n, n));  // cos alpha
-    if (c > reproduced_above_) return ChordVerdict::reproduced;
-    if (c < not_reproduced_below_) return ChordVerdict::not_reproduced;
+    const double along = glm::dot(n, q), length_squared = glm::dot(n, n);
+    const double along_squared = along * along;
+    if (along_squared > reproduced_above_squared_ * length_squared) return ChordVerdict::reproduced;
+    if (along_squared < not_reproduced_below_squared_ * length_squared) return ChordVerdict::not_reproduced;
     return ChordVerdict::unsure;
   }
 
  private:
   glm::dquat a_, delta_;
-  double reproduced_above_ = 2, not_reproduced_below_ = -1;
+  double reproduced_above_squared_ = 4, not_reproduced_below_squared_ = -1;
 };
 
 }  // namespace stride::x3d::detail

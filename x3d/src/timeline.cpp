@@ -469,8 +469,31 @@ double foot_error(const FootPoints& got, const FootPoints& want, bool standing, 
 struct FootCheck {
   Side side = Side::left;
   FootChain chain;
-  std::array<std::size_t, 5> leg{};                           // rotation tracks from the pelvis to the toe
-  std::vector<std::pair<std::size_t, std::size_t>> to_check;  // [first, last] key ranges
+  std::array<std::size_t, 5> leg{};  // rotation tracks from the pelvis to the toe
+  // Per key: 1 where the foot is still to be checked. Marked a stretch at a time and read back as runs:
+  // the same stretches a sorted list of the ranges, overlapping or touching ones merged, gave, with no sort.
+  std::vector<char> to_check;
+  bool pending = false;  // some key is marked
+  void mark(std::pair<std::size_t, std::size_t> keys) {
+    std::fill(to_check.begin() + static_cast<std::ptrdiff_t>(keys.first),
+              to_check.begin() + static_cast<std::ptrdiff_t>(keys.second) + 1, char{1});
+    pending = true;
+  }
+  // The marked runs [first, last], unmarked.
+  std::vector<std::pair<std::size_t, std::size_t>> take_runs() {
+    std::vector<std::pair<std::size_t, std::size_t>> runs;
+    for (std::size_t i = 0; i < to_check.size(); ++i) {
+      if (!to_check[i]) continue;
+      std::size_t last = i;
+      while (last + 1 < to_check.size() && to_check[last + 1]) ++last;
+      std::fill(to_check.begin() + static_cast<std::ptrdiff_t>(i),
+                to_check.begin() + static_cast<std::ptrdiff_t>(last) + 1, char{0});
+      runs.emplace_back(i, last);
+      i = last;
+    }
+    pending = false;
+    return runs;
+  }
   // Where the full timelines put the foot at key i. Worked out again at each check rather than kept for every
   // key: a table of them was half a megabyte of fresh memory a scene, whose first touch cost more than the
   // forward kinematics of the keys checked again.
@@ -513,21 +536,6 @@ std::vector<double> foot_errors(const FootCheck& foot, const KeptTrack& root,
         foot_error(foot.chain.at(root_translation, turns), foot.target(full, i), standing, bounds));
   }
   return errors;
-}
-
-// Sorted, overlapping or touching ranges merged.
-std::vector<std::pair<std::size_t, std::size_t>> merged(
-    std::vector<std::pair<std::size_t, std::size_t>> ranges) {
-  std::sort(ranges.begin(), ranges.end());
-  std::vector<std::pair<std::size_t, std::size_t>> out;
-  for (const auto& r : ranges) {
-    if (!out.empty() && r.first <= out.back().second + 1) {
-      out.back().second = std::max(out.back().second, r.second);
-    } else {
-      out.push_back(r);
-    }
-  }
-  return out;
 }
 
 template <class T>
@@ -601,12 +609,12 @@ KeysKept keys_kept(const Timelines& full, const HumanoidModel& humanoid, const R
                                 FootCheck{Side::right, FootChain(humanoid, Side::right), {}, {}}};
   for (FootCheck& foot : feet) {
     foot.leg = leg_tracks(full, foot.side);
-    foot.to_check = {{0, n - 1}};
+    foot.to_check.assign(n, 0);
+    foot.mark({0, n - 1});
   }
-  while (!feet[0].to_check.empty() || !feet[1].to_check.empty()) {
+  while (feet[0].pending || feet[1].pending) {
     for (std::size_t s = 0; s < 2; ++s) {
-      const auto ranges = merged(std::move(feet[s].to_check));
-      feet[s].to_check.clear();
+      const auto ranges = feet[s].take_runs();
       std::vector<std::size_t> worst_keys;
       for (const auto& [first, last] : ranges) {
         const std::vector<double> errors =
@@ -628,8 +636,8 @@ KeysKept keys_kept(const Timelines& full, const HumanoidModel& humanoid, const R
       }
       for (std::size_t i : worst_keys) {
         auto recheck = [&](std::pair<std::size_t, std::size_t> changed, bool both) {
-          feet[s].to_check.push_back(changed);
-          if (both) feet[1 - s].to_check.push_back(changed);
+          feet[s].mark(changed);
+          if (both) feet[1 - s].mark(changed);
         };
         recheck(root.put_back(i), true);
         for (std::size_t c = 0; c < feet[s].leg.size(); ++c)
