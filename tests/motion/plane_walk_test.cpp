@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "gait_measures.hpp"
 #include "stride/stride.hpp"
 #include "walk_checks.hpp"
 
@@ -124,16 +125,19 @@ struct PlaneWalkMeasures {
   double extra_move = 0;
   double hip_turn =
       0;  // rad, a foot's heading against the pelvis's (the hip's rotation, with the gait's own)
+  // m: how much more the laid walk's near-surface move (largest_drag_in_plane: a heel, ball or toe tip
+  // within 1 mm of the ground in two successive frames, its move between them) is than the straight walk's
+  double near_surface_extra = 0;
   bool finite = true;
   std::string summary() const {
     char text[400];
     std::snprintf(text, sizeof text,
                   "slide %.3g mm, sink %.3g mm, feet gap %.1f mm (straight %.1f), pelvis off path %.1f mm, "
                   "heading per stride %.1f deg, bones %.2g m, knee backward %.2g m, foothold %.2g m / %.2g "
-                  "rad, drop %.2f mm, extra move %.2f mm, hip turn %.1f deg",
+                  "rad, drop %.2f mm, extra move %.2f mm, hip turn %.1f deg, near-surface extra %.3f mm",
                   slide * 1e3, sink * 1e3, feet_gap * 1e3, straight_feet_gap * 1e3, pelvis_off_path * 1e3,
                   heading_step / degrees, bone_error, knee_backward, foothold_error, foothold_heading_error,
-                  drop * 1e3, extra_move * 1e3, hip_turn / degrees);
+                  drop * 1e3, extra_move * 1e3, hip_turn / degrees, near_surface_extra * 1e3);
     return text;
   }
 };
@@ -168,10 +172,13 @@ PlaneWalkMeasures measure(const Motion& m, const GroundPath& path, const PathTer
   auto holds_ball = [](Contact x) { return x == Contact::flat || x == Contact::ball; };
   auto holds_toe = [](Contact x) { return x == Contact::flat || x == Contact::toe || x == Contact::ball; };
   std::vector<dvec3> last_laid, last_straight;
+  std::vector<testing::PointsSample> laid_samples, straight_samples;
   for (std::size_t k = 0; k < m.frames.size(); ++k) {
     const Frame& f = m.frames[k];
     const SkeletonPose pose = pose_on_path(body, m, k, path);
     const SkeletonPoints p = skeleton_points(body, pose), straight = straight_points(m, k);
+    laid_samples.push_back({f.time, p});
+    straight_samples.push_back({f.time, straight});
     const std::vector<dvec3> laid_now = all_points(p), straight_now = all_points(straight);
     for (dvec3 q : laid_now) out.finite = out.finite && std::isfinite(q.x + q.y + q.z);
     for (std::size_t i = 0; k > 0 && i < laid_now.size(); ++i) {
@@ -228,6 +235,14 @@ PlaneWalkMeasures measure(const Motion& m, const GroundPath& path, const PathTer
       }
     }
   }
+  const double laid_move =
+      testing::largest_drag_in_plane(laid_samples, [&](dvec2 q) -> std::optional<double> {
+        const double h = ground_at(terrain, q);
+        return std::isnan(h) ? std::nullopt : std::optional<double>(h);
+      });
+  const double straight_move = testing::largest_drag(
+      straight_samples, [&](double x) { return terrain ? terrain->profile().height_at(x) : 0.0; });
+  out.near_surface_extra = laid_move - straight_move;
   return out;
 }
 
@@ -248,6 +263,9 @@ void expect_sound(const PlaneWalkMeasures& w, const std::string& what, bool leve
   EXPECT_LE(w.foothold_error, 1e-6);
   EXPECT_LE(w.foothold_heading_error, 1e-6);
   EXPECT_LE(w.extra_move, 0.025);  // at 60 fps; the jump of a sharp corner is 0.29 m
+  // Laying the walk onto the path adds at most 0.25 mm to a near-surface point's move in a frame (issue 14
+  // item 7's 2 mm; plane_walk.cpp, swing_heading_share: before, the swing toe swept sideways at lift-off).
+  EXPECT_LE(w.near_surface_extra, 0.00025);
 }
 
 // A corner path: `before` m along +x, a corner turning `turn` (left when positive) rounded by `radius`, then
@@ -475,6 +493,7 @@ TEST(PlaneWalk, TwoHundredRandomPathsInBothGaits) {
       worst.foothold_heading_error = std::max(worst.foothold_heading_error, w.foothold_heading_error);
       worst.drop = std::max(worst.drop, w.drop), worst.extra_move = std::max(worst.extra_move, w.extra_move);
       worst.hip_turn = std::max(worst.hip_turn, w.hip_turn);
+      worst.near_surface_extra = std::max(worst.near_surface_extra, w.near_surface_extra);
       if (HasFailure()) return;
     }
   }
