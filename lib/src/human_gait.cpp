@@ -65,6 +65,11 @@ constexpr double toe_off_window = 0.3;    // of the passing phase over which toe
 // blend: 40 deg of toe in 30% of a brisk passing phase would turn the toe joint at 800 deg/s, and people's toes
 // straighten over the early swing). A dorsiflexed toe only lifts the toe tip, so the swing stays clear.
 constexpr double toe_uncurl_window = 0.8;
+// Where the passing and the landing swing meet at keyframe 1 with other vertical velocities, the overlay
+// cancels each side's rate at the join over this share of the phase next to it (set_join_rates,
+// cancel_start_rate): the passing swing's last half and the landing swing's first 40 % (it must leave room for
+// the landing), so the foot passes keyframe 1 level.
+constexpr double kf1_window_pass = 0.5, kf1_window_land = 0.4;
 // The shares tried for a step whose joints would leave their ranges at the full amplitudes.
 constexpr double shares[] = {1.0, 0.5, 0.25, 0.0};
 
@@ -76,6 +81,23 @@ glm::dvec2 rotate(glm::dvec2 v, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
   return {c * v.x - s * v.y, s * v.x + c * v.y};
 }
+// The shape that cancels a rate at a join: f(u) = u (1 - u)^2, so f(0) = 0, f'(0) = 1, f(1) = f'(1) = 0, its
+// second derivative going evenly from -4 to 2. (A shape of two parabolas needs only 2.4, but its second
+// derivative jumps inside the window, where the clocks' timing of each piece by its ends' rates misses the
+// joint's speed peak.)
+double rate_cancel_shape(double u) {
+  if (!(u > 0 && u < 1)) return 0.0;
+  return u * (1 - u) * (1 - u);
+}
+// The offset that cancels a path's rate `rate` (per unit of s) at the phase's start (at its end), over the
+// share `window` of the phase next to it: 0 outside the window and at the join itself, its slope -rate there.
+double cancel_start_rate(double rate, double s, double window) {
+  return -rate * window * rate_cancel_shape(s / window);
+}
+double cancel_end_rate(double rate, double s, double window) {
+  return rate * window * rate_cancel_shape((1 - s) / window);
+}
+
 // The swing lift's shape over the passing phase: 0 at both ends, 1 at s = 1/3, leaving steeply.
 double lift_shape(double s) { return 6.75 * s * (1 - s) * (1 - s); }
 
@@ -298,6 +320,7 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
       // to the paper's step, whose stance knee would snap straight in one frame).
       const double knee_min = h.share * stance_knee_least * smooth(s / stance_knee_ramp);
       if (Status st = forefoot_rocker(body, g, pose, knee_min); !st) return st;
+      pose.leading.ankle.y += cancel_start_rate(h.kf1_rise_start, s, kf1_window_land);
       const double toe_down = h.toe_down_start * (1 - smooth(s / mid_swing_window));
       pose.leading.pitch -= toe_down;
       keep_swing_ankle_in_range(body, pose.pelvis, pose.leading);
@@ -321,6 +344,7 @@ Status apply_human_overlay(const Body& body, const StepGeometry& g, Phase phase,
     case Phase::pass: {
       leave_from_forefoot(h, pose, s);
       lift_swing_foot(body, pose, h.swing_lift * lift_shape(s));
+      pose.trailing.ankle.y += cancel_end_rate(h.kf1_fall_end, s, kf1_window_pass);
       pose.trailing.pitch -= h.toe_down_end * smooth((s - (1 - mid_swing_window)) / mid_swing_window);
       if (g.kind == StepCase::up)
         keep_stair_swing_knee(body, pose.pelvis, pose.trailing, smooth((1 - s) / mid_swing_window));
@@ -476,6 +500,29 @@ void set_contact_speeds(const Body& body, StepGeometry& g) {
   g.human.landing_drag =
       (contact_point(body, landed->leading, lands).x - contact_point(body, landing->leading, lands).x) / ds;
 }
+// The keyframe-1 join rates of an overlay (step.hpp, HumanOverlay::kf1_fall_end and kf1_rise_start), per
+// unit of s (one-sided differences over ds), measured with neither cancelled: each phase's path is a function
+// of its own progress, so where the passing swing ends and the next step's landing swing begins their rates
+// differ (the passing swing comes down into keyframe 1, the landing swing rises out of it: the knee turned
+// from extending at 7 rad/s to flexing at 2 in one frame at 1.3 m/s). Each side's rate is taken out next to
+// the join (apply_human_overlay), so both meet with the foot level whatever the phases' clocks. Only on level
+// steps: a stair's swings keep their paths next to keyframe 1 (cancelling the landing swing's rise would
+// flatten it toward the riser it climbs, the passing swing's fall bring it lower near the nose it passes:
+// 11 mm into a stair down between the checked piece edges on a random course).
+void set_join_rates(const Body& body, StepGeometry& g) {
+  HumanOverlay& h = g.human;
+  h.kf1_fall_end = h.kf1_rise_start = 0;
+  if (g.kind != StepCase::flat) return;
+  constexpr double ds = 1e-4;
+  const Result<StepPose> passed = step_pose(body, g, Phase::pass, 1.0);
+  const Result<StepPose> passing = step_pose(body, g, Phase::pass, 1 - ds);
+  const Result<StepPose> raised = step_pose(body, g, Phase::land, 0.0);
+  const Result<StepPose> rising = step_pose(body, g, Phase::land, ds);
+  if (!passed || !passing || !raised || !rising) return;  // the step's checks report it
+  auto above_pelvis = [](const StepPose& p, const FootState& f) { return f.ankle.y - p.pelvis.y; };
+  h.kf1_fall_end = (above_pelvis(*passed, passed->trailing) - above_pelvis(*passing, passing->trailing)) / ds;
+  h.kf1_rise_start = (above_pelvis(*rising, rising->leading) - above_pelvis(*raised, raised->leading)) / ds;
+}
 constexpr double sole_tolerance = 0.0005;  // m into the terrain the check lets pass (rounding at contact)
 
 // True when every phase's piece edges are reachable, within the joint ranges and (with a terrain) no sole
@@ -545,13 +592,24 @@ StepGeometry with_human_gait(const Body& body, StepGeometry step, HumanJoin star
     for (double share : shares) {
       step.human = overlay_for(body, paper, share, start, end);
       set_toe_off(body, step);
-      set_contact_speeds(body, step);
-      if (sound(body, step, terrain, hint)) return step;
-      // Where the lifted or shifted foot breaks a rule (a heel shifted back onto the edge just stepped down
-      // from), the step without them, as it was.
-      if (step.human.lift_off_rise != 0 || step.human.landing_drag != 0) {
-        step.human.lift_off_rise = step.human.landing_drag = 0;
+      // Where cancelling the keyframe-1 join rates breaks a rule (the flattened swing lower than the checks
+      // allow), the step with its joins as the phases make them.
+      for (const bool cancel_join_rates : {true, false}) {
+        if (cancel_join_rates) {
+          set_join_rates(body, step);
+        } else {
+          HumanOverlay& h = step.human;
+          if (h.kf1_fall_end == 0 && h.kf1_rise_start == 0) break;
+          h.kf1_fall_end = h.kf1_rise_start = 0;
+        }
+        set_contact_speeds(body, step);
         if (sound(body, step, terrain, hint)) return step;
+        // Where the lifted or shifted foot breaks a rule (a heel shifted back onto the edge just stepped
+        // down from), the step without them, as it was.
+        if (step.human.lift_off_rise != 0 || step.human.landing_drag != 0) {
+          step.human.lift_off_rise = step.human.landing_drag = 0;
+          if (sound(body, step, terrain, hint)) return step;
+        }
       }
     }
   }

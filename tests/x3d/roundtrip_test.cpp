@@ -1344,6 +1344,12 @@ namespace {
 struct FileAcceleration {
   double worst = 0, time = 0;  // rad/s^2, s
   std::string joint;
+  // The next worst moments, each the worst of its joint within 0.1 s (the same join of the step), worst first.
+  struct Moment {
+    double acceleration = 0, time = 0;
+    std::string joint;
+  };
+  std::vector<Moment> next;
 };
 Vec rotation_vector(Quat q) {
   if (q.w < 0) q = {-q.w, -q.x, -q.y, -q.z};
@@ -1351,8 +1357,9 @@ Vec rotation_vector(Quat q) {
   const double k = s < 1e-12 ? 2.0 : 2 * std::atan2(s, q.w) / s;
   return {q.x * k, q.y * k, q.z * k};
 }
-FileAcceleration file_acceleration(const ParsedScene& s, double rate = 120) {
+FileAcceleration file_acceleration(const ParsedScene& s, double rate = 120, std::size_t moments = 0) {
   FileAcceleration out;
+  std::vector<FileAcceleration::Moment> all;
   const int samples = static_cast<int>(std::floor(s.cycle * rate));
   for (const ParsedScene::Joint& joint : s.joints) {
     if (!joint.rotation_source || joint.rotation_source->key.size() < 2) continue;
@@ -1366,10 +1373,21 @@ FileAcceleration file_acceleration(const ParsedScene& s, double rate = 120) {
       const Quat c = at(i);
       const Vec now = rotation_vector(mul({b.w, -b.x, -b.y, -b.z}, c));
       const double acceleration = length(now - before) * rate * rate;
-      if (acceleration > out.worst) out = {acceleration, (i - 1) / rate, joint.name};
+      if (acceleration > out.worst)
+        out.worst = acceleration, out.time = (i - 1) / rate, out.joint = joint.name;
+      if (moments > 0) all.push_back({acceleration, (i - 1) / rate, joint.name});
       before = now;
       b = c;
     }
+  }
+  std::sort(all.begin(), all.end(),
+            [](const auto& x, const auto& y) { return x.acceleration > y.acceleration; });
+  for (const FileAcceleration::Moment& m : all) {
+    if (out.next.size() >= moments) break;
+    const bool same = std::any_of(out.next.begin(), out.next.end(), [&](const auto& n) {
+      return n.joint == m.joint && std::abs(n.time - m.time) < 0.1;
+    });
+    if (!same) out.next.push_back(m);
   }
   return out;
 }
@@ -1382,10 +1400,10 @@ FileAcceleration file_acceleration(const ParsedScene& s, double rate = 120) {
 // written (60 fps, keys reduced). A browser interpolates linearly between keys, so a smooth motion of true
 // acceleration a measures about 2a at each 60 Hz key when sampled at 120 Hz, and a reduced file's kept keys
 // carry the dropped keys' turns as larger kinks. Issue 11's 150 rad/s^2 is not reached: the phases of a step
-// join with a jump of joint speed (toe-off, the swing's keyframe-1 join, landing, the clamps), 3-5 rad/s
+// join with a jump of joint speed (toe-off, the swing's keyframe-1 join on stairs, landing, the clamps), 3-5 rad/s
 // each (README, the motion engine). Asserted: no case above what the gait reaches now, so a change that makes
 // a join worse is seen.
-constexpr double human_file_acceleration_reached = 2400;  // rad/s^2 (2120 at most now, on stairs down)
+constexpr double human_file_acceleration_reached = 2150;  // rad/s^2 (2069 at most now, on stairs down)
 struct SmoothnessWalk {
   testing::Walk at_60_fps, at_120_fps;
 };
@@ -1451,10 +1469,25 @@ TEST(RoundTripSmoothness, HumanJointAccelerationsInTheFileStayWithinWhatTheGaitR
     const double engine_worst = *std::max_element(engine.acceleration.begin(), engine.acceleration.end());
     const FileAcceleration every_120 = file_acceleration(parse_scene(export_x3d(w.at_120_fps, every_frame)));
     const FileAcceleration every_60 = file_acceleration(parse_scene(export_x3d(w.at_60_fps, every_frame)));
-    const FileAcceleration a = file_acceleration(parse_scene(export_x3d(w.at_60_fps, ExportOptions{})));
+    const FileAcceleration a =
+        file_acceleration(parse_scene(export_x3d(w.at_60_fps, ExportOptions{})), 120, 4);
     std::printf("[ file acceleration ] %-18s %7.1f | %7.1f %7.1f | %7.1f (%s at %.3f s)\n",
                 w.at_60_fps.name.c_str(), engine_worst, every_120.worst, every_60.worst, a.worst,
                 a.joint.c_str(), a.time);
+    // Where the file's worst moments are (the phase from the engine's frame at that time), to see which join
+    // dominates.
+    std::string where;
+    for (const FileAcceleration::Moment& m : a.next) {
+      const Motion& motion = w.at_60_fps.motion;
+      const auto frame = std::upper_bound(motion.frames.begin(), motion.frames.end(), m.time,
+                                          [](double t, const Frame& f) { return t < f.time; });
+      const Frame& f = frame == motion.frames.begin() ? *frame : *(frame - 1);
+      char text[96];
+      std::snprintf(text, sizeof text, " %.0f %s %.3f s (%s)", m.acceleration, m.joint.c_str(), m.time,
+                    to_string(f.phase));
+      where += text;
+    }
+    std::printf("[ file acceleration ]   worst moments:%s\n", where.c_str());
     EXPECT_GT(a.worst, 0);
     EXPECT_LE(a.worst, human_file_acceleration_reached) << a.joint << " at " << a.time << " s";
   }

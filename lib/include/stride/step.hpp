@@ -164,6 +164,11 @@ struct HumanOverlay {
   // leaving foot by the first and shifts the landing one against the second near those moments
   // (human_gait.cpp, no_drag_at_contact), so no sole point slides along the ground as it leaves or meets it.
   double lift_off_rise = 0, landing_drag = 0;
+  // Keyframe-1 join rates (human_gait.cpp, set_join_rates), per unit of the phase's progress, m: the swing
+  // ankle's vertical speed relative to the pelvis at the end of the passing swing and at the start of the
+  // landing swing, which the overlay cancels next to keyframe 1 on level steps, so the foot passes it level
+  // and the swing leg's joints turn on without a velocity jump there (issue 11's acceleration rule).
+  double kf1_fall_end = 0, kf1_rise_start = 0;
 };
 
 // What one step of the human gait hands to the next at keyframe 1, so the walk stays continuous.
