@@ -12,6 +12,11 @@ const char* to_string(Foot f) { return f == Foot::left ? "left" : "right"; }
 
 const char* to_string(Gait g) { return g == Gait::paper ? "paper" : "human"; }
 
+Body body_for_gait(Body body, Gait gait) {
+  if (gait == Gait::paper && !(body.gait.step_length > 0)) body.gait.step_length = paper_step_length;
+  return body;
+}
+
 std::optional<Gait> gait_from_string(std::string_view name) {
   if (name == "human") return Gait::human;
   if (name == "paper") return Gait::paper;

@@ -492,8 +492,24 @@ double time_share_for_preferred_total(const Body& body, const StepGeometry& step
 }
 }  // namespace
 
+// The human gait's level step may be as short as human_least_level_step_time (body.hpp: people's step time
+// at the speed asked, 0.43 s at 1.8 m/s) where step_timing's rule stops at 0.5 s (120 steps a minute): its
+// preferred timing scaled to that shorter floor. Every factor of step_timing's multiplies the floored time, so scaling the phases is exact
+// (and the scale is exactly 1 for a step the floor does not shorten).
+StepTiming preferred_step_timing(const Body& body, const StepGeometry& step) {
+  StepTiming t = step_timing(body, step.from, step.to);
+  if (!(step.human.on && step.kind == StepCase::flat)) return t;
+  const double at_speed = std::abs(step.to.x - step.from.x) / body.gait.speed;
+  const double scale =
+      std::max(at_speed, human_least_level_step_time(body)) / std::max(at_speed, min_step_time);
+  t.land *= scale;
+  t.double_support *= scale;
+  t.pass *= scale;
+  return t;
+}
+
 StepClocks step_clocks(const Body& body, const StepGeometry& step) {
-  const StepTiming preferred = step_timing(body, step.from, step.to);
+  const StepTiming preferred = preferred_step_timing(body, step);
   const double k = step.human.on && step.kind == StepCase::flat
                        ? time_share_for_preferred_total(body, step, preferred)
                        : 1.0;

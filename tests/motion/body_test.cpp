@@ -96,38 +96,74 @@ TEST(BodyContract, ZeroAndNegativeSegmentsAreRefused) {
   EXPECT_FALSE(reversed.broken_rules().empty());
 }
 
-// preferred_step_length (body.hpp): with no step length given (0, "auto"), the length follows the speed as
-// people's does (Grieve 1968: about speed^0.42 over 0.8-1.8 m/s, so between speed^0.35 and speed^0.5 here),
-// 0.65 m at the default 1.25 m/s; cadence never above the engine's 120 steps a minute; a given length wins.
+// preferred_step_length (body.hpp): with no step length given (0, "auto", the default), the length follows the
+// speed as people's does (between speed^0.4 and speed^0.6 over 0.8-1.8 m/s: Grieve 1968's square root, Kuo
+// 2001's 0.42), 0.65 m at the default 1.25 m/s; the cadence grows with the speed too, within people's 85-95
+// steps a minute at 0.8 m/s and 130-140 at 1.8 (DESIGN.md: 90-125 over ordinary speeds); a given length wins.
 TEST(BodyStepLength, FollowsTheSpeedUnlessGiven) {
   Body body;
-  body.gait.step_length = 0;  // auto
+  EXPECT_EQ(body.gait.step_length, 0.0) << "auto is the default";
   EXPECT_DOUBLE_EQ(preferred_step_length(body), 0.65);
-  double last = 0;
+  double last = 0, last_cadence = 0;
   for (double speed = 0.8; speed <= 1.8001; speed += 0.1) {
     body.gait.speed = speed;
-    const double length = preferred_step_length(body);
+    const double length = preferred_step_length(body), cadence = 60 * speed / length;
     EXPECT_GT(length, last) << speed;
-    EXPECT_GE(length / speed, 0.5 - 1e-12) << "at most 120 steps a minute at " << speed;
+    EXPECT_GT(cadence, last_cadence) << speed;
     last = length;
+    last_cadence = cadence;
   }
   body.gait.speed = 0.8;
   const double slow = preferred_step_length(body);
-  body.gait.speed = 1.3;  // below the cadence ceiling (1.33 m/s)
-  const double brisk = preferred_step_length(body);
-  EXPECT_GT(brisk / slow, std::pow(1.3 / 0.8, 0.35));
-  EXPECT_LT(brisk / slow, std::pow(1.3 / 0.8, 0.5));
+  EXPECT_NEAR(60 * 0.8 / slow, 90, 5);
+  body.gait.speed = 1.8;
+  const double fast = preferred_step_length(body);
+  EXPECT_NEAR(60 * 1.8 / fast, 135, 5);
+  EXPECT_GT(fast / slow, std::pow(1.8 / 0.8, 0.4));
+  EXPECT_LT(fast / slow, std::pow(1.8 / 0.8, 0.6));
   // A longer leg takes a longer step at the same speed.
   Body tall = body;
   tall.geometry.thigh *= 1.2;
   tall.geometry.shank *= 1.2;
-  EXPECT_GT(preferred_step_length(tall), brisk);
+  EXPECT_GT(preferred_step_length(tall), fast);
   body.gait.step_length = 0.5;
   EXPECT_EQ(preferred_step_length(body), 0.5) << "a given length wins";
   EXPECT_TRUE(body.broken_rules().empty());
   // Bad speeds give the length at the default speed, never NaN.
   for (double bad : {0.0, -1.0, nan_value, inf_value})
     EXPECT_DOUBLE_EQ(step_length_for_speed(Body{}, bad), 0.65);
+}
+
+// The human gait's level steps may be as short as people's at the speed (human_least_level_step_time): 0.5 s
+// (120 a minute) up to where the auto step takes 0.5 s, then the auto step's time; 0.5 s with a given length.
+TEST(BodyStepLength, TheHumanCadenceCeilingIsPeoplesAtTheSpeedAsked) {
+  Body body;
+  for (double speed : {0.8, 1.0, 1.25, 1.3}) {
+    body.gait.speed = speed;
+    EXPECT_EQ(human_least_level_step_time(body), 0.5) << speed;
+  }
+  for (double speed : {1.6, 1.8}) {
+    body.gait.speed = speed;
+    EXPECT_DOUBLE_EQ(human_least_level_step_time(body), preferred_step_length(body) / speed) << speed;
+    EXPECT_LT(human_least_level_step_time(body), 0.5) << speed;
+    body.gait.step_length = 0.65;
+    EXPECT_EQ(human_least_level_step_time(body), 0.5) << "a given length keeps 120 a minute";
+    body.gait.step_length = 0;
+  }
+}
+
+// The paper gait keeps the paper's fixed step at every speed where the length is left to the gait
+// (body_for_gait, motion.hpp); the human gait's auto follows the speed; a given length is kept in both.
+TEST(BodyStepLength, ThePaperGaitKeepsItsFixedStep) {
+  Body body;
+  for (double speed : {0.8, 1.25, 1.8}) {
+    body.gait.speed = speed;
+    EXPECT_EQ(preferred_step_length(body_for_gait(body, Gait::paper)), paper_step_length) << speed;
+    EXPECT_EQ(preferred_step_length(body_for_gait(body, Gait::human)), step_length_for_speed(body, speed));
+  }
+  body.gait.step_length = 0.55;
+  EXPECT_EQ(body_for_gait(body, Gait::paper).gait.step_length, 0.55);
+  EXPECT_EQ(body_for_gait(body, Gait::human).gait.step_length, 0.55);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ Walked walked(Terrain terrain, const Body& body, const std::vector<double>& hold
   return {std::move(terrain), std::move(m), std::move(samples)};
 }
 
-Walked level_walk(Gait gait, double speed, int steps = 10, double step_length = Body{}.gait.step_length) {
+// 0.65 m steps unless asked (paper_step_length: the steps these measures were taken at; 0 is auto).
+Walked level_walk(Gait gait, double speed, int steps = 10, double step_length = paper_step_length) {
   Body body;
   body.gait.speed = speed;
   body.gait.step_length = step_length;
@@ -174,19 +175,27 @@ TEST(HumanGait, LevelGroundKeepsTheHumanAmplitudesFromShortToLongSteps) {
   }
 }
 
-// Speed (issue 11 item 3): with the step length following the speed (stepLength auto: body.hpp,
+// Speed (issue 11 item 3): with the step length following the speed (auto, the human gait's default: body.hpp,
 // preferred_step_length), the walk's measured speed (gait_measures.hpp: the hip midpoint's x travel over the
 // steady part, from the third landing to the third last, divided by the time between them) within 3 % of the
-// speed asked, in both gaits. The human gait's level steps keep their preferred step time (step.cpp,
-// step_clocks: the pieces with time to spare give back what the fastest ones need).
+// speed asked from 0.8 to 1.6 m/s, and the step lengthening with the speed. The human gait's level steps keep
+// their preferred step time (step.cpp, step_clocks: the pieces with time to spare give back what the fastest
+// ones need; a level step may take people's step time at the speed, human_least_level_step_time). Not reached
+// (printed): 1.8 m/s, where the 0.78 m steps' joints need 0.49 s a step at max_joint_speed (450 deg/s), not the
+// 0.43 s people take: 1.59 m/s measured.
 TEST(HumanGait, MeasuredSpeedIsTheSpeedAsked) {
-  for (Gait gait : {Gait::human, Gait::paper}) {
-    for (double speed : {1.0, 1.3, 1.6}) {
-      SCOPED_TRACE(::testing::Message() << to_string(gait) << " " << speed << " m/s");
-      const Walked w = level_walk(gait, speed, 10, 0.0);
-      const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
-      std::printf("[ measures ] %s asked %.1f m/s: step %.3f m (auto), step time %.3f s, measured %.3f m/s\n",
-                  to_string(gait), speed, preferred_step_length(w.motion.body), m.step_time, m.speed);
+  double last_step = 0;
+  for (double speed : {0.8, 1.0, 1.3, 1.6, 1.8}) {
+    SCOPED_TRACE(::testing::Message() << speed << " m/s");
+    const Walked w = level_walk(Gait::human, speed, 10, 0.0);
+    const testing::GaitMeasures m = testing::measure_gait(w.samples, ground_of(w.terrain));
+    const double step = preferred_step_length(w.motion.body);
+    std::printf(
+        "[ measures ] human asked %.1f m/s: step %.3f m (auto), step time %.3f s, measured %.3f m/s\n", speed,
+        step, m.step_time, m.speed);
+    EXPECT_GT(step, last_step);
+    last_step = step;
+    if (speed <= 1.6) {
       EXPECT_NEAR(m.speed, speed, 0.03 * speed);
     }
   }
@@ -209,7 +218,7 @@ TEST(HumanGait, LevelStepsKeepTheirPreferredTimeWithinTheJointSpeedLimit) {
       const StepGeometry paper = check_step(terrain, body, a, b).value();
       const StepGeometry step = with_human_gait(body, paper, {}, &terrain);
       ASSERT_TRUE(step.human.on);
-      const StepTiming preferred = step_timing(body, a, b);
+      const StepTiming preferred = preferred_step_timing(body, step);
       const StepClocks clocks = step_clocks(body, step);
       double least_total = 0, stretched_total = 0;
       for (const auto& [clock, turns, duration] :

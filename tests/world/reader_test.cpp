@@ -364,19 +364,27 @@ TEST(LoadWorld, BuildsTheTerrain) {
 
 }  // namespace
 // stepLength="auto" (the default): the step length follows the speed (body.hpp, preferred_step_length); a
-// written world says auto and reads back the same.
+// world without stepLength is auto, a written world leaves the default out and reads back the same, and a
+// given length is written and read back as given.
 TEST(WorldReader, StepLengthAutoFollowsTheSpeed) {
-  auto w = read_world_string(
-      R"(<world><body stepLength="auto" speed="1.5"/><terrain><flat length="4"/></terrain></world>)",
-      "auto.xml");
-  ASSERT_TRUE(w.ok()) << w.error().message;
-  EXPECT_EQ(w->world().body.gait.step_length, 0.0);
-  EXPECT_GT(preferred_step_length(w->world().body), 0.65);
-  const std::string written = write_world(w->world());
-  EXPECT_NE(written.find("stepLength=\"auto\""), std::string::npos) << written;
-  auto again = read_world_string(written, "again.xml");
-  ASSERT_TRUE(again.ok()) << again.error().message;
-  EXPECT_EQ(again->world().body.gait.step_length, 0.0);
+  for (const char* body : {R"(<body stepLength="auto" speed="1.5"/>)", R"(<body speed="1.5"/>)"}) {
+    SCOPED_TRACE(body);
+    auto w = read_world_string(
+        std::string("<world>") + body + R"(<terrain><flat length="4"/></terrain></world>)", "auto.xml");
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    EXPECT_EQ(w->world().body.gait.step_length, 0.0);
+    EXPECT_GT(preferred_step_length(w->world().body), 0.65);
+    const std::string written = write_world(w->world());
+    EXPECT_EQ(written.find("stepLength"), std::string::npos) << written;
+    auto again = read_world_string(written, "again.xml");
+    ASSERT_TRUE(again.ok()) << again.error().message;
+    EXPECT_EQ(again->world().body.gait.step_length, 0.0);
+  }
+  auto given = read_world_string(
+      R"(<world><body stepLength="0.65"/><terrain><flat length="4"/></terrain></world>)", "given.xml");
+  ASSERT_TRUE(given.ok()) << given.error().message;
+  const std::string written = write_world(given->world());
+  EXPECT_NE(written.find("stepLength=\"0.65\""), std::string::npos) << written;
 }
 
 }  // namespace stride

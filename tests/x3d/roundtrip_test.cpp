@@ -1493,5 +1493,109 @@ TEST(RoundTripSmoothness, HumanJointAccelerationsInTheFileStayWithinWhatTheGaitR
   }
 }
 
+// Speed and step length from the file (issue 11 item 3). A world with no stepLength, level ground and a speed
+// asked, walked as `stride walk` walks it (planned, human gait, 60 fps) and exported to X3D 3.3 with key
+// reduction on; then from the file alone, sampled at 120 Hz: a foot lands when its lowest sole site (heel or
+// toe tip) comes within 1 mm of the ground after being 5 mm above it; the step length is the distance along
+// the walk between successive landings' heel sites, the measured speed the hip joint centres' midpoint's
+// travel from the third landing to the third last over the time between them (the steady part, as
+// gait_measures.hpp measures it from the engine).
+struct FileGait {
+  std::vector<double> landing_times, landing_heels;  // s; scene z of the landing heel, m
+  double speed = 0;                                  // m/s
+  double mean_step = 0;                              // m, over the steady part
+};
+FileGait measure_file_gait(const ParsedScene& s) {
+  struct Sample {
+    double time, hip_z;
+    std::array<Vec, 2> heel, tip;
+  };
+  std::vector<Sample> samples;
+  const int count = static_cast<int>(std::ceil(s.cycle * 120));
+  for (int k = 0; k <= count; ++k) {
+    const double t = std::min(s.cycle, k / 120.0);
+    std::map<std::string, Vec> joints;
+    const auto sites = site_positions(s, t / s.cycle, &joints);
+    samples.push_back({t,
+                       0.5 * (joints.at("l_hip").z + joints.at("r_hip").z),
+                       {sites.at("l_calcaneus_posterior_pt"), sites.at("r_calcaneus_posterior_pt")},
+                       {sites.at("l_forefoot_tip"), sites.at("r_forefoot_tip")}});
+  }
+  std::vector<std::pair<double, double>> landings;  // time, heel z
+  for (int foot = 0; foot < 2; ++foot) {
+    bool lifted = false;
+    for (const Sample& x : samples) {
+      const double lowest = std::min(x.heel[foot].y, x.tip[foot].y);
+      if (lowest > 0.005) lifted = true;
+      if (lifted && lowest < 0.001) {
+        landings.emplace_back(x.time, x.heel[foot].z);
+        lifted = false;
+      }
+    }
+  }
+  std::sort(landings.begin(), landings.end());
+  FileGait g;
+  for (const auto& [time, heel] : landings) {
+    g.landing_times.push_back(time);
+    g.landing_heels.push_back(heel);
+  }
+  if (landings.size() < 6) return g;
+  const std::size_t first = 2, last = landings.size() - 3;
+  const auto hip_at = [&](double t) { return samples[static_cast<std::size_t>(std::lround(t * 120))].hip_z; };
+  g.speed = (hip_at(landings[last].first) - hip_at(landings[first].first)) /
+            (landings[last].first - landings[first].first);
+  g.mean_step = (landings[last].second - landings[first].second) / static_cast<double>(last - first);
+  return g;
+}
+
+testing::Walk walk_world_text(const std::string& text) {
+  auto loaded = read_world_string(text, "speed.xml");
+  if (!loaded) throw std::runtime_error(loaded.error().message);
+  const World& w = loaded->world();
+  auto motion = walk_route(loaded->terrain(), w.body, w.planner, w.route, w.inputs, w.walk);
+  if (!motion) throw std::runtime_error(motion.error().message);
+  return {"speed", loaded->terrain(), std::move(motion).value()};
+}
+
+std::string level_world(const std::string& body, const std::string& motion = "") {
+  return "<world><body " + body + "/>" + motion + "<terrain><flat length=\"14\"/></terrain></world>";
+}
+
+// The human gait (the default) with no stepLength: within 3 % of the speed asked from 0.8 to 1.6 m/s, the step
+// lengthening with the speed. 1.8 m/s is printed, not asserted: its 0.78 m steps need 0.49 s at the body's
+// 450 deg/s joint speed limit (step.cpp, step_clocks), not the 0.43 s people take (1.59 m/s measured).
+TEST(RoundTripSpeed, WithNoStepLengthTheFilesWalkGoesAtTheSpeedAskedAndItsStepsLengthenWithIt) {
+  double last_step = 0;
+  for (double speed : {0.8, 1.0, 1.3, 1.6, 1.8}) {
+    SCOPED_TRACE(::testing::Message() << speed << " m/s");
+    const testing::Walk w = walk_world_text(level_world("speed=\"" + std::to_string(speed) + "\""));
+    const FileGait g = measure_file_gait(parse_scene(export_x3d(w, ExportOptions{})));
+    ASSERT_GE(g.landing_times.size(), 8u);
+    std::printf(
+        "[ measures ] file: asked %.1f m/s: step %.3f m (%.0f steps/min), measured %.3f m/s (%+.1f %%)\n",
+        speed, g.mean_step, 60 * g.speed / g.mean_step, g.speed, 100 * (g.speed / speed - 1));
+    EXPECT_GT(g.mean_step, last_step + 0.02);
+    last_step = g.mean_step;
+    if (speed <= 1.6) {
+      EXPECT_NEAR(g.speed, speed, 0.03 * speed);
+    }
+  }
+}
+
+// A stepLength in the world wins over the speed's (the file's steps are within 2 cm of it, the planner
+// fitting whole steps into the route), and the paper gait keeps its fixed 0.65 m steps at any speed.
+TEST(RoundTripSpeed, AGivenStepLengthWinsAndThePaperGaitKeepsItsStep) {
+  const auto mean_step = [](const std::string& world) {
+    return measure_file_gait(parse_scene(export_x3d(walk_world_text(world), ExportOptions{}))).mean_step;
+  };
+  EXPECT_NEAR(mean_step(level_world("speed=\"1.6\" stepLength=\"0.6\"")), 0.6, 0.02);
+  EXPECT_NEAR(mean_step(level_world("speed=\"0.8\" stepLength=\"0.7\"")), 0.7, 0.02);
+  for (const char* speed : {"0.8", "1.6"}) {
+    SCOPED_TRACE(speed);
+    EXPECT_NEAR(mean_step(level_world("speed=\"" + std::string(speed) + "\"", "<motion gait=\"paper\"/>")),
+                paper_step_length, 0.02);
+  }
+}
+
 }  // namespace
 }  // namespace stride::x3d

@@ -88,7 +88,9 @@ World staircase(const StairsCommandOptions& o) {
   world.width = o.width;
   apply_overrides(o.overrides, world);
   const int corners = o.turn / 90;
-  const double radius = std::ceil(min_corner_radius(preferred_step_length(world.body)) * 20) / 20;
+  const double radius =
+      std::ceil(min_corner_radius(preferred_step_length(body_for_gait(world.body, world.walk.gait))) * 20) /
+      20;
   const double landing =
       corners > 0
           ? std::max(o.landing, std::ceil(turning_landing_length(corners, radius, o.width) * 100) / 100)

@@ -6,7 +6,7 @@
 // 0.066. Foot length 0.24 m (a smaller adult foot: Winter's anthropometric tables give about 0.15 of stature)
 // split 0.05 behind the ankle and 0.19 ahead of it, so a standard 0.26 m stair tread holds it with a 5 mm
 // edge margin. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers: 1.25 m/s
-// preferred speed, 0.65 m step, 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
+// preferred speed, a step length that follows the speed (0.65 m at 1.25 m/s), 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
 //   hip    thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
@@ -67,12 +67,17 @@ struct JointLimits {
   bool operator==(const JointLimits&) const = default;
 };
 
+// The paper gait's fixed step length, m: what it takes where the body leaves the step length to the gait
+// (auto), at every speed, as it always has.
+inline constexpr double paper_step_length = 0.65;
+
 // Gait preferences.
 struct GaitPreferences {
   // Preferred distance between successive footholds on level ground, m; 0 (`auto` in files and on the command
-  // line): it follows the speed (preferred_step_length). Not yet the default: the human gait's pelvis
-  // excursion passes people's 5 cm above 0.65 m steps (README, the motion engine).
-  double step_length = 0.65;
+  // line, the default): the gait's own rule, which in the human gait follows the speed as people's step does
+  // (preferred_step_length below) and in the paper gait is the paper's fixed paper_step_length
+  // (body_for_gait, motion.hpp). A length given here wins in both gaits.
+  double step_length = 0;
   double lift_height = 0.03;  // swing sole above the ground as it passes the stance foot (keyframe 1), m
   double speed = 1.25;        // preferred walking speed on level ground, m/s
   // Least gap between the swing sole and the terrain away from take-off and landing, m.
@@ -107,13 +112,18 @@ struct Body {
 };
 
 // The step length the walk prefers on level ground, m: the one source the planner (candidate order, costs,
-// look-ahead window, step range) takes it from. The body's gait.step_length when it is given (> 0); otherwise
-// step_length_for_speed(body, gait.speed).
+// look-ahead window, step range) and the gait's timing take it from. The body's gait.step_length when it is
+// given (> 0); otherwise (auto) step_length_for_speed(body, gait.speed). A walk in the paper gait gets a body
+// whose auto is already the paper's fixed length (body_for_gait, motion.hpp).
 double preferred_step_length(const Body& body);
-// The step length people take at `speed` (m/s) on level ground, m (preferred_step_length's rule, body.cpp):
-// 0.65 m at 1.25 m/s for the default body, growing with speed^0.42, scaled to the body's leg length; at least
-// speed * 0.5 s (the engine's 120 steps a minute, step.hpp) and within the step_length field's range. A
-// non-finite or non-positive speed gives the length at the default speed.
+// The step length people take at `speed` (m/s) on level ground, m (the rule, body.cpp): growing with the
+// square root of the speed, scaled to the body's leg length, 0.65 m at 1.25 m/s for the default body (0.52 m
+// at 0.8, 0.66 at 1.3, 0.78 at 1.8 m/s), within the step_length field's range. A non-finite or non-positive speed gives the length at the default speed.
 double step_length_for_speed(const Body& body, double speed);
+// The shortest a level step of the human gait may take at the body's speed, s: the paper rule's 0.5 s (120
+// steps a minute, step.hpp), or less where people's step at that speed takes less (step_length_for_speed
+// over the speed: 0.46 s at 1.6 m/s, 0.43 s at 1.8) when the step length follows the speed (auto), so a fast
+// walk keeps people's cadence; 0.5 s with a given step length, and at the default speed and below.
+double human_least_level_step_time(const Body& body);
 
 }  // namespace stride

@@ -438,7 +438,8 @@ inline constexpr Field<Body> body_fields[] = {
               .factor = 1.6,
               .of = field_detail::leg_length_of,
               .text = "1.6 leg length"},
-     .doc = "preferred step on level ground; auto (0): follows the speed (step length ~ speed^0.42)",
+     .doc = "preferred step on level ground; auto (0): the gait's, in the human gait following the speed "
+            "(~ sqrt(speed), 0.65 m at 1.25 m/s), in the paper gait 0.65 m",
      .zero_name = "auto"},
     {.name = "lift_height",
      .attribute = "liftHeight",

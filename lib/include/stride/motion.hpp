@@ -32,6 +32,12 @@ enum class Foot { left, right };
 // and adduct to put them there); the trunk keeps the thorax level and leans 8 deg forward going up stairs.
 enum class Gait { human, paper };
 const char* to_string(Gait g);  // "human" or "paper"
+// The body as a walk in `gait` plans and times its steps: the same body, but in the paper gait a step length
+// left to the gait (auto, 0) becomes the paper's fixed paper_step_length (body.hpp), so the paper gait's
+// walks take the steps they always took at every speed; in the human gait auto stays auto and follows the
+// speed (preferred_step_length). The planner takes its preferred length from the body it gets, so this is the
+// only place the two gaits differ in step length. A given length is kept in both.
+Body body_for_gait(Body body, Gait gait);
 // The gait named "human" or "paper", or nothing.
 std::optional<Gait> gait_from_string(std::string_view name);
 const char* to_string(Foot f);  // "left" or "right" (any value other than left reads "right")

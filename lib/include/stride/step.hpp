@@ -222,7 +222,11 @@ struct StepClocks {
   PhaseClock land, double_support, pass;
   double total() const { return land.duration() + double_support.duration() + pass.duration(); }
 };
-// The clocks of the three phases from the preferred timing (step_timing) and the step's joint turns. A level
+// The preferred timing of a synthesised step: step_timing's, but a level step of the human gait (human.on) may
+// take as little as human_least_level_step_time (body.hpp: people's step time at the speed asked, below 0.5 s
+// above 1.3 m/s) instead of 0.5 s.
+StepTiming preferred_step_timing(const Body& body, const StepGeometry& step);
+// The clocks of the three phases from the preferred timing (preferred_step_timing) and the step's joint turns. A level
 // step of the human gait keeps its preferred total where it can: the pieces with time to spare run faster (at
 // most 1 / 0.6 of their preferred rate) to give the time the fastest pieces need back (step.cpp).
 StepClocks step_clocks(const Body& body, const StepGeometry& step);

@@ -10,10 +10,11 @@ namespace stride {
 
 struct LiveWalker::State {
   State(const Terrain& terrain, const Body& body, const PlannerSettings& settings, const Route& route,
-        MotionBuilder start)
-      : planner(terrain, body, settings, route), builder(std::move(start)) {}
+        MotionBuilder start, Gait walk_gait)
+      : planner(terrain, body, settings, route), builder(std::move(start)), gait(walk_gait) {}
   detail::RoutePlanner planner;
   MotionBuilder builder;
+  Gait gait;  // the body is the gait's (body_for_gait), after every input too
   Plan plan;
   std::vector<WalkInput> pending;  // in order of `at`, equal times in the order given
   bool done = false;
@@ -24,9 +25,10 @@ LiveWalker::LiveWalker(LiveWalker&&) noexcept = default;
 LiveWalker& LiveWalker::operator=(LiveWalker&&) noexcept = default;
 LiveWalker::~LiveWalker() = default;
 
-Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
+Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& given_body,
                                      const PlannerSettings& settings, const Route& route,
                                      const WalkOptions& options) {
+  const Body body = body_for_gait(given_body, options.gait);
   if (Status s = validate(settings); !s) return s.error();
   if (Status s = validate(route); !s) return s.error();
   if (auto status = body.validate(); !status) return status.error();
@@ -39,7 +41,8 @@ Result<LiveWalker> LiveWalker::start(const Terrain& terrain, const Body& body,
     std::snprintf(text, sizeof text, "no foot can stand at the route's start x = %.3f m", route.from);
     return Error::invalid_argument("route.from", text).at_x(route.from);
   }
-  auto state = std::make_unique<State>(terrain, body, settings, route, std::move(builder).value());
+  auto state =
+      std::make_unique<State>(terrain, body, settings, route, std::move(builder).value(), options.gait);
   state->plan.footholds.push_back(*start);
   return LiveWalker(std::move(state));
 }
@@ -83,7 +86,7 @@ Result<LiveStep> LiveWalker::next_step() {
   std::size_t due = 0;
   while (due < s.pending.size() && s.pending[due].at <= now + 1e-9) {
     const WalkInput& input = s.pending[due];
-    const Body body = with_input(s.planner.body(), input);
+    const Body body = body_for_gait(with_input(s.planner.body(), input), s.gait);
     if (body.validate().ok()) s.planner.set_body(body);  // validated by command(); kept safe regardless
     if (input.goal) s.planner.set_goal(*input.goal);
     ++due;

@@ -87,11 +87,12 @@ bool turns(const GroundPath& path) {
 // when the step length follows it). The corner rule is about the steps the walk prefers; the planner keeps
 // level steps near them.
 double longest_preferred_step(const World& world) {
-  Body body = world.body;
+  Body body = body_for_gait(world.body, world.walk.gait);
   double longest = preferred_step_length(body);
   for (const WalkInput& input : world.inputs) {
     if (input.speed) body.gait.speed = *input.speed;
     if (input.step_length) body.gait.step_length = *input.step_length;
+    body = body_for_gait(body, world.walk.gait);
     longest = std::max(longest, preferred_step_length(body));
   }
   return longest;

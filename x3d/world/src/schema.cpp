@@ -82,7 +82,7 @@ const char* world_schema() {
     <xs:attribute name="maxHeelRise" type="number"><xs:annotation><xs:documentation>how far the heel may rise about the toe; in (0, 80] deg, default 50</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="maxJointSpeed" type="number"><xs:annotation><xs:documentation>fastest any joint turns; a step that would turn faster takes longer; in [30, 2000] deg/s, default 450</xs:documentation></xs:annotation></xs:attribute>
     <xs:attribute name="stepLength">
-      <xs:annotation><xs:documentation>preferred step on level ground; auto (0): follows the speed (step length ~ speed^0.42); at least 0.1 m or auto, at most 1.6 leg length, default 0.65</xs:documentation></xs:annotation>
+      <xs:annotation><xs:documentation>preferred step on level ground; auto (0): the gait's, in the human gait following the speed (~ sqrt(speed), 0.65 m at 1.25 m/s), in the paper gait 0.65 m; at least 0.1 m or auto, at most 1.6 leg length; default auto</xs:documentation></xs:annotation>
       <xs:simpleType>
         <xs:union memberTypes="number">
           <xs:simpleType><xs:restriction base="xs:string"><xs:enumeration value="auto"/></xs:restriction></xs:simpleType>
