@@ -494,8 +494,8 @@ double time_share_for_preferred_total(const Body& body, const StepGeometry& step
 
 // The human gait's level step may be as short as human_least_level_step_time (body.hpp: people's step time
 // at the speed asked, 0.43 s at 1.8 m/s) where step_timing's rule stops at 0.5 s (120 steps a minute): its
-// preferred timing scaled to that shorter floor. Every factor of step_timing's multiplies the floored time, so scaling the phases is exact
-// (and the scale is exactly 1 for a step the floor does not shorten).
+// preferred timing scaled to that shorter floor. Every factor of step_timing's multiplies the floored time,
+// so scaling the phases is exact (and the scale is exactly 1 for a step the floor does not shorten).
 StepTiming preferred_step_timing(const Body& body, const StepGeometry& step) {
   StepTiming t = step_timing(body, step.from, step.to);
   if (!(step.human.on && step.kind == StepCase::flat)) return t;

@@ -171,8 +171,8 @@ TEST_P(FieldScene, TheX3domPageDrawsTheFieldAsTheFieldsOwnTriangles) {
 // the sole it marks, reaching 1 cm beyond heel and toe and 6 cm to either side), pitched up the ramps and
 // rolled across the slopes with the feet, has its middle 0-4 mm above the field; on hillside, planar under
 // each foot, its four corners too. Before, a marker was level at the field's height under its middle, its
-// ends about 28 mm above and below hillside's 12 degree ramps (0.13 m times tan 12 degrees). cross-slope's tilt twists under the
-// feet (a foot bridges a crease by up to 7.7 mm, FieldWalk.*), where a flat slab cannot lie on the field at
+// ends about 28 mm above and below hillside's 12 degree ramps (0.13 m times tan 12 degrees). cross-slope's
+// tilt twists under the feet (a foot bridges a crease by up to 7.7 mm, FieldWalk.*), where a flat slab cannot lie on the field at
 // every corner: measured -1.2 to 10 mm, printed.
 TEST_P(FieldScene, EachFootstepMarkerLiesOnTheField) {
   const WorldWalk p = walk_shipped_world(GetParam());

@@ -746,6 +746,17 @@ struct PathWalkChecks {
   int footholds = 0;  // the stances measured, both feet
 };
 
+// The worst of each measure over many walks (the least for feet_apart); footholds are not summed.
+void keep_worst(PathWalkChecks& worst, const PathWalkChecks& c) {
+  worst.deepest = std::max(worst.deepest, c.deepest);
+  worst.slide = std::max(worst.slide, c.slide);
+  worst.near_surface_move = std::max(worst.near_surface_move, c.near_surface_move);
+  worst.feet_apart = std::min(worst.feet_apart, c.feet_apart);
+  worst.pelvis_off_path = std::max(worst.pelvis_off_path, c.pelvis_off_path);
+  worst.heading_turn = std::max(worst.heading_turn, c.heading_turn);
+  worst.goal_miss = std::max(worst.goal_miss, c.goal_miss);
+}
+
 // Least distance between segments ab and cd (3D).
 double segment_distance(glm::dvec3 a, glm::dvec3 b, glm::dvec3 c, glm::dvec3 d) {
   double best = 1e300;
@@ -1085,13 +1096,7 @@ TEST(RoundTripPaths, TwoHundredSeededRandomPathsHoldTheirChecksInTheFile) {
     // The gait's own near-surface move (the same motion walked straight) holds the 2 mm too.
     EXPECT_LE(walk.straight_near_surface_move, 0.002)
         << "walked straight, a sole point near the terrain moved";
-    worst.deepest = std::max(worst.deepest, c.deepest);
-    worst.slide = std::max(worst.slide, c.slide);
-    worst.near_surface_move = std::max(worst.near_surface_move, c.near_surface_move);
-    worst.feet_apart = std::min(worst.feet_apart, c.feet_apart);
-    worst.pelvis_off_path = std::max(worst.pelvis_off_path, c.pelvis_off_path);
-    worst.heading_turn = std::max(worst.heading_turn, c.heading_turn);
-    worst.goal_miss = std::max(worst.goal_miss, c.goal_miss);
+    keep_worst(worst, c);
     worst_heading_over_bound =
         std::max(worst_heading_over_bound, c.heading_turn - 2 * walk.longest_step / walk.radius);
     worst_move_over_straight =
@@ -1191,12 +1196,7 @@ TEST(RoundTripFields, SeededRandomFieldsHoldTheirChecksInTheFile) {
     expect_path_checks(c);
     worst_reduced_near_surface_move = std::max(worst_reduced_near_surface_move, reduced_near_surface_move);
     ++fields;
-    worst.deepest = std::max(worst.deepest, c.deepest);
-    worst.slide = std::max(worst.slide, c.slide);
-    worst.near_surface_move = std::max(worst.near_surface_move, c.near_surface_move);
-    worst.feet_apart = std::min(worst.feet_apart, c.feet_apart);
-    worst.pelvis_off_path = std::max(worst.pelvis_off_path, c.pelvis_off_path);
-    worst.goal_miss = std::max(worst.goal_miss, c.goal_miss);
+    keep_worst(worst, c);
   }
   EXPECT_EQ(fields, 24);
   std::printf(

@@ -6,7 +6,8 @@
 // 0.066. Foot length 0.24 m (a smaller adult foot: Winter's anthropometric tables give about 0.15 of stature)
 // split 0.05 behind the ankle and 0.19 ahead of it, so a standard 0.26 m stair tread holds it with a 5 mm
 // edge margin. Hip joint centres 0.18 m apart. Gait defaults from DESIGN.md's reference numbers: 1.25 m/s
-// preferred speed, a step length that follows the speed (0.65 m at 1.25 m/s), 3 cm lift of the swing sole at mid-swing, 2 cm toe clearance.
+// preferred speed, a step length that follows the speed (0.65 m at 1.25 m/s), 3 cm lift of the swing sole at
+// mid-swing, 2 cm toe clearance.
 //
 // Joint angle conventions (radians, sagittal plane, all zero when standing straight with the foot flat):
 //   hip    thigh angle from the downward vertical, positive when the knee is ahead of the hip (flexion);
@@ -118,7 +119,8 @@ struct Body {
 double preferred_step_length(const Body& body);
 // The step length people take at `speed` (m/s) on level ground, m (the rule, body.cpp): growing with the
 // square root of the speed, scaled to the body's leg length, 0.65 m at 1.25 m/s for the default body (0.52 m
-// at 0.8, 0.66 at 1.3, 0.78 at 1.8 m/s), within the step_length field's range. A non-finite or non-positive speed gives the length at the default speed.
+// at 0.8, 0.66 at 1.3, 0.78 at 1.8 m/s), within the step_length field's range. A non-finite or non-positive
+// speed gives the length at the default speed.
 double step_length_for_speed(const Body& body, double speed);
 // The shortest a level step of the human gait may take at the body's speed, s: the paper rule's 0.5 s (120
 // steps a minute, step.hpp), or less where people's step at that speed takes less (step_length_for_speed

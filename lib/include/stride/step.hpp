@@ -246,11 +246,11 @@ struct StepPose {
 };
 
 // Builds the step from `from` to `to` on the terrain. Fails with ErrorKind::infeasible and the reason when a
-// foot is not fully supported on one straight surface (level or sloped, with its pitch), a keyframe is out of reach or breaks a joint limit, or no
-// swing curve clears the terrain within the leg's reach. Checks every phase at its pieces_per_phase + 1 piece
-// edges, so a feasible step stays within the joint limits between them to within the sampling, and records
-// each piece's joint turns for the clocks. A non-finite foothold or a step that does not go forward is
-// infeasible too, with the reason.
+// foot is not fully supported on one straight surface (level or sloped, with its pitch), a keyframe is out of
+// reach or breaks a joint limit, or no swing curve clears the terrain within the leg's reach. Checks every
+// phase at its pieces_per_phase + 1 piece edges, so a feasible step stays within the joint limits between
+// them to within the sampling, and records each piece's joint turns for the clocks. A non-finite foothold or
+// a step that does not go forward is infeasible too, with the reason.
 Result<StepGeometry> synthesise_step(const Terrain& terrain, const Body& body, Foothold from, Foothold to);
 // synthesise_step's verdict and geometry without the joint turns (left empty): what the planner needs to know
 // whether a step is feasible, at about two thirds of the cost (the turns need a pose in the middle of every
