@@ -1,5 +1,5 @@
-// Key reduction's fast paths against the slow ones: the reduction in place (reduce_keys(Timelines&&)) keeps
-// exactly the keys and values the copying reduction keeps, on flat, stairs-up and stairs-down walks; the
+// Key reduction's fast paths: the reduction (done in place, reduce_keys(Timelines&&)) keeps some of the full
+// timelines' keys, in order, with their values bit for bit, on flat, stairs-up and stairs-down walks; the
 // chord's verdict on a rotation key (chord_check.hpp) is never other than the slerp's.
 #include <gtest/gtest.h>
 
@@ -14,42 +14,46 @@
 namespace stride::x3d {
 namespace {
 
-void expect_same_keys(const std::vector<double>& got, const std::vector<double>& want) {
-  ASSERT_EQ(got.size(), want.size());
-  for (std::size_t i = 0; i < got.size(); ++i) EXPECT_EQ(got[i], want[i]) << "key " << i;
+// `reduced` holds, in order, some of `full`'s keys with their values bit for bit, the first and the last
+// among them.
+template <class Track>
+void expect_kept_subset(const Track& reduced, const Track& full) {
+  ASSERT_EQ(reduced.key.size(), reduced.value.size());
+  ASSERT_GE(reduced.key.size(), 2u);
+  EXPECT_EQ(reduced.key.front(), full.key.front());
+  EXPECT_EQ(reduced.key.back(), full.key.back());
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < reduced.key.size(); ++i) {
+    while (j < full.key.size() && full.key[j] != reduced.key[i]) ++j;
+    ASSERT_LT(j, full.key.size()) << "key " << i << " is not one of the full track's, or out of order";
+    EXPECT_EQ(reduced.value[i], full.value[j]) << "key " << i;
+    ++j;
+  }
 }
 
-TEST(KeyReduction, InPlaceKeepsTheSameKeysAsTheCopy) {
+TEST(KeyReduction, KeepsSomeOfTheFullKeysWithTheirValues) {
   for (const testing::Walk& w :
        {testing::flat_walk(12), testing::stairs_walk(0.17), testing::stairs_walk(-0.17)}) {
     SCOPED_TRACE(w.name);
     const HumanoidModel humanoid = build_humanoid(w.motion.body, NameSet::hanim_v2);
     const Timelines full = sample_timelines(humanoid, w.motion.body, w.motion);
-    const Timelines copied = reduce_keys(full, humanoid, ReductionBounds{});
-    Timelines moved_from = full;
-    const Timelines in_place = reduce_keys(std::move(moved_from), humanoid, ReductionBounds{});
-    // Reduction drops keys (the comparison would hold for a reduction that keeps all of them). The root keeps
-    // nearly every key (a standing foot keeps them all), the other tracks far fewer.
+    const Timelines reduced = reduce_keys(full, humanoid, ReductionBounds{});
+    // Reduction drops keys (the subset check would hold for a reduction that keeps all of them). The root
+    // keeps nearly every key (a standing foot keeps them all), the other tracks far fewer.
     std::size_t kept_keys = 0, all_keys = 0;
     for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-      kept_keys += copied.rotations[r].key.size();
+      kept_keys += reduced.rotations[r].key.size();
       all_keys += full.rotations[r].key.size();
     }
     ASSERT_LT(kept_keys, all_keys);
-    EXPECT_EQ(in_place.duration, copied.duration);
-    EXPECT_EQ(in_place.frames, copied.frames);
-    EXPECT_TRUE(in_place.standing.empty());
-    expect_same_keys(in_place.root.key, copied.root.key);
-    ASSERT_EQ(in_place.root.value.size(), copied.root.value.size());
-    for (std::size_t i = 0; i < copied.root.value.size(); ++i)
-      EXPECT_EQ(in_place.root.value[i], copied.root.value[i]);
-    ASSERT_EQ(in_place.rotations.size(), copied.rotations.size());
-    for (std::size_t r = 0; r < copied.rotations.size(); ++r) {
-      EXPECT_EQ(in_place.rotations[r].joint, copied.rotations[r].joint);
-      expect_same_keys(in_place.rotations[r].key, copied.rotations[r].key);
-      ASSERT_EQ(in_place.rotations[r].value.size(), copied.rotations[r].value.size());
-      for (std::size_t i = 0; i < copied.rotations[r].value.size(); ++i)
-        EXPECT_EQ(in_place.rotations[r].value[i], copied.rotations[r].value[i]);
+    EXPECT_EQ(reduced.duration, full.duration);
+    EXPECT_EQ(reduced.frames, full.frames);
+    EXPECT_TRUE(reduced.standing.empty());
+    expect_kept_subset(reduced.root, full.root);
+    ASSERT_EQ(reduced.rotations.size(), full.rotations.size());
+    for (std::size_t r = 0; r < full.rotations.size(); ++r) {
+      EXPECT_EQ(reduced.rotations[r].joint, full.rotations[r].joint);
+      expect_kept_subset(reduced.rotations[r], full.rotations[r]);
     }
   }
 }

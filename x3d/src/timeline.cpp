@@ -538,27 +538,6 @@ std::vector<double> foot_errors(const FootCheck& foot, const KeptTrack& root,
   return errors;
 }
 
-template <class T>
-std::pair<std::vector<double>, std::vector<T>> kept(const std::vector<double>& key,
-                                                    const std::vector<T>& value,
-                                                    const std::vector<char>& keep) {
-  std::pair<std::vector<double>, std::vector<T>> out;
-  const auto count = static_cast<std::size_t>(std::count(keep.begin(), keep.end(), 1));
-  out.first.reserve(count);
-  out.second.reserve(count);
-  for (std::size_t i = 0; i < key.size(); ++i) {
-    if (keep[i]) {
-      out.first.push_back(key[i]);
-      out.second.push_back(value[i]);
-    }
-  }
-  return out;
-}
-
-}  // namespace
-
-namespace {
-
 // Which keys of `full` (more than two) reduce_keys keeps: the root's, then each rotation track's.
 struct KeysKept {
   std::vector<char> root;
@@ -668,20 +647,7 @@ void keep_in_place(std::vector<double>& key, std::vector<T>& value, const std::v
 }  // namespace
 
 Timelines reduce_keys(const Timelines& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
-  if (full.root.key.size() <= 2) return full;
-  const KeysKept keep = keys_kept(full, humanoid, bounds);
-  Timelines out;
-  out.duration = full.duration;
-  out.frames = full.frames;
-  std::tie(out.root.key, out.root.value) = kept(full.root.key, full.root.value, keep.root);
-  for (std::size_t r = 0; r < full.rotations.size(); ++r) {
-    RotationTrack track;
-    track.joint = full.rotations[r].joint;
-    std::tie(track.key, track.value) =
-        kept(full.rotations[r].key, full.rotations[r].value, keep.rotations[r]);
-    out.rotations.push_back(std::move(track));
-  }
-  return out;
+  return reduce_keys(Timelines(full), humanoid, bounds);
 }
 
 Timelines reduce_keys(Timelines&& full, const HumanoidModel& humanoid, const ReductionBounds& bounds) {
